@@ -1,0 +1,62 @@
+cmake_minimum_required(VERSION 3.22)
+project(slung VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# Debian's Simbody is built without NDEBUG and its headers change class layouts
+# under #ifndef NDEBUG (StateImpl.h): any translation unit that includes Simbody
+# and defines NDEBUG corrupts memory. Optimize, but never define NDEBUG.
+set(CMAKE_CXX_FLAGS_RELEASE "-O2" CACHE STRING "Release flags (no NDEBUG: see above)" FORCE)
+set(CMAKE_C_FLAGS_RELEASE "-O2" CACHE STRING "Release flags (no NDEBUG: see above)" FORCE)
+set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g" CACHE STRING "RelWithDebInfo flags (no NDEBUG)" FORCE)
+set(CMAKE_C_FLAGS_RELWITHDEBINFO "-O2 -g" CACHE STRING "RelWithDebInfo flags (no NDEBUG)" FORCE)
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+option(SLUNG_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(SLUNG_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Simbody REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(tomlplusplus QUIET)
+find_package(GTest REQUIRED)
+find_package(benchmark QUIET)
+find_package(Threads REQUIRED)
+
+# Git revision recorded in every HDF5 file.
+execute_process(COMMAND git rev-parse HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                OUTPUT_VARIABLE SLUNG_GIT_SHA OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+execute_process(COMMAND git status --porcelain --untracked-files=no WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                OUTPUT_VARIABLE SLUNG_GIT_STATUS OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT SLUNG_GIT_SHA)
+  set(SLUNG_GIT_SHA "unknown")
+endif()
+if(SLUNG_GIT_STATUS)
+  set(SLUNG_GIT_DIRTY 1)
+else()
+  set(SLUNG_GIT_DIRTY 0)
+endif()
+
+enable_testing()
+include(GoogleTest)
+
+add_subdirectory(src/sundials)
+add_subdirectory(src)
+add_subdirectory(plant)
+add_subdirectory(control)
+add_subdirectory(estimation)
+add_subdirectory(experiments)
+add_subdirectory(tests)

@@ -1,0 +1,1 @@
+# slung_experiments

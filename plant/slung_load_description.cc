@@ -1,0 +1,112 @@
+#include "slung_load_description.h"
+
+#include <cmath>
+#include <sstream>
+
+#include <Eigen/Eigenvalues>
+
+namespace slung::plant {
+
+namespace {
+std::string Num(double v) {
+  std::ostringstream os;
+  os.precision(10);
+  os << v;
+  return os.str();
+}
+
+std::string Vec(const Eigen::Vector3d& v) {
+  return "[" + Num(v.x()) + ", " + Num(v.y()) + ", " + Num(v.z()) + "]";
+}
+
+void CheckInertia(const std::string& field, const Eigen::Matrix3d& J,
+                  std::vector<std::string>* problems) {
+  if (!J.allFinite()) {
+    problems->push_back(field + " has a non-finite entry; give finite kg*m^2 values");
+    return;
+  }
+  if ((J - J.transpose()).cwiseAbs().maxCoeff() > 1e-12 * (1.0 + J.cwiseAbs().maxCoeff())) {
+    problems->push_back(field + " is not symmetric; give a symmetric inertia matrix");
+    return;
+  }
+  const Eigen::Vector3d e = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(J).eigenvalues();
+  if (e.minCoeff() <= 0.0) {
+    problems->push_back(field + " has principal moments " + Vec(e) +
+                        " kg*m^2; all must be > 0 (positive definite)");
+    return;
+  }
+  // Rigid bodies satisfy I_a + I_b >= I_c for every permutation of the principal moments.
+  const double slack = 1e-12 * e.maxCoeff();
+  if (e(0) + e(1) < e(2) - slack) {
+    problems->push_back(field + " has principal moments " + Vec(e) +
+                        " kg*m^2 that violate the triangle inequality (" + Num(e(0)) + " + " +
+                        Num(e(1)) + " < " + Num(e(2)) +
+                        "); no rigid body has this inertia. Table 1's diag(0.1, 0.1, 0.3) is "
+                        "such a case: use diag(0.1, 0.1, 0.2)");
+  }
+}
+}  // namespace
+
+std::vector<std::string> SlungLoadDescription::Validate() const {
+  std::vector<std::string> problems;
+  auto positive = [&](const std::string& field, double v, const std::string& unit) {
+    if (!std::isfinite(v) || v <= 0.0) {
+      problems.push_back(field + " = " + Num(v) + " " + unit + "; it must be finite and > 0");
+    }
+  };
+  positive("payload.mass_kg", payload_mass_kg, "kg");
+  CheckInertia("payload.inertia_kgm2", payload_inertia_P_kgm2, &problems);
+  positive("gravity_mps2", gravity_mps2, "m/s^2");
+  if (quads.empty()) problems.push_back("quadrotors: none given; give at least one [[quadrotor]]");
+  for (int j = 0; j < num_quads(); ++j) {
+    const std::string q = "quadrotor[" + std::to_string(j + 1) + "].";
+    positive(q + "mass_kg", quads[j].mass_kg, "kg");
+    CheckInertia(q + "inertia_kgm2", quads[j].inertia_B_kgm2, &problems);
+    positive(q + "cable_length_m", quads[j].cable_length_m, "m");
+    if (!quads[j].anchor_P_m.allFinite()) {
+      problems.push_back(q + "anchor_m = " + Vec(quads[j].anchor_P_m) + " is not finite");
+    }
+    if (!quads[j].attachment_B_m.allFinite()) {
+      problems.push_back(q + "attachment_m = " + Vec(quads[j].attachment_B_m) + " is not finite");
+    }
+  }
+  if (cable_model == CableModel::kElastic) {
+    positive("cable.stiffness_N_per_m", cable_stiffness_N_per_m, "N/m");
+    if (!std::isfinite(cable_damping_Ns_per_m) || cable_damping_Ns_per_m < 0.0) {
+      problems.push_back("cable.damping_Ns_per_m = " + Num(cable_damping_Ns_per_m) +
+                         " N*s/m; it must be finite and >= 0");
+    }
+  }
+  return problems;
+}
+
+SlungLoadDescription Table1Description() {
+  SlungLoadDescription d;
+  const Eigen::Vector3d anchors[3] = {{1.085, 0.0, 0.0}, {-0.5425, -0.9396, 0.0},
+                                      {-0.5425, 0.9396, 0.0}};
+  for (const auto& t : anchors) {
+    QuadrotorDescription q;
+    q.anchor_P_m = t;
+    d.quads.push_back(q);
+  }
+  return d;
+}
+
+SlungLoadState SlungLoadState::AtRest(int n) {
+  SlungLoadState s;
+  s.r_I_m.assign(n, Eigen::Vector2d::Zero());
+  s.v_I_mps.assign(n, Eigen::Vector2d::Zero());
+  s.q_Ij.assign(n, Eigen::Quaterniond::Identity());
+  s.w_Ij_B_radps.assign(n, Eigen::Vector3d::Zero());
+  return s;
+}
+
+SlungLoadInput SlungLoadInput::Zero(int n) {
+  SlungLoadInput in;
+  in.thrust_N.assign(n, 0.0);
+  in.torque_B_Nm.assign(n, Eigen::Vector3d::Zero());
+  in.quad_disturbance_force_I_N.assign(n, Eigen::Vector3d::Zero());
+  return in;
+}
+
+}  // namespace slung::plant

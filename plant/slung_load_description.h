@@ -1,0 +1,90 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+namespace slung::plant {
+
+/// Cable model of the full (Simbody) plant.
+enum class CableModel {
+  kInextensible,  ///< Rigid rod while taut (distance constraint), free while slack.
+  kElastic,       ///< Tension-only spring-damper: T = max(0, k (d − l) + c ḋ) when d > l.
+};
+
+/// One quadrotor and the cable that ties it to the payload.
+struct QuadrotorDescription {
+  double mass_kg = 1.63;
+  /// Inertia about the quadrotor CM in its body frame F_j (FRD), kg·m².
+  Eigen::Matrix3d inertia_B_kgm2 = Eigen::Vector3d(0.1, 0.1, 0.2).asDiagonal();
+  /// Cable anchor t_j on the payload, in F_P, m.
+  Eigen::Vector3d anchor_P_m = Eigen::Vector3d::Zero();
+  /// Cable length l_j, m.
+  double cable_length_m = 0.98;
+  /// Cable attachment point d_j on the quadrotor, in F_j, m (0 = CM, as the reduced model assumes).
+  Eigen::Vector3d attachment_B_m = Eigen::Vector3d::Zero();
+};
+
+/// The physical system: a rigid payload, N quadrotors, N cables. NED inertial
+/// frame F_I (z down, gravity g_I = [0, 0, +g]).
+struct SlungLoadDescription {
+  double payload_mass_kg = 1.30;
+  /// Payload inertia about its CM in F_P, kg·m².
+  Eigen::Matrix3d payload_inertia_P_kgm2 = Eigen::Matrix3d::Identity() * 0.5;
+  std::vector<QuadrotorDescription> quads;
+  double gravity_mps2 = 9.81;
+  CableModel cable_model = CableModel::kInextensible;
+  double cable_stiffness_N_per_m = 5000.0;   ///< kElastic only.
+  double cable_damping_Ns_per_m = 20.0;      ///< kElastic only.
+
+  int num_quads() const { return static_cast<int>(quads.size()); }
+  /// Every problem found (empty when valid), each naming the field, the value and the fix.
+  std::vector<std::string> Validate() const;
+};
+
+/// Table 1 of the paper with NOTES.md's J_j = diag(0.1, 0.1, 0.2).
+SlungLoadDescription Table1Description();
+
+/// A state both plants can be put in: payload pose and twist, cable tip
+/// coordinates (r_j, v_j: x,y of L_j and of its rate, F_I axes; the z
+/// component follows from ‖L_j‖ = l_j with the cable pointing up), and each
+/// quadrotor's attitude and body rate.
+struct SlungLoadState {
+  Eigen::Vector3d p_IP_I_m = Eigen::Vector3d::Zero();            ///< x_p, payload CM in F_I.
+  Eigen::Quaterniond q_IP = Eigen::Quaterniond::Identity();      ///< R_IP (F_P → F_I).
+  Eigen::Vector3d v_IP_I_mps = Eigen::Vector3d::Zero();          ///< v_p in F_I.
+  Eigen::Vector3d w_IP_P_radps = Eigen::Vector3d::Zero();        ///< ω_p in F_P.
+  std::vector<Eigen::Vector2d> r_I_m;                            ///< r_j.
+  std::vector<Eigen::Vector2d> v_I_mps;                          ///< v_j = ṙ_j.
+  std::vector<Eigen::Quaterniond> q_Ij;                          ///< R_Ij (F_j → F_I).
+  std::vector<Eigen::Vector3d> w_Ij_B_radps;                     ///< ω_j in F_j.
+
+  /// Hover-like default for `n` quadrotors: cables vertical, everything at rest.
+  static SlungLoadState AtRest(int n);
+};
+
+/// Accelerations of a SlungLoadState under given inputs (what two plants are
+/// compared on).
+struct SlungLoadAcceleration {
+  Eigen::Vector3d a_IP_I_mps2 = Eigen::Vector3d::Zero();       ///< v̇_p, F_I.
+  Eigen::Vector3d alpha_IP_P_radps2 = Eigen::Vector3d::Zero(); ///< ω̇_p, F_P.
+  std::vector<Eigen::Vector2d> rddot_I_mps2;                   ///< v̇_j.
+  std::vector<Eigen::Vector3d> a_Ij_I_mps2;                    ///< v̇_qj, quad CM acceleration, F_I.
+  std::vector<Eigen::Vector3d> alpha_Ij_B_radps2;              ///< ω̇_j, F_j.
+  std::vector<double> tension_N;                               ///< λ_j l_j ≥ 0 (cable force magnitude).
+};
+
+/// Inputs of either plant.
+struct SlungLoadInput {
+  std::vector<double> thrust_N;                 ///< f_j ≥ 0, along body −z.
+  std::vector<Eigen::Vector3d> torque_B_Nm;     ///< τ_j in F_j.
+  Eigen::Vector3d disturbance_force_I_N = Eigen::Vector3d::Zero();   ///< Δ_t on payload CM, F_I.
+  Eigen::Vector3d disturbance_torque_P_Nm = Eigen::Vector3d::Zero(); ///< Δ_r on payload, F_P.
+  std::vector<Eigen::Vector3d> quad_disturbance_force_I_N;          ///< Δ_j on quad CM, F_I.
+
+  static SlungLoadInput Zero(int n);
+};
+
+}  // namespace slung::plant

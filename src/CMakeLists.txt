@@ -1,0 +1,14 @@
+# slung_systems: the Drake-style systems framework and the Simulator.
+add_library(slung_systems
+  context.cc
+  system.cc
+  leaf_system.cc
+  diagram.cc
+  diagram_builder.cc
+  simulator.cc
+)
+target_include_directories(slung_systems PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(slung_systems PUBLIC Eigen3::Eigen PRIVATE slung_sundials)
+
+add_subdirectory(primitives)
+add_subdirectory(hdf5)

@@ -1,0 +1,108 @@
+#include "context.h"
+
+#include <stdexcept>
+#include <string>
+
+#include "system.h"
+
+namespace slung {
+
+Context::Context(const System* system)
+    : system_(system), version_(std::make_shared<std::uint64_t>(0)) {}
+
+void Context::SetTime(double time_s) {
+  time_s_ = time_s;
+  for (auto& child : children_) child->SetTime(time_s);
+  NoteChanged();
+}
+
+Eigen::VectorXd& Context::get_mutable_continuous_state() {
+  NoteChanged();
+  return x_;
+}
+
+const Eigen::VectorXd& Context::get_discrete_state(int group) const {
+  if (group < 0 || group >= num_discrete_state_groups()) {
+    throw std::out_of_range("system '" + system_->name() + "' has no discrete state group " +
+                            std::to_string(group));
+  }
+  return xd_[group];
+}
+
+Eigen::VectorXd& Context::get_mutable_discrete_state(int group) {
+  NoteChanged();
+  return const_cast<Eigen::VectorXd&>(get_discrete_state(group));
+}
+
+void Context::SetDiscreteStateGroups(const std::vector<Eigen::VectorXd>& xd) {
+  if (xd.size() != xd_.size()) {
+    throw std::invalid_argument("system '" + system_->name() + "': expected " +
+                                std::to_string(xd_.size()) + " discrete state groups, got " +
+                                std::to_string(xd.size()));
+  }
+  for (size_t i = 0; i < xd.size(); ++i) {
+    if (xd[i].size() != xd_[i].size()) {
+      throw std::invalid_argument("system '" + system_->name() + "': discrete group " +
+                                  std::to_string(i) + " has size " +
+                                  std::to_string(xd_[i].size()) + ", got " +
+                                  std::to_string(xd[i].size()));
+    }
+  }
+  xd_ = xd;
+  NoteChanged();
+}
+
+Eigen::VectorXd& Context::get_mutable_numeric_parameters() {
+  NoteChanged();
+  return parameters_;
+}
+
+const Eigen::VectorXd* Context::get_fixed_input(int index) const {
+  if (index < 0 || index >= static_cast<int>(fixed_inputs_.size())) return nullptr;
+  return fixed_inputs_[index] ? &*fixed_inputs_[index] : nullptr;
+}
+
+void Context::SetFixedInput(int index, const Eigen::VectorXd& value) {
+  if (index < 0 || index >= static_cast<int>(fixed_inputs_.size())) {
+    throw std::out_of_range("system '" + system_->name() + "' has no input port " +
+                            std::to_string(index));
+  }
+  fixed_inputs_[index] = value;
+  NoteChanged();
+}
+
+Context& Context::get_mutable_subcontext(int i) {
+  NoteChanged();
+  return *children_.at(i);
+}
+
+std::any& Context::scratch(int slot) const {
+  if (slot < 0) throw std::out_of_range("negative scratch slot");
+  if (static_cast<std::size_t>(slot) >= scratch_.size()) scratch_.resize(slot + 1);
+  return scratch_[slot];
+}
+
+void Context::NoteChanged() { ++*version_; }
+
+void Context::AddSubcontext(std::unique_ptr<Context> child) {
+  child->parent_ = this;
+  child->index_in_parent_ = static_cast<int>(children_.size());
+  child->ShareVersion(version_);
+  children_.push_back(std::move(child));
+}
+
+void Context::ShareVersion(std::shared_ptr<std::uint64_t> version) {
+  version_ = std::move(version);
+  for (auto& child : children_) child->ShareVersion(version_);
+}
+
+void Context::InitLeaf(int num_continuous, const std::vector<Eigen::VectorXd>& discrete,
+                       const Eigen::VectorXd& parameters, int num_inputs, int num_outputs) {
+  x_ = Eigen::VectorXd::Zero(num_continuous);
+  xd_ = discrete;
+  parameters_ = parameters;
+  fixed_inputs_.assign(num_inputs, std::nullopt);
+  cache_.assign(num_outputs, CacheEntry{});
+}
+
+}  // namespace slung

@@ -1,0 +1,1 @@
+# slung_hdf5: crash-safe HDF5 trajectory files and the logger system.

@@ -1,0 +1,1 @@
+# slung_primitives: small reusable blocks (sources, gains, holds, sinks).

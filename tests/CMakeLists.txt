@@ -1,0 +1,5 @@
+add_subdirectory(framework)
+add_subdirectory(plant)
+add_subdirectory(control)
+add_subdirectory(estimation)
+add_subdirectory(experiments)
