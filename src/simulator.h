@@ -1,0 +1,103 @@
+#pragma once
+
+#include <atomic>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "context.h"
+#include "simulator_config.h"
+#include "system.h"
+
+namespace slung {
+
+namespace sundials {
+class OdeIntegrator;
+}
+
+/// Result of Simulator::AdvanceTo.
+struct SimulatorStatus {
+  enum class Outcome { kReachedBoundaryTime, kStopRequested, kFailed };
+  Outcome outcome = Outcome::kReachedBoundaryTime;
+  double time_s = 0.0;     ///< time reached (the last good time on failure).
+  std::string flag_name;   ///< SUNDIALS flag name on integrator failure (e.g. "CV_TOO_MUCH_WORK").
+  std::string message;     ///< human-readable reason.
+  bool succeeded() const { return outcome == Outcome::kReachedBoundaryTime; }
+  /// "ok", "interrupted" or "failed: <flag> at t = <t> s: <message>".
+  std::string ToString() const;
+};
+
+struct SimulatorStatistics {
+  long steps = 0;
+  long rhs_evaluations = 0;
+  long jacobian_evaluations = 0;
+  long error_test_failures = 0;
+  long discrete_updates = 0;   ///< periodic discrete-update events handled.
+  long publishes = 0;          ///< periodic publish events handled.
+  long witness_triggers = 0;   ///< witness handlers run (roots found and accepted).
+  long root_evaluations = 0;
+  long projections = 0;
+  long integrator_restarts = 0;
+  double wall_time_s = 0.0;
+};
+
+/// Advances a System's Context in time.
+///
+/// Between events the continuous state of every leaf is integrated with a
+/// SUNDIALS integrator (see SimulatorConfig::integration_scheme). Periodic
+/// events fire exactly at t = offset + k·period (the integrator is stopped at
+/// each event time with a stop time; times are computed as offset + k·period,
+/// never accumulated). At one instant: first all discrete updates (each sees
+/// the pre-update context), then all publishes. Witness crossings are located
+/// by the integrator's root finding; their handlers run at the root and the
+/// integrator restarts. Any discrete update or handler restarts the integrator,
+/// since the right-hand side or the state may jump there.
+///
+/// Constrained leaves (LeafSystem::has_state_projection) are projected: inside
+/// CVODE BDF through CVodeSetProjFn; after every step for ARKODE ERK; at every
+/// event boundary for CVODE Adams.
+///
+/// A failure never continues silently: AdvanceTo returns kFailed with the
+/// SUNDIALS flag, the time and the reason, and the context holds the last good
+/// state. RequestStop() (async-signal-safe flag) ends AdvanceTo at the next
+/// step boundary with kStopRequested.
+class Simulator {
+ public:
+  Simulator(const System& system, std::unique_ptr<Context> context,
+            SimulatorConfig config = SimulatorConfig{});
+  explicit Simulator(const System& system, SimulatorConfig config = SimulatorConfig{});
+  ~Simulator();
+
+  const Context& get_context() const { return *context_; }
+  /// Mutable access resets the integrator at the next AdvanceTo.
+  Context& get_mutable_context();
+  const SimulatorConfig& config() const { return config_; }
+
+  /// Advances to `boundary_time_s` (events at exactly that time are processed).
+  SimulatorStatus AdvanceTo(double boundary_time_s);
+
+  /// Called after every integrator step and event with the context (progress,
+  /// monitors). Returning false stops the run with kFailed and the given message
+  /// in *reason.
+  using Monitor = std::function<bool(const Context&, std::string* reason)>;
+  void set_monitor(Monitor monitor) { monitor_ = std::move(monitor); }
+
+  /// Ask AdvanceTo to stop at the next step boundary (safe from a signal handler
+  /// when `flag` points to a lock-free std::atomic<bool>).
+  void set_stop_flag(const std::atomic<bool>* flag) { stop_flag_ = flag; }
+
+  const SimulatorStatistics& statistics() const { return stats_; }
+
+ private:
+  struct Impl;
+  const System& system_;
+  std::unique_ptr<Context> context_;
+  SimulatorConfig config_;
+  Monitor monitor_;
+  const std::atomic<bool>* stop_flag_ = nullptr;
+  SimulatorStatistics stats_;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace slung

@@ -1,0 +1,25 @@
+#pragma once
+
+#include <string>
+
+namespace slung {
+
+/// Integration options, with Drake's SimulatorConfig names.
+struct SimulatorConfig {
+  /// "cvode_bdf" (default; BDF + Newton + dense, projection inside CVODE),
+  /// "cvode_adams" (non-stiff; projection at event boundaries) or
+  /// "arkode_erk" (adaptive explicit RK; projection after every step).
+  std::string integration_scheme = "cvode_bdf";
+  /// Relative tolerance; the absolute tolerance is accuracy·1e-2.
+  double accuracy = 1e-8;
+  /// Upper bound on the integrator step, s (0 = none). With
+  /// use_error_control = false (arkode_erk only) it is the fixed step.
+  double max_step_size = 1e-2;
+  bool use_error_control = true;
+  /// 0 = as fast as possible; otherwise sleep to keep sim time ≤ rate·wall time.
+  double target_realtime_rate = 0.0;
+  /// Constraint tolerance for state projection (relative, in the system's own norm).
+  double projection_tolerance = 1e-10;
+};
+
+}  // namespace slung
