@@ -1,0 +1,100 @@
+#include "disturbance_source.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace slung::experiments {
+
+DisturbanceProfile DisturbanceProfile::Table4(int num_quads) {
+  DisturbanceProfile p;
+  p.payload_force_I_N = {0.2, -0.1, 0.3};  // NOTES.md erratum #16: N, not m.
+  p.payload_torque_P_Nm = {-0.3, 0.25, 0.2};
+  const Eigen::Vector3d quad[3] = {{0.1, 0.2, 0.3}, {-0.1, -0.1, 0.25}, {-0.3, 0.3, -0.15}};
+  for (int j = 0; j < num_quads; ++j) {
+    p.quad_force_I_N.push_back(j < 3 ? quad[j] : Eigen::Vector3d::Zero());
+  }
+  p.sinusoid_on_s = 38.0;
+  p.sinusoid_off_s = 48.0;
+  p.payload_force_amplitude_N = 0.2;
+  p.payload_force_frequency_radps = 0.4;
+  p.payload_torque_amplitude_Nm = 0.1;
+  p.payload_torque_frequency_radps = 0.2;
+  p.quad_force_amplitude_N = 0.2;
+  p.quad_force_frequency_radps = 0.4;
+  p.gust_force_I_N = {0.0, 5.0, 0.0};
+  p.gust_on_s = 68.0;
+  p.gust_off_s = 73.0;
+  return p;
+}
+
+DisturbanceProfile DisturbanceProfile::None(int num_quads) {
+  DisturbanceProfile p;
+  p.quad_force_I_N.assign(num_quads, Eigen::Vector3d::Zero());
+  return p;
+}
+
+DisturbanceSource::DisturbanceSource(std::string name, DisturbanceProfile profile)
+    : LeafSystem(std::move(name)),
+      profile_(std::move(profile)),
+      num_quads_(static_cast<int>(profile_.quad_force_I_N.size())) {
+  const int n = num_quads_;
+  DeclareInputPort("noise", SignalInfo{{3 + 3 * n}, "N", "F_I (NED)",
+                                       "payload force noise, then per-quad force noise"});
+  DeclareOutputPort(
+      "payload_force", SignalInfo{{3}, "N", "F_I (NED)", "disturbance force Delta_t on the payload"},
+      [this](const Context& c, Eigen::VectorXd* y) {
+        Eigen::Vector3d f, tau;
+        std::vector<Eigen::Vector3d> q;
+        CalcDeterministic(c.get_time(), &f, &tau, &q);
+        *y = f + EvalInput(c, 0).head<3>();
+      });
+  DeclareOutputPort(
+      "payload_torque", SignalInfo{{3}, "N*m", "F_P", "disturbance torque Delta_r on the payload"},
+      [this](const Context& c, Eigen::VectorXd* y) {
+        Eigen::Vector3d f, tau;
+        std::vector<Eigen::Vector3d> q;
+        CalcDeterministic(c.get_time(), &f, &tau, &q);
+        *y = tau;
+      },
+      Feedthrough::kStateOnly);
+  DeclareOutputPort(
+      "quad_force", SignalInfo{{n, 3}, "N", "F_I (NED)", "disturbance forces Delta_j on the quads"},
+      [this, n](const Context& c, Eigen::VectorXd* y) {
+        Eigen::Vector3d f, tau;
+        std::vector<Eigen::Vector3d> q;
+        CalcDeterministic(c.get_time(), &f, &tau, &q);
+        const Eigen::VectorXd& noise = EvalInput(c, 0);
+        for (int j = 0; j < n; ++j) y->segment<3>(3 * j) = q[j] + noise.segment<3>(3 + 3 * j);
+      });
+  for (double edge : {profile_.sinusoid_on_s, profile_.sinusoid_off_s, profile_.gust_on_s,
+                      profile_.gust_off_s}) {
+    if (!(edge > 0.0)) continue;
+    DeclareWitnessFunction(WitnessFunction{
+        "disturbance window edge at t = " + std::to_string(edge) + " s",
+        WitnessDirection::kNegativeThenNonNegative,
+        [edge](const Context& c) { return c.get_time() - edge; }, [](Context*) {}});
+  }
+}
+
+void DisturbanceSource::CalcDeterministic(double t, Eigen::Vector3d* payload_force_I_N,
+                                          Eigen::Vector3d* payload_torque_P_Nm,
+                                          std::vector<Eigen::Vector3d>* quad_force_I_N) const {
+  const DisturbanceProfile& p = profile_;
+  const Eigen::Vector3d ones = Eigen::Vector3d::Ones();
+  *payload_force_I_N = p.payload_force_I_N;
+  *payload_torque_P_Nm = p.payload_torque_P_Nm;
+  *quad_force_I_N = p.quad_force_I_N;
+  if (t >= p.sinusoid_on_s && t < p.sinusoid_off_s) {
+    *payload_force_I_N += p.payload_force_amplitude_N * std::sin(p.payload_force_frequency_radps * t) * ones;
+    *payload_torque_P_Nm +=
+        p.payload_torque_amplitude_Nm * std::sin(p.payload_torque_frequency_radps * t) * ones;
+    for (int j = 0; j < num_quads_; ++j) {
+      const double phase = 2.0 * M_PI * j / num_quads_;
+      (*quad_force_I_N)[j] +=
+          p.quad_force_amplitude_N * std::sin(p.quad_force_frequency_radps * t + phase) * ones;
+    }
+  }
+  if (t >= p.gust_on_s && t < p.gust_off_s) *payload_force_I_N += p.gust_force_I_N;
+}
+
+}  // namespace slung::experiments
