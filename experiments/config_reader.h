@@ -1,0 +1,53 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <toml++/toml.h>
+
+namespace slung::experiments {
+
+/// Reads typed values out of a TOML table, collecting every problem (with the
+/// key path, the value and the fix) instead of stopping at the first, so one
+/// validation pass reports everything wrong with a configuration.
+class ConfigReader {
+ public:
+  ConfigReader(const toml::table& table, std::string prefix, std::vector<std::string>* problems)
+      : table_(table), prefix_(std::move(prefix)), problems_(problems) {}
+
+  /// A finite number; `min_exclusive`/`min_inclusive` bounds are checked when given.
+  double Number(const std::string& key, double fallback) const;
+  double Positive(const std::string& key, double fallback, const std::string& unit) const;
+  double NonNegative(const std::string& key, double fallback, const std::string& unit) const;
+  std::int64_t Integer(const std::string& key, std::int64_t fallback) const;
+  bool Boolean(const std::string& key, bool fallback) const;
+  std::string String(const std::string& key, const std::string& fallback,
+                     const std::vector<std::string>& allowed) const;
+  /// A fixed-length array of finite numbers.
+  Eigen::VectorXd Vector(const std::string& key, const Eigen::VectorXd& fallback) const;
+  Eigen::Vector3d Vector3(const std::string& key, const Eigen::Vector3d& fallback) const;
+  Eigen::Vector2d Vector2(const std::string& key, const Eigen::Vector2d& fallback) const;
+  /// A 3-array (diagonal) or a 3×3 array of arrays (full matrix).
+  Eigen::Matrix3d Inertia(const std::string& key, const Eigen::Matrix3d& fallback) const;
+
+  bool Has(const std::string& key) const { return table_.contains(key); }
+  /// Sub-table reader (missing table → reads fall back to defaults).
+  ConfigReader Table(const std::string& key) const;
+  /// The array of tables at `key` (empty when missing).
+  std::vector<ConfigReader> TableArray(const std::string& key) const;
+
+  void Problem(const std::string& key, const std::string& message) const;
+  std::string Path(const std::string& key) const { return prefix_.empty() ? key : prefix_ + "." + key; }
+
+ private:
+  const toml::table& table_;
+  std::string prefix_;
+  std::vector<std::string>* problems_;
+};
+
+/// Shortest round-trip text of a double, for messages.
+std::string FormatNumber(double value);
+
+}  // namespace slung::experiments

@@ -1,0 +1,236 @@
+#include "scenario_config.h"
+
+#include <cmath>
+
+#include <Eigen/Geometry>
+
+namespace slung::experiments {
+
+namespace {
+toml::array Array(const Eigen::VectorXd& v) {
+  toml::array a;
+  for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(v(i));
+  return a;
+}
+
+Eigen::Quaterniond FromEulerZyxDeg(const Eigen::Vector3d& rpy_deg) {
+  const Eigen::Vector3d r = rpy_deg * M_PI / 180.0;
+  return Eigen::Quaterniond(Eigen::AngleAxisd(r.z(), Eigen::Vector3d::UnitZ()) *
+                            Eigen::AngleAxisd(r.y(), Eigen::Vector3d::UnitY()) *
+                            Eigen::AngleAxisd(r.x(), Eigen::Vector3d::UnitX()));
+}
+}  // namespace
+
+Eigen::VectorXd ScenarioConfig::NoiseStdDev() const {
+  const int n = description.num_quads();
+  Eigen::VectorXd sigma = Eigen::VectorXd::Zero(3 + 3 * n);
+  if (noise_mode == NoiseMode::kForce) {
+    sigma.setConstant(noise_force_std_N);
+  } else if (noise_mode == NoiseMode::kSimulink) {
+    const double sigma_a = std::sqrt(noise_power_m2ps4_per_Hz / noise_sample_period_s);
+    sigma.head<3>().setConstant(sigma_a * description.payload_mass_kg);
+    for (int j = 0; j < n; ++j) {
+      sigma.segment<3>(3 + 3 * j).setConstant(sigma_a * description.quads[j].mass_kg);
+    }
+  }
+  return sigma;
+}
+
+toml::table DefaultScenarioTable(bool with_disturbances) {
+  const plant::SlungLoadDescription d = plant::Table1Description();
+  const DisturbanceProfile p = with_disturbances ? DisturbanceProfile::Table4(d.num_quads())
+                                                 : DisturbanceProfile::None(d.num_quads());
+  const SimulatorConfig sim;
+  toml::table t;
+  t.insert("t_final_s", 100.0);
+  t.insert("seed", 1);
+  t.insert("plant", "simbody");
+  t.insert("log_period_s", 0.01);
+  t.insert("simulator", toml::table{{"integration_scheme", sim.integration_scheme},
+                                    {"accuracy", sim.accuracy},
+                                    {"max_step_size", sim.max_step_size},
+                                    {"use_error_control", sim.use_error_control},
+                                    {"target_realtime_rate", sim.target_realtime_rate},
+                                    {"projection_tolerance", sim.projection_tolerance}});
+  t.insert("gravity_mps2", d.gravity_mps2);
+  t.insert("payload",
+           toml::table{{"mass_kg", d.payload_mass_kg},
+                       {"inertia_kgm2", Array(d.payload_inertia_P_kgm2.diagonal())},
+                       {"initial_position_m", Array(Eigen::Vector3d(5.0, 5.0, -3.0))},
+                       {"initial_euler_deg", Array(Eigen::Vector3d(10.0, 0.0, 0.0))},
+                       {"initial_velocity_mps", Array(Eigen::Vector3d::Zero())},
+                       {"initial_angular_velocity_radps", Array(Eigen::Vector3d::Zero())}});
+  t.insert("cable", toml::table{{"model", "inextensible"},
+                                {"stiffness_N_per_m", d.cable_stiffness_N_per_m},
+                                {"damping_Ns_per_m", d.cable_damping_Ns_per_m}});
+  toml::array quads;
+  for (const auto& q : d.quads) {
+    quads.push_back(toml::table{{"mass_kg", q.mass_kg},
+                                {"inertia_kgm2", Array(q.inertia_B_kgm2.diagonal())},
+                                {"anchor_m", Array(q.anchor_P_m)},
+                                {"attachment_m", Array(q.attachment_B_m)},
+                                {"cable_length_m", q.cable_length_m},
+                                {"initial_cable_tip_m", Array(Eigen::Vector2d::Zero())},
+                                {"initial_cable_tip_velocity_mps", Array(Eigen::Vector2d::Zero())},
+                                {"initial_euler_deg", Array(Eigen::Vector3d::Zero())},
+                                {"initial_angular_velocity_radps", Array(Eigen::Vector3d::Zero())}});
+  }
+  t.insert("quadrotor", quads);
+  toml::array quad_forces;
+  for (const auto& f : p.quad_force_I_N) quad_forces.push_back(Array(f));
+  t.insert("disturbance",
+           toml::table{{"payload_force_N", Array(p.payload_force_I_N)},
+                       {"payload_torque_Nm", Array(p.payload_torque_P_Nm)},
+                       {"quad_force_N", quad_forces},
+                       {"sinusoid_on_s", p.sinusoid_on_s},
+                       {"sinusoid_off_s", p.sinusoid_off_s},
+                       {"payload_force_amplitude_N", p.payload_force_amplitude_N},
+                       {"payload_force_frequency_radps", p.payload_force_frequency_radps},
+                       {"payload_torque_amplitude_Nm", p.payload_torque_amplitude_Nm},
+                       {"payload_torque_frequency_radps", p.payload_torque_frequency_radps},
+                       {"quad_force_amplitude_N", p.quad_force_amplitude_N},
+                       {"quad_force_frequency_radps", p.quad_force_frequency_radps},
+                       {"gust_force_N", Array(p.gust_force_I_N)},
+                       {"gust_on_s", p.gust_on_s},
+                       {"gust_off_s", p.gust_off_s}});
+  t.insert("noise", toml::table{{"mode", with_disturbances ? "force" : "off"},
+                                {"force_std_N", 0.1},
+                                {"power_m2ps4_per_Hz", 1e-6},
+                                {"sample_period_s", 0.01}});
+  return t;
+}
+
+ScenarioConfig ParseScenario(const toml::table& table, std::vector<std::string>* problems) {
+  ScenarioConfig c;
+  const ConfigReader root(table, "", problems);
+  c.t_final_s = root.Positive("t_final_s", c.t_final_s, "s");
+  const std::int64_t seed = root.Integer("seed", 1);
+  if (seed < 0) root.Problem("seed", "= " + std::to_string(seed) + "; give a seed >= 0");
+  c.seed = static_cast<std::uint64_t>(seed < 0 ? 1 : seed);
+  c.plant = root.String("plant", c.plant, {"simbody", "kane"});
+  c.log_period_s = root.Positive("log_period_s", c.log_period_s, "s");
+
+  const ConfigReader sim = root.Table("simulator");
+  c.simulator.integration_scheme = sim.String("integration_scheme", c.simulator.integration_scheme,
+                                              {"cvode_bdf", "cvode_adams", "arkode_erk"});
+  c.simulator.accuracy = sim.Positive("accuracy", c.simulator.accuracy, "(relative)");
+  c.simulator.max_step_size = sim.NonNegative("max_step_size", c.simulator.max_step_size, "s");
+  c.simulator.use_error_control = sim.Boolean("use_error_control", c.simulator.use_error_control);
+  c.simulator.target_realtime_rate =
+      sim.NonNegative("target_realtime_rate", c.simulator.target_realtime_rate, "");
+  c.simulator.projection_tolerance =
+      sim.Positive("projection_tolerance", c.simulator.projection_tolerance, "(relative)");
+  if (!c.simulator.use_error_control && c.simulator.integration_scheme != "arkode_erk") {
+    sim.Problem("use_error_control", "= false is supported only with integration_scheme = \"arkode_erk\"");
+  }
+  if (!c.simulator.use_error_control && !(c.simulator.max_step_size > 0.0)) {
+    sim.Problem("max_step_size", "must be > 0 (the fixed step) when use_error_control = false");
+  }
+
+  plant::SlungLoadDescription& d = c.description;
+  d.quads.clear();
+  d.gravity_mps2 = root.Positive("gravity_mps2", d.gravity_mps2, "m/s^2");
+  const ConfigReader payload = root.Table("payload");
+  d.payload_mass_kg = payload.Number("mass_kg", d.payload_mass_kg);
+  d.payload_inertia_P_kgm2 = payload.Inertia("inertia_kgm2", d.payload_inertia_P_kgm2);
+  plant::SlungLoadState& s = c.initial_state;
+  s.p_IP_I_m = payload.Vector3("initial_position_m", Eigen::Vector3d(5, 5, -3));
+  s.q_IP = FromEulerZyxDeg(payload.Vector3("initial_euler_deg", Eigen::Vector3d(10, 0, 0)));
+  s.v_IP_I_mps = payload.Vector3("initial_velocity_mps", Eigen::Vector3d::Zero());
+  s.w_IP_P_radps = payload.Vector3("initial_angular_velocity_radps", Eigen::Vector3d::Zero());
+
+  const ConfigReader cable = root.Table("cable");
+  const std::string model = cable.String("model", "inextensible", {"inextensible", "elastic"});
+  d.cable_model = model == "elastic" ? plant::CableModel::kElastic : plant::CableModel::kInextensible;
+  d.cable_stiffness_N_per_m = cable.Number("stiffness_N_per_m", d.cable_stiffness_N_per_m);
+  d.cable_damping_Ns_per_m = cable.Number("damping_Ns_per_m", d.cable_damping_Ns_per_m);
+
+  const std::vector<ConfigReader> quads = root.TableArray("quadrotor");
+  if (quads.empty()) root.Problem("quadrotor", "no [[quadrotor]] tables; give at least one");
+  for (const ConfigReader& q : quads) {
+    plant::QuadrotorDescription qd;
+    qd.mass_kg = q.Number("mass_kg", qd.mass_kg);
+    qd.inertia_B_kgm2 = q.Inertia("inertia_kgm2", qd.inertia_B_kgm2);
+    qd.anchor_P_m = q.Vector3("anchor_m", qd.anchor_P_m);
+    qd.attachment_B_m = q.Vector3("attachment_m", qd.attachment_B_m);
+    qd.cable_length_m = q.Number("cable_length_m", qd.cable_length_m);
+    d.quads.push_back(qd);
+    const Eigen::Vector2d r = q.Vector2("initial_cable_tip_m", Eigen::Vector2d::Zero());
+    if (qd.cable_length_m > 0.0 && !(r.norm() < qd.cable_length_m)) {
+      q.Problem("initial_cable_tip_m", "|r_j| = " + FormatNumber(r.norm()) +
+                                           " m must be < cable_length_m = " +
+                                           FormatNumber(qd.cable_length_m) +
+                                           " m (the cable cannot reach above horizontal)");
+    }
+    s.r_I_m.push_back(r);
+    s.v_I_mps.push_back(q.Vector2("initial_cable_tip_velocity_mps", Eigen::Vector2d::Zero()));
+    s.q_Ij.push_back(FromEulerZyxDeg(q.Vector3("initial_euler_deg", Eigen::Vector3d::Zero())));
+    s.w_Ij_B_radps.push_back(q.Vector3("initial_angular_velocity_radps", Eigen::Vector3d::Zero()));
+  }
+  for (const std::string& p : d.Validate()) problems->push_back(p);
+  if (c.plant == "kane") {
+    for (int j = 0; j < d.num_quads(); ++j) {
+      if (d.quads[j].attachment_B_m.norm() > 0.0) {
+        problems->push_back("quadrotor[" + std::to_string(j + 1) +
+                            "].attachment_m must be [0, 0, 0] with plant = \"kane\" (the reduced "
+                            "model ties each cable to the quad CM); use plant = \"simbody\"");
+      }
+    }
+    if (d.cable_model == plant::CableModel::kElastic) {
+      problems->push_back("cable.model = \"elastic\" needs plant = \"simbody\" (the reduced model "
+                          "has inextensible cables)");
+    }
+  }
+
+  const int n = d.num_quads();
+  const ConfigReader dist = root.Table("disturbance");
+  DisturbanceProfile& p = c.disturbances;
+  p = DisturbanceProfile::None(n);
+  p.payload_force_I_N = dist.Vector3("payload_force_N", p.payload_force_I_N);
+  p.payload_torque_P_Nm = dist.Vector3("payload_torque_Nm", p.payload_torque_P_Nm);
+  if (const toml::node* qf = table.at_path("disturbance.quad_force_N").node()) {
+    const toml::array* arr = qf->as_array();
+    if (!arr || static_cast<int>(arr->size()) != n) {
+      dist.Problem("quad_force_N", "expected " + std::to_string(n) +
+                                       " 3-vectors (one per [[quadrotor]])");
+    } else {
+      for (int j = 0; j < n; ++j) {
+        toml::table holder;
+        holder.insert("v", *arr->get(j));
+        p.quad_force_I_N[j] = ConfigReader(holder, dist.Path("quad_force_N[" + std::to_string(j + 1) + "]"),
+                                           problems)
+                                  .Vector3("v", Eigen::Vector3d::Zero());
+      }
+    }
+  }
+  p.sinusoid_on_s = dist.NonNegative("sinusoid_on_s", 0.0, "s");
+  p.sinusoid_off_s = dist.NonNegative("sinusoid_off_s", 0.0, "s");
+  p.payload_force_amplitude_N = dist.Number("payload_force_amplitude_N", 0.0);
+  p.payload_force_frequency_radps = dist.Number("payload_force_frequency_radps", 0.0);
+  p.payload_torque_amplitude_Nm = dist.Number("payload_torque_amplitude_Nm", 0.0);
+  p.payload_torque_frequency_radps = dist.Number("payload_torque_frequency_radps", 0.0);
+  p.quad_force_amplitude_N = dist.Number("quad_force_amplitude_N", 0.0);
+  p.quad_force_frequency_radps = dist.Number("quad_force_frequency_radps", 0.0);
+  p.gust_force_I_N = dist.Vector3("gust_force_N", Eigen::Vector3d::Zero());
+  p.gust_on_s = dist.NonNegative("gust_on_s", 0.0, "s");
+  p.gust_off_s = dist.NonNegative("gust_off_s", 0.0, "s");
+  if (p.sinusoid_off_s < p.sinusoid_on_s) {
+    dist.Problem("sinusoid_off_s", "= " + FormatNumber(p.sinusoid_off_s) +
+                                       " s is before sinusoid_on_s = " + FormatNumber(p.sinusoid_on_s) + " s");
+  }
+  if (p.gust_off_s < p.gust_on_s) {
+    dist.Problem("gust_off_s", "= " + FormatNumber(p.gust_off_s) + " s is before gust_on_s = " +
+                                   FormatNumber(p.gust_on_s) + " s");
+  }
+
+  const ConfigReader noise = root.Table("noise");
+  const std::string mode = noise.String("mode", "off", {"off", "force", "simulink"});
+  c.noise_mode = mode == "force" ? NoiseMode::kForce
+                 : mode == "simulink" ? NoiseMode::kSimulink : NoiseMode::kOff;
+  c.noise_force_std_N = noise.NonNegative("force_std_N", c.noise_force_std_N, "N");
+  c.noise_power_m2ps4_per_Hz = noise.NonNegative("power_m2ps4_per_Hz", c.noise_power_m2ps4_per_Hz, "(m/s^2)^2/Hz");
+  c.noise_sample_period_s = noise.Positive("sample_period_s", c.noise_sample_period_s, "s");
+  return c;
+}
+
+}  // namespace slung::experiments

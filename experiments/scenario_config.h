@@ -1,0 +1,51 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <toml++/toml.h>
+
+#include "config_reader.h"
+#include "disturbance_source.h"
+#include "simulator_config.h"
+#include "slung_load_description.h"
+
+namespace slung::experiments {
+
+/// How the band-limited white-noise disturbance is scaled (NOTES.md §11).
+enum class NoiseMode {
+  kOff,
+  kForce,     ///< σ_F per axis in N on Δ_t and every Δ_j (default σ_F = 0.1 N: the paper's 3σ ≈ 0.3 N).
+  kSimulink,  ///< Simulink's convention σ = sqrt(P/Ts) in m/s², times each body's mass.
+};
+
+/// Everything a slung-load experiment needs besides its controller: the plant,
+/// the initial state, the disturbances, the simulator options and the logging.
+struct ScenarioConfig {
+  std::string plant = "simbody";  ///< "simbody" | "kane"
+  plant::SlungLoadDescription description;
+  plant::SlungLoadState initial_state;
+  DisturbanceProfile disturbances;
+  NoiseMode noise_mode = NoiseMode::kOff;
+  double noise_force_std_N = 0.1;
+  double noise_power_m2ps4_per_Hz = 1e-6;
+  double noise_sample_period_s = 0.01;
+  std::uint64_t seed = 1;
+  double t_final_s = 100.0;
+  double log_period_s = 0.01;
+  SimulatorConfig simulator;
+
+  /// Per-channel noise σ (3 payload + 3 per quad), N, for the chosen mode.
+  Eigen::VectorXd NoiseStdDev() const;
+};
+
+/// The default TOML of a scenario: Table 1 plant, three quadrotors, Table 4
+/// disturbances (when `with_disturbances`), NOTES.md §11 initial state.
+toml::table DefaultScenarioTable(bool with_disturbances);
+
+/// Parses and validates a scenario table (defaults already merged). Appends
+/// every problem found to `problems`, each naming the key, the value and the fix.
+ScenarioConfig ParseScenario(const toml::table& table, std::vector<std::string>* problems);
+
+}  // namespace slung::experiments

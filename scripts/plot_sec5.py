@@ -1,0 +1,239 @@
+#!/usr/bin/python3
+"""Reproduces Figs. 3-6 of the paper's Sec. V from a `slung run sec5` HDF5 file.
+
+usage: /usr/bin/python3 scripts/plot_sec5.py out/sec5.h5 out/sec5/
+
+Fig. 3: 3-D payload trajectory and reference path, with SD ON/OFF (sinusoidal
+        disturbances) and GD ON/OFF (gust) marks.
+Fig. 4: (a) payload attitude snapshots (payload triangle, cables, quadrotors)
+        at four times; (b) path error e_p.
+Fig. 5: estimated effective disturbances next to their truths, and errors.
+Fig. 6: (a) cable tip coordinates r_j; (b) lift f_j and torque magnitude.
+Also prints the summary figures the README table quotes.
+"""
+import os
+import sys
+
+import h5py
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+
+def read(f, path):
+    return np.asarray(f[path][()])
+
+
+def quat_to_R(q):
+    w, x, y, z = q
+    return np.array([
+        [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+        [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+        [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
+    ])
+
+
+def window_mask(t, on, off):
+    return (t >= on) & (t < off)
+
+
+def mean_norm(t, e, t0, t1):
+    m = (t >= t0) & (t < t1)
+    return float(np.mean(np.linalg.norm(e[m], axis=1))) if m.any() else float("nan")
+
+
+def main():
+    if len(sys.argv) != 3:
+        sys.exit(__doc__)
+    path, outdir = sys.argv[1], sys.argv[2]
+    os.makedirs(outdir, exist_ok=True)
+    f = h5py.File(path, "r")
+    status = f.attrs["status"]
+    status = status.decode() if isinstance(status, bytes) else str(status)
+    if status != "ok":
+        print(f"warning: {path} has status '{status}'", file=sys.stderr)
+
+    tp = read(f, "/plant/t")
+    xp = read(f, "/plant/payload_position")
+    qp = read(f, "/plant/payload_quaternion")
+    quads = read(f, "/plant/quad_position")
+    tips = read(f, "/plant/cable_tip")
+    tc = read(f, "/controller/t")
+    seg = read(f, "/controller/segment").reshape(-1)
+    ep = read(f, "/controller/path_error")
+    er = read(f, "/controller/attitude_error")
+    lift = read(f, "/controller/lift")
+    torque = read(f, "/controller/torque")
+    te = read(f, "/estimator/t")
+    dT, dTt = read(f, "/estimator/delta_T_hat"), read(f, "/estimator/delta_T_true")
+    dR, dRt = read(f, "/estimator/delta_R_hat"), read(f, "/estimator/delta_R_true")
+    dP, dPt = read(f, "/estimator/delta_perp_hat"), read(f, "/estimator/delta_perp_true")
+    euler = read(f, "/plant_euler/payload_euler_deg") if "/plant_euler/payload_euler_deg" in f else None
+    cfg = f["/config"][()]
+    cfg = cfg.decode() if isinstance(cfg, bytes) else str(cfg)
+    n = quads.shape[1]
+
+    import tomllib  # Python 3.11
+    c = tomllib.loads(cfg)
+    d = c["disturbance"]
+    sd_on, sd_off = d["sinusoid_on_s"], d["sinusoid_off_s"]
+    gd_on, gd_off = d["gust_on_s"], d["gust_off_s"]
+    anchors = np.array([q["anchor_m"] for q in c["quadrotor"]])
+
+    # Reference path for drawing: the segments of the [path] table.
+    path_pts = []
+    for s in c["path"]["segment"]:
+        if s["type"] == "line":
+            path_pts.append(("line", np.array(s["point_m"]), np.array(s["direction"]) / np.linalg.norm(s["direction"])))
+        else:
+            path_pts.append(("arc", np.array(s["center_m"]), s["radius_m"]))
+
+    # ---- Fig. 3 -----------------------------------------------------------
+    fig = plt.figure(figsize=(8, 6.5))
+    ax = fig.add_subplot(111, projection="3d")
+    ax.plot(xp[:, 0], xp[:, 1], -xp[:, 2], "b-", lw=1.5, label="payload $x_p$")
+    for i, seg_def in enumerate(path_pts):
+        if seg_def[0] == "line":
+            p0, nrm = seg_def[1], seg_def[2]
+            length = 60.0 if i + 1 == len(path_pts) else None
+            if length is None:
+                nxt = path_pts[i + 1]
+                if nxt[0] == "arc":
+                    # tangent point of the arc: projection of its centre on the line
+                    length = float(np.dot(nxt[1] - p0, nrm))
+                else:
+                    length = float(np.dot(nxt[1] - p0, nrm))
+            pts = np.array([p0, p0 + length * nrm])
+        else:
+            cen, rad = seg_def[1], seg_def[2]
+            ang = np.linspace(-np.pi / 2, 0.0, 50)
+            pts = np.stack([cen[0] + rad * np.cos(ang), cen[1] + rad * np.sin(ang), np.full_like(ang, cen[2])], 1)
+        ax.plot(pts[:, 0], pts[:, 1], -pts[:, 2], "k--", lw=1, label="path" if i == 0 else None)
+    for tm, lab, col in [(sd_on, "SD ON", "g"), (sd_off, "SD OFF", "g"), (gd_on, "GD ON", "r"), (gd_off, "GD OFF", "r")]:
+        k = np.searchsorted(tp, tm)
+        if 0 < k < len(tp):
+            ax.scatter(xp[k, 0], xp[k, 1], -xp[k, 2], color=col, s=30)
+            ax.text(xp[k, 0], xp[k, 1], -xp[k, 2] + 1.0, lab, color=col)
+    ax.set_xlabel("x (N), m")
+    ax.set_ylabel("y (E), m")
+    ax.set_zlabel("altitude -z, m")
+    ax.set_title("Fig. 3  Path following (Sec. V)")
+    ax.legend(loc="upper left")
+    fig.tight_layout()
+    fig.savefig(os.path.join(outdir, "fig3.png"), dpi=120)
+    plt.close(fig)
+
+    # ---- Fig. 4 -----------------------------------------------------------
+    fig = plt.figure(figsize=(12, 5))
+    ax = fig.add_subplot(121, projection="3d")
+    snaps = [tp[0] + 0.0, 30.0, 56.0, min(90.0, tp[-1])]
+    for tm in snaps:
+        k = min(np.searchsorted(tp, tm), len(tp) - 1)
+        R = quat_to_R(qp[k])
+        a = xp[k] + (R @ anchors.T).T
+        tri = np.vstack([a, a[:1]])
+        ax.plot(tri[:, 0], tri[:, 1], -tri[:, 2], "b-")
+        for j in range(n):
+            ax.plot([a[j, 0], quads[k, j, 0]], [a[j, 1], quads[k, j, 1]], [-a[j, 2], -quads[k, j, 2]], "k-", lw=0.8)
+            ax.scatter(quads[k, j, 0], quads[k, j, 1], -quads[k, j, 2], color="r", s=12)
+        ax.text(xp[k, 0], xp[k, 1], -xp[k, 2] - 1.5, f"t={tp[k]:.0f}s")
+    ax.set_xlabel("x, m")
+    ax.set_ylabel("y, m")
+    ax.set_zlabel("-z, m")
+    ax.set_title("(a) payload attitude snapshots")
+    ax2 = fig.add_subplot(222)
+    for i, lab in enumerate("xyz"):
+        ax2.plot(tc, ep[:, i], label=f"$e_{{p,{lab}}}$")
+    ax2.plot(tc, np.linalg.norm(ep, axis=1), "k", lw=0.8, label="$\\|e_p\\|$")
+    ax2.set_ylabel("path error, m")
+    ax2.legend(ncol=4, fontsize=8)
+    ax2.set_title("(b) path-following error")
+    ax3 = fig.add_subplot(224)
+    if euler is not None:
+        te_ = read(f, "/plant_euler/t")
+        for i, lab in enumerate(["roll", "pitch", "yaw"]):
+            ax3.plot(te_, euler[:, i], label=lab)
+        ax3.set_ylabel("payload Euler ZYX, deg")
+    else:
+        for i in range(3):
+            ax3.plot(tc, er[:, i], label=f"$e_{{r,{i}}}$")
+        ax3.set_ylabel("attitude error")
+    ax3.set_xlabel("t, s")
+    ax3.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(outdir, "fig4.png"), dpi=120)
+    plt.close(fig)
+
+    # ---- Fig. 5 -----------------------------------------------------------
+    fig, axs = plt.subplots(3, 2, figsize=(12, 9), sharex=True)
+    for i, lab in enumerate("xyz"):
+        axs[0, 0].plot(te, dT[:, i], label=f"$\\hat\\Delta_{{T,{lab}}}$")
+        axs[0, 0].plot(te, dTt[:, i], "--", lw=0.8, color=axs[0, 0].lines[-1].get_color())
+        axs[1, 0].plot(te, dR[:, i], label=f"$\\hat\\Delta_{{R,{lab}}}$")
+        axs[1, 0].plot(te, dRt[:, i], "--", lw=0.8, color=axs[1, 0].lines[-1].get_color())
+        axs[0, 1].plot(te, dT[:, i] - dTt[:, i], label=lab)
+        axs[1, 1].plot(te, dR[:, i] - dRt[:, i], label=lab)
+    for j in range(n):
+        axs[2, 0].plot(te, np.linalg.norm(dP[:, j], axis=1), label=f"$\\|\\hat\\Delta_{{\\perp{j+1}}}\\|$")
+        axs[2, 0].plot(te, np.linalg.norm(dPt[:, j], axis=1), "--", lw=0.8, color=axs[2, 0].lines[-1].get_color())
+        axs[2, 1].plot(te, np.linalg.norm(dP[:, j] - dPt[:, j], axis=1), label=f"quad {j+1}")
+    axs[0, 0].set_ylabel("$\\Delta_T$, N (F_I)")
+    axs[1, 0].set_ylabel("$\\Delta_R$, N m (F_P)")
+    axs[2, 0].set_ylabel("$\\|\\Delta_{\\perp j}\\|$, N")
+    axs[0, 1].set_ylabel("error, N")
+    axs[1, 1].set_ylabel("error, N m")
+    axs[2, 1].set_ylabel("error norm, N")
+    axs[0, 0].set_title("(a) estimates (solid) and truths (dashed)")
+    axs[0, 1].set_title("(b) estimation errors")
+    for a in axs.flat:
+        a.legend(fontsize=7, ncol=3)
+    axs[2, 0].set_xlabel("t, s")
+    axs[2, 1].set_xlabel("t, s")
+    fig.tight_layout()
+    fig.savefig(os.path.join(outdir, "fig5.png"), dpi=120)
+    plt.close(fig)
+
+    # ---- Fig. 6 -----------------------------------------------------------
+    fig, axs = plt.subplots(2, 2, figsize=(12, 7), sharex=True)
+    for j in range(n):
+        axs[0, 0].plot(tp, tips[:, j, 0], label=f"$r_{{{j+1},x}}$")
+        axs[1, 0].plot(tp, tips[:, j, 1], label=f"$r_{{{j+1},y}}$")
+        axs[0, 1].plot(tc, lift[:, j], label=f"$f_{j+1}$")
+        axs[1, 1].plot(tc, np.linalg.norm(torque[:, j], axis=1), label=f"$\\|\\tau_{j+1}\\|$")
+    axs[0, 0].set_ylabel("cable tip x, m")
+    axs[1, 0].set_ylabel("cable tip y, m")
+    axs[0, 1].set_ylabel("lift, N")
+    axs[1, 1].set_ylabel("torque magnitude, N m")
+    axs[1, 1].set_yscale("log")
+    axs[0, 0].set_title("(a) cable tips $r_j$")
+    axs[0, 1].set_title("(b) lift and torque")
+    for a in axs.flat:
+        a.legend(fontsize=8)
+    axs[1, 0].set_xlabel("t, s")
+    axs[1, 1].set_xlabel("t, s")
+    fig.tight_layout()
+    fig.savefig(os.path.join(outdir, "fig6.png"), dpi=120)
+    plt.close(fig)
+
+    # ---- summary ----------------------------------------------------------
+    switches = [tc[k] for k in range(1, len(seg)) if seg[k] != seg[k - 1]]
+    t_arc = switches[0] if len(switches) > 0 else float("nan")
+    t_p3 = switches[2] if len(switches) > 2 else float("nan")
+    print(f"status: {status}")
+    print(f"segment_switch_times_s: {', '.join(f'{s:.2f}' for s in switches)}")
+    print(f"mean_path_error_last5s_L1_m: {mean_norm(tc, ep, t_arc - 5, t_arc):.4g}")
+    print(f"mean_path_error_last5s_L2_m: {mean_norm(tc, ep, min(t_p3, 58.0) - 5, min(t_p3, 58.0)) if t_p3 > sd_off else float('nan'):.4g}")
+    print(f"mean_path_error_last5s_run_m: {mean_norm(tc, ep, tc[-1] - 5, tc[-1] + 1):.4g}")
+    print(f"max_path_error_arc_m: {np.max(np.linalg.norm(ep[(tc >= t_arc) & (tc < (switches[1] if len(switches) > 1 else tc[-1]))], axis=1)):.4g}")
+    print(f"max_path_error_gust_m: {np.max(np.linalg.norm(ep[window_mask(tc, gd_on, gd_off + 5)], axis=1)) if window_mask(tc, gd_on, gd_off).any() else float('nan'):.4g}")
+    m = te >= te[-1] - 5
+    print(f"final_delta_T_error_N: {np.linalg.norm(np.mean(dT[m] - dTt[m], axis=0)):.4g}")
+    print(f"final_delta_R_error_Nm: {np.linalg.norm(np.mean(dR[m] - dRt[m], axis=0)):.4g}")
+    print(f"max_cable_tip_last10s_m: {np.max(np.linalg.norm(tips[tp >= tp[-1] - 10], axis=2)):.4g}")
+    print(f"max_torque_Nm: {np.max(np.linalg.norm(torque, axis=2)):.4g}")
+
+
+if __name__ == "__main__":
+    main()
