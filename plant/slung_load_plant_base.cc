@@ -1,5 +1,6 @@
 #include "slung_load_plant_base.h"
 
+#include <algorithm>
 #include <any>
 #include <cmath>
 #include <stdexcept>
@@ -54,6 +55,17 @@ SlungLoadPlantBase::SlungLoadPlantBase(std::string name, SlungLoadDescription de
         for (int r = 0; r < 3; ++r) {
           for (int k = 0; k < 3; ++k) (*y)(3 * r + k) = R(r, k);
         }
+      },
+      F::kStateOnly);
+  DeclareOutputPort(
+      "payload_euler_deg",
+      SignalInfo{{3}, "deg", "F_P -> F_I", "payload roll, pitch, yaw (ZYX: R = Rz(yaw) Ry(pitch) Rx(roll))"},
+      [this](const Context& c, Eigen::VectorXd* y) {
+        const Eigen::Matrix3d R = GetState(c).q_IP.normalized().toRotationMatrix();
+        const double rad2deg = 180.0 / M_PI;
+        *y << std::atan2(R(2, 1), R(2, 2)) * rad2deg,
+            std::asin(std::clamp(-R(2, 0), -1.0, 1.0)) * rad2deg,
+            std::atan2(R(1, 0), R(0, 0)) * rad2deg;
       },
       F::kStateOnly);
   DeclareOutputPort(

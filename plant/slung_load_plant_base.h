@@ -22,7 +22,8 @@ namespace slung::plant {
 /// Output ports (all state-only except where marked):
 /// - `payload_position` (3, m, F_I) x_p; `payload_velocity` (3, m/s, F_I) v_p;
 ///   `payload_quaternion` (4, w x y z) of R_IP; `payload_rotation` (3×3 row-major R_IP);
-///   `payload_angular_velocity` (3, rad/s, F_P) ω_p.
+///   `payload_angular_velocity` (3, rad/s, F_P) ω_p; `payload_euler_deg` (3, deg,
+///   roll/pitch/yaw of R_IP = Rz(yaw) Ry(pitch) Rx(roll)).
 /// - `quad_position` (N×3, m, F_I), `quad_velocity` (N×3, m/s, F_I),
 ///   `quad_quaternion` (N×4, w x y z of R_Ij), `quad_angular_velocity` (N×3, rad/s, F_j).
 /// - `cable_tip` (N×2, m, F_I x,y) r_j; `cable_tip_velocity` (N×2, m/s) v_j;

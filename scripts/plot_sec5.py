@@ -70,7 +70,7 @@ def main():
     dT, dTt = read(f, "/estimator/delta_T_hat"), read(f, "/estimator/delta_T_true")
     dR, dRt = read(f, "/estimator/delta_R_hat"), read(f, "/estimator/delta_R_true")
     dP, dPt = read(f, "/estimator/delta_perp_hat"), read(f, "/estimator/delta_perp_true")
-    euler = read(f, "/plant_euler/payload_euler_deg") if "/plant_euler/payload_euler_deg" in f else None
+    euler = read(f, "/plant/payload_euler_deg") if "/plant/payload_euler_deg" in f else None
     cfg = f["/config"][()]
     cfg = cfg.decode() if isinstance(cfg, bytes) else str(cfg)
     n = quads.shape[1]
@@ -152,7 +152,7 @@ def main():
     ax2.set_title("(b) path-following error")
     ax3 = fig.add_subplot(224)
     if euler is not None:
-        te_ = read(f, "/plant_euler/t")
+        te_ = tp
         for i, lab in enumerate(["roll", "pitch", "yaw"]):
             ax3.plot(te_, euler[:, i], label=lab)
         ax3.set_ylabel("payload Euler ZYX, deg")
