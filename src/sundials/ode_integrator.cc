@@ -1,0 +1,82 @@
+#include "ode_integrator.h"
+
+#include <stdexcept>
+#include <string>
+
+#include "arkode_erk_integrator.h"
+#include "cvode_integrator.h"
+
+namespace slung::sundials {
+namespace {
+
+void ValidateOptions(const Options& options) {
+  if (!(options.relative_tolerance >= 0.0)) {
+    throw std::invalid_argument("Options.relative_tolerance = " +
+                                std::to_string(options.relative_tolerance) +
+                                " must be >= 0; use e.g. 1e-8");
+  }
+  if (!(options.absolute_tolerance >= 0.0)) {
+    throw std::invalid_argument("Options.absolute_tolerance = " +
+                                std::to_string(options.absolute_tolerance) +
+                                " must be >= 0; use e.g. 1e-10");
+  }
+  if (options.use_error_control && options.relative_tolerance == 0.0 &&
+      options.absolute_tolerance == 0.0) {
+    throw std::invalid_argument(
+        "Options.relative_tolerance and Options.absolute_tolerance are both 0; set at least one "
+        "positive");
+  }
+  if (!(options.max_step_size_s >= 0.0)) {
+    throw std::invalid_argument("Options.max_step_size_s = " +
+                                std::to_string(options.max_step_size_s) +
+                                " must be >= 0 (0 = unlimited)");
+  }
+  if (options.max_num_steps <= 0) {
+    throw std::invalid_argument("Options.max_num_steps = " + std::to_string(options.max_num_steps) +
+                                " must be positive; use e.g. 500000");
+  }
+  if (!options.use_error_control && options.method == Method::kArkodeErk &&
+      options.max_step_size_s <= 0.0) {
+    throw std::invalid_argument(
+        "Options.use_error_control = false needs the fixed step in Options.max_step_size_s, which "
+        "is " + std::to_string(options.max_step_size_s) + "; set it > 0");
+  }
+}
+
+}  // namespace
+
+Method ParseMethod(const std::string& name) {
+  if (name == "cvode_bdf") return Method::kCvodeBdf;
+  if (name == "cvode_adams") return Method::kCvodeAdams;
+  if (name == "arkode_erk") return Method::kArkodeErk;
+  throw std::invalid_argument("integrator method \"" + name +
+                              "\" is unknown; use cvode_bdf, cvode_adams or arkode_erk");
+}
+
+std::string MethodName(Method method) {
+  switch (method) {
+    case Method::kCvodeBdf:
+      return "cvode_bdf";
+    case Method::kCvodeAdams:
+      return "cvode_adams";
+    case Method::kArkodeErk:
+      return "arkode_erk";
+  }
+  throw std::invalid_argument("integrator method " + std::to_string(static_cast<int>(method)) +
+                              " is not a Method enumerator");
+}
+
+std::unique_ptr<OdeIntegrator> OdeIntegrator::Create(const Options& options) {
+  ValidateOptions(options);
+  switch (options.method) {
+    case Method::kCvodeBdf:
+    case Method::kCvodeAdams:
+      return std::make_unique<internal::CvodeIntegrator>(options);
+    case Method::kArkodeErk:
+      return std::make_unique<internal::ArkodeErkIntegrator>(options);
+  }
+  throw std::invalid_argument("Options.method = " + std::to_string(static_cast<int>(options.method)) +
+                              " is not a Method enumerator");
+}
+
+}  // namespace slung::sundials
