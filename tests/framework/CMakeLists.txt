@@ -1,5 +1,13 @@
 # tests for framework
 
+add_executable(primitives_test primitives_test.cc)
+target_link_libraries(primitives_test PRIVATE slung_primitives GTest::gtest_main)
+gtest_discover_tests(primitives_test)
+
+add_executable(simulator_test simulator_test.cc)
+target_link_libraries(simulator_test PRIVATE slung_primitives GTest::gtest_main)
+gtest_discover_tests(simulator_test)
+
 add_executable(sundials_test sundials_test.cc)
 target_link_libraries(sundials_test PRIVATE slung_sundials GTest::gtest_main)
 gtest_discover_tests(sundials_test)
