@@ -2,6 +2,7 @@
 add_library(slung_plant
   slung_load_description.cc
   slung_load_plant_base.cc
+  kane_slung_load_model.cc
 )
 target_include_directories(slung_plant PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(slung_plant PUBLIC slung_systems Eigen3::Eigen)

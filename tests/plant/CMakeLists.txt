@@ -1,1 +1,5 @@
 # tests for plant
+
+add_executable(kane_slung_load_model_test kane_slung_load_model_test.cc)
+target_link_libraries(kane_slung_load_model_test PRIVATE slung_plant GTest::gtest_main)
+gtest_discover_tests(kane_slung_load_model_test)
