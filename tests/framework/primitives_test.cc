@@ -203,6 +203,8 @@ TEST(PulseTest, IntegratedBySimulator) {
     const double width = 0.7071 - 0.3137;
     EXPECT_NEAR(x[0], 3.0 * width, 1e-9) << scheme;
     EXPECT_NEAR(x[1], -1.0 * width, 1e-9) << scheme;
+    // Each edge stops the integrator once.
+    EXPECT_EQ(simulator.statistics().witness_triggers, 2) << scheme;
   }
 }
 
