@@ -3,6 +3,10 @@ add_library(slung_plant
   slung_load_description.cc
   slung_load_plant_base.cc
   kane_slung_load_model.cc
+  simbody_slung_load_plant.cc
 )
 target_include_directories(slung_plant PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(slung_plant PUBLIC slung_systems Eigen3::Eigen)
+# The Simbody plant hides Simbody behind a pimpl, so Simbody stays private.
+target_include_directories(slung_plant PRIVATE ${Simbody_INCLUDE_DIR})
+target_link_libraries(slung_plant PRIVATE ${Simbody_LIBRARIES})

@@ -3,3 +3,7 @@
 add_executable(kane_slung_load_model_test kane_slung_load_model_test.cc)
 target_link_libraries(kane_slung_load_model_test PRIVATE slung_plant GTest::gtest_main)
 gtest_discover_tests(kane_slung_load_model_test)
+
+add_executable(simbody_slung_load_plant_test simbody_slung_load_plant_test.cc)
+target_link_libraries(simbody_slung_load_plant_test PRIVATE slung_plant GTest::gtest_main)
+gtest_discover_tests(simbody_slung_load_plant_test)
