@@ -1,1 +1,17 @@
-# slung_control
+# slung_control: configuration, path, virtual control (outer loop), attitude reference and tracker (inner loop).
+add_library(slung_control
+  so3.cc
+  control_configuration.cc
+  slung_load_measurement.cc
+  cable_kinematics.cc
+  path_segment.cc
+  path.cc
+  path_following_gains.cc
+  equilibrium_lift.cc
+  virtual_control_law.cc
+  path_following_controller.cc
+  attitude_reference.cc
+  attitude_tracker.cc
+)
+target_include_directories(slung_control PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(slung_control PUBLIC slung_systems slung_plant Eigen3::Eigen)

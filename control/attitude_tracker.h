@@ -1,0 +1,91 @@
+#pragma once
+
+#include <limits>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "leaf_system.h"
+#include "slung_load_description.h"
+
+namespace slung::control {
+
+/// Options of the inner loop.
+struct AttitudeTrackerConfig {
+  double period_s = 0.002;  ///< inner-loop period.
+  double offset_s = 0.0;
+  double b_r = 0.5;         ///< attitude gain b_r, N·m (Table 2).
+  double b_omega = 2.0;     ///< rate gain b_ω, N·m·s/rad (Table 2).
+  double max_tilt_rad = 60.0 * M_PI / 180.0;  ///< tilt limit of Eq. (19).
+  /// Thrust limit f_max (N); +inf means no limit.
+  double max_thrust_N = std::numeric_limits<double>::infinity();
+  /// Thrust output before the first update (N per quad); empty means the
+  /// hover share (m_j + m_p/N) g. It is what a system sampling `thrust` at t = 0
+  /// (e.g. UdeEstimator) sees.
+  std::vector<double> initial_thrust_N;
+};
+
+/// Inner loop: attitude reference Eq. (19) and the AGAS attitude tracker
+/// Eq. (20) with erratum #10 (NOTES §9), for each quadrotor j:
+///   R̃_j = R_Ij,dᵀ R_Ij, e_r,j = vee(R̃_j − R̃_jᵀ), ω̃_j = ω_j − R̃_jᵀ ω_d,j,
+///   τ_j = −b_ω ω̃_j − b_r e_r,j − ω̃_j^× J ω̃_j + ω_j^× J ω_j
+///         − J(ω̃_j^× R̃_jᵀ ω_d,j − R̃_jᵀ ω̇_d,j),
+/// which gives J ω̃̇ = −b_ω ω̃ − b_r e_r − ω̃^× J ω̃; thrust f_j = min(‖f_v,j‖, f_max).
+///
+/// Numerical derivatives (paper Sec. V): R_Ij,d changes only when the outer
+/// loop publishes a new f_v,j, so the tracker differences at the outer-loop
+/// rate and holds in between. A new outer sample is recognised by a change of
+/// the `reference_sample_time` input (PathFollowingController's `sample_time`);
+/// with Δt the difference of successive sample times,
+///   ω_d[k] = vee(log(R_d[k−1]ᵀ R_d[k]))/Δt, ω̇_d[k] = (ω_d[k] − ω_d[k−1])/Δt,
+/// both 0 at the first sample. While the sample time is negative (the outer
+/// loop has not updated yet) the tracker follows R_d of the `virtual_force`
+/// input with ω_d = ω̇_d = 0 and does not count it as a sample.
+///
+/// Discrete-time system, period `period_s`; at each update it samples its
+/// inputs, computes thrust and torque and stores them: all outputs are
+/// state-only (no direct feedthrough), held until the next update.
+///
+/// Input ports:
+/// - `virtual_force` (N×3, N, F_I) f_v,j; `quad_yaw_command` (N, rad) ψ_j;
+///   `reference_sample_time` (1, s) — all from PathFollowingController;
+/// - `quad_quaternion` (N×4, w x y z of R_Ij), `quad_angular_velocity` (N×3, rad/s, F_j)
+///   from the plant.
+/// Output ports (state-only):
+/// - `thrust` (N, N) f_j and `torque` (N×3, N·m, F_j) τ_j, to the plant;
+/// - logging: `attitude_error` e_r,j (N×3, 1, F_j), `desired_angular_velocity`
+///   ω_d,j (N×3, rad/s, desired frame), `desired_attitude` R_Ij,d (N×9, row-major),
+///   `tilt_saturated` (N, 0/1), `thrust_saturated` (N, 0/1).
+class AttitudeTracker : public LeafSystem {
+ public:
+  /// `model` supplies J_j (and the masses for the default initial thrust).
+  /// Throws std::invalid_argument for nonpositive gains, tilt limit outside
+  /// (0, 90°), f_max ≤ 0 or a wrong-size initial_thrust_N.
+  AttitudeTracker(std::string name, plant::SlungLoadDescription model,
+                  AttitudeTrackerConfig config = {});
+
+  const AttitudeTrackerConfig& config() const { return config_; }
+  int num_quads() const { return n_; }
+
+  /// Eq. (20) for one quadrotor; `e_r` (optional) receives vee(R̃ − R̃ᵀ).
+  static Eigen::Vector3d CalcTorque(const Eigen::Matrix3d& J, double b_r, double b_omega,
+                                    const Eigen::Matrix3d& R, const Eigen::Vector3d& w,
+                                    const Eigen::Matrix3d& R_d, const Eigen::Vector3d& w_d,
+                                    const Eigen::Vector3d& w_d_dot, Eigen::Vector3d* e_r = nullptr);
+
+  /// Discrete state groups.
+  static constexpr int kReferenceGroup = 0;  ///< per quad [R_d (9), ω_d, ω̇_d]; then [t_last, count].
+  static constexpr int kOutputGroup = 1;     ///< stored outputs.
+
+ private:
+  void Update(const Context& context, DiscreteValues* next) const;
+
+  int n_;
+  plant::SlungLoadDescription model_;
+  AttitudeTrackerConfig config_;
+  // Offsets in kOutputGroup.
+  int thrust_, torque_, error_, rate_, attitude_, tilt_sat_, thrust_sat_;
+};
+
+}  // namespace slung::control

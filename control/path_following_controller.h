@@ -1,0 +1,84 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "leaf_system.h"
+#include "path.h"
+#include "path_following_gains.h"
+#include "slung_load_description.h"
+#include "virtual_control_law.h"
+
+namespace slung::control {
+
+/// Options of the outer loop.
+struct PathFollowingControllerConfig {
+  double period_s = 0.01;  ///< T_s of the outer loop (NOTES §11: 100 Hz).
+  double offset_s = 0.0;   ///< first update time.
+  PathFollowingGains gains;
+  /// a_j; empty means 1/N.
+  std::vector<double> weights;
+  /// Quad yaw ψ_j in Eq. (19) (interpretation, NOTES §11): the payload yaw
+  /// command ψ_d (default) or 0.
+  enum class QuadYaw { kPayloadYaw, kZero };
+  QuadYaw quad_yaw = QuadYaw::kPayloadYaw;
+};
+
+/// Outer loop: the path-following virtual control force, Eq. (14)–(15), with
+/// the equilibrium lift of Eq. (18) (see VirtualControlLaw for the equations),
+/// the path switching rule and the payload attitude schedule of Path.
+///
+/// Discrete-time system, period T_s. At each update t_k it samples its inputs
+/// and, in this order: advances the active segment (Path::Advance, never
+/// back); evaluates e_p, e_v, ė_p, v_d, v̇_d on it; takes R_IP,d = Rz(ψ_d);
+/// computes f_v,j from the estimates Δ̂ on its inputs and the filter states
+/// F̂_1, F̂_2; stores every output in discrete state; then steps the filters by
+/// forward Euler, F̂ ← F̂ + T_s F̂̇ (initial value 0; continuous across segment
+/// switches). All outputs are state-only, so the system has no direct
+/// feedthrough: outputs on (t_k, t_k+1] are those computed at t_k. Before the
+/// first update `virtual_force` holds the zero-disturbance hover trim
+/// −(m_j + a_j m_p) g_I and `sample_time` is −1.
+///
+/// Input ports (the plant's outputs and UdeEstimator's):
+/// - `payload_position` (3, m, F_I), `payload_velocity` (3, m/s, F_I),
+///   `payload_rotation` (9, row-major R_IP), `payload_angular_velocity` (3, rad/s, F_P),
+///   `cable_tip` (N×2, m, F_I x,y), `cable_tip_velocity` (N×2, m/s, F_I x,y);
+/// - `delta_T_hat` (3, N, F_I), `delta_R_hat` (3, N·m, F_P), `delta_perp_hat` (N×3, N, F_I).
+/// Output ports (state-only):
+/// - `virtual_force` (N×3, N, F_I) f_v,j, to AttitudeTracker;
+/// - `quad_yaw_command` (N, rad) ψ_j, to AttitudeTracker;
+/// - `sample_time` (1, s) time of the update that produced the outputs, to AttitudeTracker;
+/// - logging: `segment_index` (1, 0-based), `position_error` e_p (3, m, F_I),
+///   `velocity_error` e_v (3, m/s, F_I), `attitude_error` e_r (3, 1, F_P),
+///   `payload_yaw_command` ψ_d (1, rad), `equilibrium_lift` f̂_d,j (N×3, N, F_I),
+///   `cable_tip_command` r̂_j,d (N×2, m, F_I x,y), `filter_state` [F̂_1 (F_I); F̂_2 (F_P)] (6).
+class PathFollowingController : public LeafSystem {
+ public:
+  /// `model` is the controller's model of the plant (masses, inertia, anchors,
+  /// cable lengths). Throws std::invalid_argument for an invalid
+  /// configuration (ControlConfiguration), gains or period.
+  PathFollowingController(std::string name, plant::SlungLoadDescription model, Path path,
+                          PathFollowingControllerConfig config = {});
+
+  const Path& path() const { return path_; }
+  const VirtualControlLaw& law() const { return law_; }
+  const PathFollowingControllerConfig& config() const { return config_; }
+  int num_quads() const { return n_; }
+
+  /// Discrete state groups.
+  static constexpr int kFilterGroup = 0;   ///< [F̂_1; F̂_2] (6).
+  static constexpr int kSegmentGroup = 1;  ///< [active segment index] (1).
+  static constexpr int kOutputGroup = 2;   ///< stored outputs.
+
+ private:
+  void Update(const Context& context, DiscreteValues* next) const;
+  int Offset(const std::string& output) const;
+
+  int n_;
+  Path path_;
+  PathFollowingControllerConfig config_;
+  VirtualControlLaw law_;
+  std::vector<std::pair<std::string, int>> layout_;  // output name → offset in kOutputGroup
+};
+
+}  // namespace slung::control

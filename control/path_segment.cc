@@ -1,0 +1,165 @@
+#include "path_segment.h"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace slung::control {
+
+namespace {
+
+std::string Vec(const Eigen::Vector3d& v) {
+  std::ostringstream os;
+  os.precision(10);
+  os << "[" << v.x() << ", " << v.y() << ", " << v.z() << "]";
+  return os.str();
+}
+
+void CheckSpeed(const std::string& what, double speed_mps) {
+  if (!std::isfinite(speed_mps) || speed_mps < 0.0) {
+    throw std::invalid_argument(what + ": speed_mps = " + std::to_string(speed_mps) +
+                                "; give a finite speed >= 0 (the direction sets the sense)");
+  }
+}
+
+void CheckYaw(const std::string& what, double yaw_rad) {
+  if (!std::isfinite(yaw_rad)) {
+    throw std::invalid_argument(what + ": payload_yaw_rad is not finite; give an angle in rad");
+  }
+}
+
+void CheckPoint(const std::string& what, const Eigen::Vector3d& p) {
+  if (!p.allFinite()) {
+    throw std::invalid_argument(what + ": point " + Vec(p) + " m is not finite");
+  }
+}
+
+}  // namespace
+
+PathSegment PathSegment::Line(const Eigen::Vector3d& waypoint_I_m,
+                              const Eigen::Vector3d& direction_I, double speed_mps,
+                              double payload_yaw_rad) {
+  CheckPoint("path line", waypoint_I_m);
+  const double norm = direction_I.norm();
+  if (!direction_I.allFinite() || !(norm > 1e-12)) {
+    throw std::invalid_argument("path line: direction " + Vec(direction_I) +
+                                " is zero or not finite; give a nonzero direction (it is "
+                                "normalized)");
+  }
+  CheckSpeed("path line", speed_mps);
+  CheckYaw("path line", payload_yaw_rad);
+  PathSegment s;
+  s.kind_ = Kind::kLine;
+  s.point_ = waypoint_I_m;
+  s.direction_ = direction_I / norm;
+  s.speed_ = speed_mps;
+  s.yaw_ = payload_yaw_rad;
+  return s;
+}
+
+PathSegment PathSegment::Arc(const Eigen::Vector3d& centre_I_m, double radius_m, double speed_mps,
+                             double payload_yaw_rad) {
+  CheckPoint("path arc", centre_I_m);
+  if (!std::isfinite(radius_m) || radius_m <= 0.0) {
+    throw std::invalid_argument("path arc: radius_m = " + std::to_string(radius_m) +
+                                "; give a finite radius > 0");
+  }
+  CheckSpeed("path arc", speed_mps);
+  CheckYaw("path arc", payload_yaw_rad);
+  PathSegment s;
+  s.kind_ = Kind::kArc;
+  s.point_ = centre_I_m;
+  s.radius_ = radius_m;
+  s.speed_ = speed_mps;
+  s.yaw_ = payload_yaw_rad;
+  return s;
+}
+
+PathSegment PathSegment::Point(const Eigen::Vector3d& target_I_m, double payload_yaw_rad) {
+  CheckPoint("path point", target_I_m);
+  CheckYaw("path point", payload_yaw_rad);
+  PathSegment s;
+  s.kind_ = Kind::kPoint;
+  s.point_ = target_I_m;
+  s.yaw_ = payload_yaw_rad;
+  return s;
+}
+
+Eigen::Vector3d PathSegment::RadialDirection(const Eigen::Vector3d& x_I_m, double* rho_h) const {
+  const Eigen::Vector3d rho = x_I_m - point_;
+  const Eigen::Vector3d h(rho.x(), rho.y(), 0.0);
+  *rho_h = h.norm();
+  if (*rho_h < 1e-9 * radius_) {
+    *rho_h = 1e-9 * radius_;
+    return Eigen::Vector3d::UnitX();
+  }
+  return h / *rho_h;
+}
+
+Eigen::Vector3d PathSegment::TangentAt(const Eigen::Vector3d& x_I_m) const {
+  switch (kind_) {
+    case Kind::kLine:
+      return direction_;
+    case Kind::kArc: {
+      double rho_h = 0.0;
+      return Eigen::Vector3d::UnitZ().cross(RadialDirection(x_I_m, &rho_h));
+    }
+    case Kind::kPoint:
+      break;
+  }
+  return Eigen::Vector3d::Zero();
+}
+
+PathReference PathSegment::Evaluate(const Eigen::Vector3d& x_p, const Eigen::Vector3d& v_p,
+                                    bool include_arc_acceleration) const {
+  PathReference ref;
+  const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
+  switch (kind_) {
+    case Kind::kLine: {
+      const Eigen::Matrix3d P = I - direction_ * direction_.transpose();
+      ref.e_p = P * (x_p - point_);
+      ref.v_d = speed_ * direction_;
+      ref.e_p_dot = P * v_p;
+      break;
+    }
+    case Kind::kArc: {
+      double rho_h = 0.0;
+      const Eigen::Vector3d n_r = RadialDirection(x_p, &rho_h);
+      const Eigen::Vector3d n_c = Eigen::Vector3d::UnitZ().cross(n_r);
+      const double rho_z = x_p.z() - point_.z();
+      ref.e_p = (rho_h - radius_) * n_r + rho_z * Eigen::Vector3d::UnitZ();
+      ref.v_d = speed_ * n_c;
+      const double vc = n_c.dot(v_p);
+      ref.e_p_dot = (I - n_c * n_c.transpose()) * v_p + (1.0 - radius_ / rho_h) * vc * n_c;
+      if (include_arc_acceleration) ref.v_d_dot = -speed_ * n_r * vc / rho_h;
+      break;
+    }
+    case Kind::kPoint:
+      ref.e_p = x_p - point_;
+      ref.e_p_dot = v_p;
+      break;
+  }
+  ref.e_v = v_p - ref.v_d;
+  return ref;
+}
+
+std::string PathSegment::Describe() const {
+  std::ostringstream os;
+  os.precision(10);
+  switch (kind_) {
+    case Kind::kLine:
+      os << "line from " << Vec(point_) << " along " << Vec(direction_) << " at " << speed_
+         << " m/s";
+      break;
+    case Kind::kArc:
+      os << "arc about " << Vec(point_) << " radius " << radius_ << " m at " << speed_ << " m/s";
+      break;
+    case Kind::kPoint:
+      os << "point " << Vec(point_);
+      break;
+  }
+  os << ", payload yaw " << yaw_ << " rad";
+  return os.str();
+}
+
+}  // namespace slung::control

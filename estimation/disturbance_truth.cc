@@ -1,0 +1,79 @@
+#include "disturbance_truth.h"
+
+#include "cable_kinematics.h"
+#include "so3.h"
+
+namespace slung::estimation {
+
+namespace {
+enum Input { kForce, kTorque, kQuadForce, kPayloadRotation, kCableTip };
+}  // namespace
+
+DisturbanceTruth::DisturbanceTruth(std::string name, plant::SlungLoadDescription description)
+    : LeafSystem(std::move(name)), description_(std::move(description)) {
+  const int n = description_.num_quads();
+  const std::string fI = "F_I (NED)";
+  DeclareInputPort("disturbance_payload_force",
+                   SignalInfo{{3}, "N", fI, "disturbance force Delta_t at the payload CM"});
+  DeclareInputPort("disturbance_payload_torque",
+                   SignalInfo{{3}, "N*m", "F_P", "disturbance torque Delta_r on the payload"});
+  DeclareInputPort("disturbance_quad_force",
+                   SignalInfo{{n, 3}, "N", fI, "disturbance force Delta_j at each quad CM"});
+  DeclareInputPort("payload_rotation",
+                   SignalInfo{{3, 3}, "1", "F_P -> F_I", "rotation matrix R_IP, row-major"});
+  DeclareInputPort("cable_tip", SignalInfo{{n, 2}, "m", "F_I (x, y)", "cable tip r_j"});
+  DeclareOutputPort("delta_T_true", SignalInfo{{3}, "N", fI, "effective force disturbance Delta_T"},
+                    [this](const Context& c, Eigen::VectorXd* y) {
+                      *y = CalcFromInputs(c).delta_T_I_N;
+                    });
+  DeclareOutputPort("delta_R_true",
+                    SignalInfo{{3}, "N*m", "F_P", "effective torque disturbance Delta_R"},
+                    [this](const Context& c, Eigen::VectorXd* y) {
+                      *y = CalcFromInputs(c).delta_R_P_Nm;
+                    });
+  DeclareOutputPort(
+      "delta_perp_true",
+      SignalInfo{{n, 3}, "N", fI, "cable-perpendicular quad disturbances Delta_perp_j"},
+      [this, n](const Context& c, Eigen::VectorXd* y) {
+        const EffectiveDisturbances d = CalcFromInputs(c);
+        for (int j = 0; j < n; ++j) y->segment<3>(3 * j) = d.delta_perp_I_N[j];
+      });
+}
+
+EffectiveDisturbances DisturbanceTruth::Calc(const plant::SlungLoadDescription& description,
+                                             const Eigen::Matrix3d& R_IP,
+                                             const std::vector<Eigen::Vector2d>& r,
+                                             const Eigen::Vector3d& delta_t,
+                                             const Eigen::Vector3d& delta_r,
+                                             const std::vector<Eigen::Vector3d>& delta_quad) {
+  EffectiveDisturbances d;
+  d.delta_T_I_N = delta_t;
+  d.delta_R_P_Nm = delta_r;
+  const Eigen::Matrix3d R_PI = R_IP.transpose();
+  for (int j = 0; j < description.num_quads(); ++j) {
+    const auto& q = description.quads[j];
+    const control::CableKinematics c(r[j], Eigen::Vector2d::Zero(), q.cable_length_m);
+    const Eigen::Vector3d perp = c.P_perp() * delta_quad[j];
+    const Eigen::Vector3d par = delta_quad[j] - perp;
+    d.delta_perp_I_N.push_back(perp);
+    d.delta_T_I_N += par;
+    d.delta_R_P_Nm += q.anchor_P_m.cross(R_PI * par);
+  }
+  return d;
+}
+
+EffectiveDisturbances DisturbanceTruth::CalcFromInputs(const Context& context) const {
+  const int n = description_.num_quads();
+  const Eigen::VectorXd& tip = EvalInput(context, kCableTip);
+  const Eigen::VectorXd& dq = EvalInput(context, kQuadForce);
+  std::vector<Eigen::Vector2d> r;
+  std::vector<Eigen::Vector3d> delta_quad;
+  for (int j = 0; j < n; ++j) {
+    r.push_back(tip.segment<2>(2 * j));
+    delta_quad.push_back(dq.segment<3>(3 * j));
+  }
+  return Calc(description_, control::MatrixFromRowMajor(EvalInput(context, kPayloadRotation), 0),
+              r, EvalInput(context, kForce), EvalInput(context, kTorque), delta_quad);
+}
+
+}  // namespace slung::estimation
