@@ -516,6 +516,21 @@ double SimbodySlungLoadPlant::CalcRawTension(const Context& context, int j) cons
   return rod.getRodTension(st);
 }
 
+std::vector<double> SimbodySlungLoadPlant::CalcSignedTension(const Context& context,
+                                                             const SlungLoadInput& input) const {
+  if (description().cable_model == CableModel::kElastic) {
+    return CalcAcceleration(context, input).tension_N;
+  }
+  SimTK::State& st = Prepare(context, &input).state;
+  impl_->system.realize(st, SimTK::Stage::Acceleration);
+  std::vector<double> tension(num_quads(), 0.0);
+  for (int j = 0; j < num_quads(); ++j) {
+    const SimTK::Constraint::Rod& rod = impl_->rods[j];
+    if (!rod.isDisabled(st)) tension[j] = rod.getRodTension(st);
+  }
+  return tension;
+}
+
 double SimbodySlungLoadPlant::CableDistance(const Context& context, int j) const {
   SimTK::State& st = Prepare(context, nullptr).state;
   impl_->system.realize(st, SimTK::Stage::Position);

@@ -87,6 +87,11 @@ class SimbodySlungLoadPlant final : public SlungLoadPlantBase {
   void PlaceQuadrotorWithSlackCable(Context* context, int j, const Eigen::Vector3d& p_IJ_I_m,
                                     const Eigen::Vector3d& v_IJ_I_mps) const;
 
+  /// Per cable, the rod tension without clamping (kInextensible: Simbody's rod
+  /// tension, negative in compression; 0 while slack), as the Kane model's
+  /// CalcSignedTension. kElastic: the (never negative) spring-damper tension.
+  std::vector<double> CalcSignedTension(const Context& context, const SlungLoadInput& input) const;
+
   /// Anchor-to-attachment distance ‖L_j‖ (m) and its rate (m/s) at the context's state.
   double CableDistance(const Context& context, int j) const;
   double CableDistanceRate(const Context& context, int j) const;

@@ -7,3 +7,7 @@ gtest_discover_tests(kane_slung_load_model_test)
 add_executable(simbody_slung_load_plant_test simbody_slung_load_plant_test.cc)
 target_link_libraries(simbody_slung_load_plant_test PRIVATE slung_plant GTest::gtest_main)
 gtest_discover_tests(simbody_slung_load_plant_test)
+
+add_executable(plant_fidelity_test plant_fidelity_test.cc)
+target_link_libraries(plant_fidelity_test PRIVATE slung_plant GTest::gtest_main)
+gtest_discover_tests(plant_fidelity_test)
