@@ -37,7 +37,13 @@ void ArkodeErkIntegrator::Reset(const Problem& problem, double t0, const double*
     // The trampolines call through problem_; a restart suffices.
     Restart(t0, x0);
   } else {
-    Build(t0, x0);
+    try {
+      Build(t0, x0);
+    } catch (...) {
+      // A half-configured memory must not be restarted by a later Reset.
+      arkode_.reset();
+      throw;
+    }
   }
 }
 
@@ -50,9 +56,10 @@ void ArkodeErkIntegrator::Reinitialize(double t0, const double* x0) {
 
 void ArkodeErkIntegrator::Build(double t0, const double* x0) {
   if (arkode_ != nullptr) {
-    accumulated_ = Sum(accumulated_, ReadCounters());
+    accumulated_ = Sum(Sum(accumulated_, ReadCounters()), ReadLazilyResetCounters());
     ++reinitializations_;
   }
+  lazy_counters_stale_ = false;
   arkode_.reset();
   x_.reset();
 
@@ -89,10 +96,15 @@ void ArkodeErkIntegrator::Build(double t0, const double* x0) {
 }
 
 void ArkodeErkIntegrator::Restart(double t0, const double* x0) {
+  // ERKStepReset keeps the step counters, but the rootfinder zeroes its
+  // evaluation count when the next ERKStepEvolve call initializes it. That
+  // count is banked here and ignored until that call; any counter the reset
+  // itself zeroes is banked through the difference.
   const Statistics before = ReadCounters();
+  accumulated_ = Sum(accumulated_, ReadLazilyResetCounters());
+  lazy_counters_stale_ = true;
   std::copy(x0, x0 + problem_.num_states, N_VGetArrayPointer(x_.get()));
   Check(ERKStepReset(arkode_.get(), t0, x_.get()), "ERKStepReset");
-  // Counters ERKStepReset zeroed are carried in accumulated_.
   accumulated_ = Sum(accumulated_, Difference(before, ReadCounters()));
   ++reinitializations_;
   t_ = t0;
@@ -106,14 +118,18 @@ Statistics ArkodeErkIntegrator::ReadCounters() const {
   Check(ERKStepGetNumSteps(mem, &s.steps), "ERKStepGetNumSteps");
   Check(ERKStepGetNumRhsEvals(mem, &s.rhs_evaluations), "ERKStepGetNumRhsEvals");
   Check(ERKStepGetNumErrTestFails(mem, &s.error_test_failures), "ERKStepGetNumErrTestFails");
-  if (problem_.num_roots > 0) {
-    Check(ERKStepGetNumGEvals(mem, &s.root_evaluations), "ERKStepGetNumGEvals");
-  }
+  return s;
+}
+
+Statistics ArkodeErkIntegrator::ReadLazilyResetCounters() const {
+  Statistics s;
+  if (arkode_ == nullptr || problem_.num_roots == 0 || lazy_counters_stale_) return s;
+  Check(ERKStepGetNumGEvals(arkode_.get(), &s.root_evaluations), "ERKStepGetNumGEvals");
   return s;
 }
 
 Statistics ArkodeErkIntegrator::statistics() const {
-  Statistics s = Sum(accumulated_, ReadCounters());
+  Statistics s = Sum(Sum(accumulated_, ReadCounters()), ReadLazilyResetCounters());
   s.reinitializations = reinitializations_;
   return s;
 }
@@ -142,10 +158,18 @@ StepOutcome ArkodeErkIntegrator::Advance(double t_stop, bool one_step, double* t
 
   void* mem = arkode_.get();
   guard_.Clear();
-  Check(ERKStepSetStopTime(mem, t_stop), "ERKStepSetStopTime");
+  // After a root return ERKStep's internal time is the end of the step that
+  // contained the root and may lie beyond t_stop. Then t_stop is reached by
+  // interpolation within that step (ARK_NORMAL, no new stop time: ARKODE
+  // rejects a stop time behind its internal time).
+  double t_internal = t_;
+  Check(ERKStepGetCurrentTime(mem, &t_internal), "ERKStepGetCurrentTime");
+  const bool interpolate = t_stop <= t_internal;
+  if (!interpolate) Check(ERKStepSetStopTime(mem, t_stop), "ERKStepSetStopTime");
+  const int task = one_step && !interpolate ? ARK_ONE_STEP : ARK_NORMAL;
   double t_reached = t_;
-  const int flag =
-      ERKStepEvolve(mem, t_stop, x_.get(), &t_reached, one_step ? ARK_ONE_STEP : ARK_NORMAL);
+  const int flag = ERKStepEvolve(mem, t_stop, x_.get(), &t_reached, task);
+  lazy_counters_stale_ = false;
   guard_.RethrowIfCaught();
   t_ = t_reached;
   *t = t_reached;

@@ -52,8 +52,11 @@ class ArkodeErkIntegrator final : public OdeIntegrator {
   void Build(double t0, const double* x0);
   // Restarts the existing ERKStep memory at (t0, x0) (ERKStepReset).
   void Restart(double t0, const double* x0);
-  // Counters as ERKStep reports them.
+  // Step counters as ERKStep reports them.
   Statistics ReadCounters() const;
+  // Root-function evaluations, which ERKStep zeroes only at the first
+  // ERKStepEvolve after a reset; zero while lazy_counters_stale_.
+  Statistics ReadLazilyResetCounters() const;
   void Check(int flag, const char* call) const;
 
   static int RhsTrampoline(double t, N_Vector x, N_Vector xdot, void* user_data);
@@ -70,7 +73,10 @@ class ArkodeErkIntegrator final : public OdeIntegrator {
   double t_ = 0.0;
   std::vector<int> roots_found_;
   ErrorInfo last_error_;
-  Statistics accumulated_;  // Counts of ERKStep memories freed by Build.
+  Statistics accumulated_;  // Counts ERKStep no longer reports (freed or zeroed).
+  // Between ERKStepReset and the next ERKStepEvolve the root count still
+  // includes evaluations already banked in accumulated_.
+  bool lazy_counters_stale_ = false;
   long reinitializations_ = 0;
 };
 

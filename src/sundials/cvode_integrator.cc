@@ -1,10 +1,6 @@
 #include "cvode_integrator.h"
 
-#include "integrator_support.h"
-
 #include <algorithm>
-#include <cmath>
-#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -15,6 +11,8 @@
 #include <sunmatrix/sunmatrix_dense.h>
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 #include <sunnonlinsol/sunnonlinsol_newton.h>
+
+#include "integrator_support.h"
 
 namespace slung::sundials::internal {
 
@@ -50,7 +48,13 @@ void CvodeIntegrator::Reset(const Problem& problem, double t0, const double* x0)
     // shape only need a restart.
     Restart(t0, x0);
   } else {
-    Build(t0, x0);
+    try {
+      Build(t0, x0);
+    } catch (...) {
+      // A half-configured memory must not be restarted by a later Reset.
+      cvode_.reset();
+      throw;
+    }
   }
 }
 
@@ -63,10 +67,10 @@ void CvodeIntegrator::Reinitialize(double t0, const double* x0) {
 
 void CvodeIntegrator::Build(double t0, const double* x0) {
   if (cvode_ != nullptr) {
-    accumulated_ = Sum(Sum(accumulated_, ReadCounters()), ReadLinearSolverCounters());
+    accumulated_ = Sum(Sum(accumulated_, ReadCounters()), ReadLazilyResetCounters());
     ++reinitializations_;
   }
-  linear_solver_counters_stale_ = false;
+  lazy_counters_stale_ = false;
   cvode_.reset();
   nonlinear_solver_.reset();
   linear_solver_.reset();
@@ -123,13 +127,13 @@ void CvodeIntegrator::Build(double t0, const double* x0) {
 }
 
 void CvodeIntegrator::Restart(double t0, const double* x0) {
-  // CVodeReInit zeroes the integrator counters at once, but the linear
-  // solver's (Jacobian and its rhs calls) only when the next CVode call
-  // initializes the solver. Both are banked here; the latter are ignored
-  // until that call.
+  // CVodeReInit zeroes the integrator counters at once, but those of the
+  // linear solver (Jacobian and its rhs calls) and of the projection only
+  // when the next CVode call initializes them. Both kinds are banked here;
+  // the latter are ignored until that call.
   const Statistics before = ReadCounters();
-  accumulated_ = Sum(accumulated_, ReadLinearSolverCounters());
-  linear_solver_counters_stale_ = options_.method == Method::kCvodeBdf;
+  accumulated_ = Sum(accumulated_, ReadLazilyResetCounters());
+  lazy_counters_stale_ = options_.method == Method::kCvodeBdf;
   std::copy(x0, x0 + problem_.num_states, N_VGetArrayPointer(x_.get()));
   Check(CVodeReInit(cvode_.get(), t0, x_.get()), "CVodeReInit");
   accumulated_ = Sum(accumulated_, Difference(before, ReadCounters()));
@@ -150,26 +154,26 @@ Statistics CvodeIntegrator::ReadCounters() const {
   if (problem_.num_roots > 0) {
     Check(CVodeGetNumGEvals(mem, &s.root_evaluations), "CVodeGetNumGEvals");
   }
-  if (uses_projection()) {
-    Check(CVodeGetNumProjEvals(mem, &s.projections), "CVodeGetNumProjEvals");
-  }
   return s;
 }
 
-Statistics CvodeIntegrator::ReadLinearSolverCounters() const {
+Statistics CvodeIntegrator::ReadLazilyResetCounters() const {
   Statistics s;
-  if (cvode_ == nullptr || options_.method != Method::kCvodeBdf || linear_solver_counters_stale_) {
+  if (cvode_ == nullptr || options_.method != Method::kCvodeBdf || lazy_counters_stale_) {
     return s;
   }
   void* mem = cvode_.get();
   Check(CVodeGetNumJacEvals(mem, &s.jacobian_evaluations), "CVodeGetNumJacEvals");
   // Right-hand-side calls of the difference-quotient Jacobian.
   Check(CVodeGetNumLinRhsEvals(mem, &s.rhs_evaluations), "CVodeGetNumLinRhsEvals");
+  if (uses_projection()) {
+    Check(CVodeGetNumProjEvals(mem, &s.projections), "CVodeGetNumProjEvals");
+  }
   return s;
 }
 
 Statistics CvodeIntegrator::statistics() const {
-  Statistics s = Sum(Sum(accumulated_, ReadCounters()), ReadLinearSolverCounters());
+  Statistics s = Sum(Sum(accumulated_, ReadCounters()), ReadLazilyResetCounters());
   s.reinitializations = reinitializations_;
   return s;
 }
@@ -198,10 +202,18 @@ StepOutcome CvodeIntegrator::Advance(double t_stop, bool one_step, double* t, do
 
   void* mem = cvode_.get();
   guard_.Clear();
-  Check(CVodeSetStopTime(mem, t_stop), "CVodeSetStopTime");
+  // After a root return CVODE's internal time is the end of the step that
+  // contained the root and may lie beyond t_stop. Then t_stop is reached by
+  // interpolation within that step (CV_NORMAL, no new stop time: CVODE
+  // rejects a stop time behind its internal time).
+  double t_internal = t_;
+  Check(CVodeGetCurrentTime(mem, &t_internal), "CVodeGetCurrentTime");
+  const bool interpolate = t_stop <= t_internal;
+  if (!interpolate) Check(CVodeSetStopTime(mem, t_stop), "CVodeSetStopTime");
+  const int task = one_step && !interpolate ? CV_ONE_STEP : CV_NORMAL;
   double t_reached = t_;
-  const int flag = CVode(mem, t_stop, x_.get(), &t_reached, one_step ? CV_ONE_STEP : CV_NORMAL);
-  linear_solver_counters_stale_ = false;
+  const int flag = CVode(mem, t_stop, x_.get(), &t_reached, task);
+  lazy_counters_stale_ = false;
   guard_.RethrowIfCaught();
   t_ = t_reached;
   *t = t_reached;

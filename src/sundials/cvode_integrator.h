@@ -59,9 +59,10 @@ class CvodeIntegrator final : public OdeIntegrator {
   void Restart(double t0, const double* x0);
   // Integrator counters since the last (re)initialization, read from CVODE.
   Statistics ReadCounters() const;
-  // Jacobian evaluations and their rhs calls (BDF), read from CVODE's linear
-  // solver interface; zero while linear_solver_counters_stale_.
-  Statistics ReadLinearSolverCounters() const;
+  // BDF counters CVODE resets only at the first CVode call after a restart:
+  // Jacobian evaluations, their rhs calls and projections. Zero while
+  // lazy_counters_stale_.
+  Statistics ReadLazilyResetCounters() const;
   void Check(int flag, const char* call) const;
 
   static int RhsTrampoline(double t, N_Vector x, N_Vector xdot, void* user_data);
@@ -87,9 +88,9 @@ class CvodeIntegrator final : public OdeIntegrator {
   std::vector<int> roots_found_;
   ErrorInfo last_error_;
   Statistics accumulated_;  // Counts from before CVODE's counter resets.
-  // Between CVodeReInit and the next CVode call the linear solver still
-  // reports counts already banked in accumulated_.
-  bool linear_solver_counters_stale_ = false;
+  // Between CVodeReInit and the next CVode call the lazily reset counters
+  // still report counts already banked in accumulated_.
+  bool lazy_counters_stale_ = false;
   long reinitializations_ = 0;
 };
 

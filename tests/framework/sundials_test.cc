@@ -160,6 +160,35 @@ TEST_P(OdeIntegratorTest, FindsRootsWithDirection) {
   EXPECT_GT(integrator->statistics().root_evaluations, 0);
 }
 
+// After a root, a stop time inside the integrator's last internal step (the
+// root lies before the step's end) is reached exactly, in both modes.
+TEST_P(OdeIntegratorTest, StopTimeJustAfterRootIsReached) {
+  Problem problem = Oscillator();
+  problem.num_roots = 1;
+  problem.roots = [](double, const double* x, double* g) {
+    g[0] = x[0];
+    return 0;
+  };
+  auto integrator = OdeIntegrator::Create(MakeOptions(GetParam(), 1e-8));
+  const std::array<double, 2> x0{1.0, 0.0};
+  std::array<double, 2> x{};
+  double t = 0.0;
+  for (bool one_step : {false, true}) {
+    integrator->Reset(problem, 0.0, x0.data());
+    ASSERT_EQ(integrator->Advance(10.0, false, &t, x.data()), StepOutcome::kRootFound);
+    const double t_root = t;
+    const double t_stop = t_root + 1e-6;
+    ASSERT_EQ(integrator->Advance(t_stop, one_step, &t, x.data()), StepOutcome::kReachedStopTime);
+    EXPECT_EQ(t, t_stop);
+    EXPECT_NEAR(x[0], std::cos(t_stop), 1e-6);
+    ASSERT_EQ(integrator->Advance(t_stop + 1e-6, one_step, &t, x.data()),
+              StepOutcome::kReachedStopTime);
+    EXPECT_EQ(t, t_stop + 1e-6);
+    ASSERT_EQ(integrator->Advance(3.0, false, &t, x.data()), StepOutcome::kReachedStopTime);
+    EXPECT_NEAR(x[0], std::cos(3.0), 1e-6);
+  }
+}
+
 // Too small a step budget is reported as *_TOO_MUCH_WORK with SUNDIALS'
 // message and the time reached.
 TEST_P(OdeIntegratorTest, ReportsFailureWithFlagNameAndTime) {
@@ -209,15 +238,22 @@ TEST_P(OdeIntegratorTest, RhsExceptionPropagatesThroughAdvance) {
   EXPECT_NEAR(x[0], std::cos(1.0), 1e-6);
 }
 
-// The statistics count every rhs call and every step exactly, accumulated
+// The statistics count every rhs call, root-function call and step exactly, accumulated
 // over Reinitialize and Reset (whose restarts are counted too).
 TEST_P(OdeIntegratorTest, StatisticsCountWorkAcrossRestarts) {
   long rhs_calls = 0;
+  long root_calls = 0;
   Problem problem = Oscillator();
   problem.rhs = [&rhs_calls](double, const double* x, double* xdot) {
     ++rhs_calls;
     xdot[0] = x[1];
     xdot[1] = -x[0];
+    return 0;
+  };
+  problem.num_roots = 1;
+  problem.roots = [&root_calls](double, const double* x, double* g) {
+    ++root_calls;
+    g[0] = x[0] + 2.0;  // Never zero: only the evaluations are counted.
     return 0;
   };
   auto integrator = OdeIntegrator::Create(MakeOptions(GetParam(), 1e-8));
@@ -239,8 +275,11 @@ TEST_P(OdeIntegratorTest, StatisticsCountWorkAcrossRestarts) {
   const Statistics first = integrator->statistics();
   EXPECT_EQ(first.steps, advances);
   EXPECT_EQ(first.rhs_evaluations, rhs_calls);
+  EXPECT_EQ(first.root_evaluations, root_calls);
   EXPECT_EQ(first.reinitializations, 0);
-  if (GetParam() == Method::kCvodeBdf) EXPECT_GT(first.jacobian_evaluations, 0);
+  if (GetParam() == Method::kCvodeBdf) {
+    EXPECT_GT(first.jacobian_evaluations, 0);
+  }
 
   integrator->Reinitialize(0.0, x0.data());
   EXPECT_EQ(integrator->statistics().rhs_evaluations, rhs_calls);
@@ -249,6 +288,7 @@ TEST_P(OdeIntegratorTest, StatisticsCountWorkAcrossRestarts) {
   const Statistics second = integrator->statistics();
   EXPECT_EQ(second.steps, advances);
   EXPECT_EQ(second.rhs_evaluations, rhs_calls);
+  EXPECT_EQ(second.root_evaluations, root_calls);
   EXPECT_GE(second.jacobian_evaluations, first.jacobian_evaluations);
   EXPECT_EQ(second.reinitializations, 1);
   if (GetParam() != Method::kArkodeErk) {
@@ -261,6 +301,7 @@ TEST_P(OdeIntegratorTest, StatisticsCountWorkAcrossRestarts) {
   run_to(5.0);
   EXPECT_EQ(integrator->statistics().steps, advances);
   EXPECT_EQ(integrator->statistics().rhs_evaluations, rhs_calls);
+  EXPECT_EQ(integrator->statistics().root_evaluations, root_calls);
   EXPECT_EQ(integrator->statistics().reinitializations, 2);
 }
 
@@ -282,8 +323,8 @@ TEST_P(OdeIntegratorTest, StopTimeWithinRoundoffIsReached) {
 INSTANTIATE_TEST_SUITE_P(AllMethods, OdeIntegratorTest,
                          ::testing::Values(Method::kCvodeBdf, Method::kCvodeAdams,
                                            Method::kArkodeErk),
-                         [](const ::testing::TestParamInfo<Method>& info) {
-                           return MethodName(info.param);
+                         [](const ::testing::TestParamInfo<Method>& param_info) {
+                           return MethodName(param_info.param);
                          });
 
 // Planar unit pendulum in Cartesian coordinates (x, y, vx, vy), gravity
@@ -332,7 +373,8 @@ int ProjectPendulum(double, double* s, double* error) {
   return 0;
 }
 
-// Position-constraint drift |x² + y² − 1| after 20 s of pendulum swing.
+// Position-constraint drift |x² + y² − 1| after 20 s of pendulum swing,
+// released at rest 1 rad from the downward vertical.
 double PendulumDrift(bool project, long* projections) {
   Problem problem = CartesianPendulum();
   if (project) problem.projection = &ProjectPendulum;
@@ -345,8 +387,14 @@ double PendulumDrift(bool project, long* projections) {
   integrator->Reset(problem, 0.0, s0.data());
   std::array<double, 4> s{};
   double t = 0.0;
+  // Two 10 s legs with a restart between them: the projection hook must
+  // survive CVodeReInit.
+  EXPECT_EQ(integrator->Advance(10.0, false, &t, s.data()), StepOutcome::kReachedStopTime);
+  const long first_leg_projections = integrator->statistics().projections;
+  integrator->Reinitialize(t, s.data());
   EXPECT_EQ(integrator->Advance(20.0, false, &t, s.data()), StepOutcome::kReachedStopTime);
   *projections = integrator->statistics().projections;
+  if (project) EXPECT_GT(*projections, first_leg_projections + 50);
   return std::abs(s[0] * s[0] + s[1] * s[1] - 1.0);
 }
 
