@@ -191,6 +191,98 @@ TEST(SimbodySlungLoadPlant, EnergyConservedWithZeroThrust) {
   EXPECT_LT(max_constraint_error, 1e-11);
 }
 
+// ProjectState returns a perturbed state to the manifold (unit quaternions, ‖L_j‖ = l_j,
+// d‖L_j‖/dt = 0) and strips the constraint-normal part from an error estimate.
+TEST(SimbodySlungLoadPlant, ProjectStateRestoresManifoldAndProjectsError) {
+  const SlungLoadDescription d = OffsetDescription();
+  SimbodySlungLoadPlant plant("plant", d);
+  auto context = plant.CreateDefaultContext();
+  std::mt19937 rng(31);
+  plant.SetState(context.get(), RandomState(d, &rng, 1.0));
+  const int nx = plant.num_continuous_states();
+  std::normal_distribution<double> n(0.0, 1.0);
+  Eigen::VectorXd noise(nx), err(nx);
+  for (int i = 0; i < nx; ++i) noise(i) = 1e-6 * n(rng);
+  for (int i = 0; i < nx; ++i) err(i) = 1e-6 * n(rng);
+  context->get_mutable_continuous_state() += noise;
+  // Rate of change of the cable lengths when the state moves along `dx`.
+  auto length_rate = [&](const Eigen::VectorXd& x, const Eigen::VectorXd& dx) {
+    const double h = 1e-3 / dx.norm();
+    double worst = 0.0;
+    context->get_mutable_continuous_state() = x + h * dx;
+    for (int j = 0; j < 3; ++j) {
+      worst = std::max(worst, std::abs(plant.CableDistance(*context, j) -
+                                       d.quads[j].cable_length_m) / (h * dx.norm()));
+    }
+    context->get_mutable_continuous_state() = x;
+    return worst;
+  };
+  EXPECT_GT(std::abs(plant.CableDistance(*context, 0) - d.quads[0].cable_length_m), 1e-9);
+  ASSERT_TRUE(plant.ProjectState(context.get(), 1e-12, &err));
+  const Eigen::VectorXd x = context->get_continuous_state();
+  for (int j = 0; j < 3; ++j) {
+    EXPECT_NEAR(plant.CableDistance(*context, j), d.quads[j].cable_length_m, 1e-12);
+    EXPECT_NEAR(plant.CableDistanceRate(*context, j), 0.0, 1e-12);
+  }
+  for (int b = 0; b < 4; ++b) EXPECT_NEAR(x.segment<4>(7 * b).norm(), 1.0, 1e-12);
+  // Along the projected error estimate the lengths change only to second order
+  // (ratio ~ step 1e-3), along a random direction to first order (ratio ~ 0.1-1).
+  Eigen::VectorXd q_only = Eigen::VectorXd::Zero(nx);
+  q_only.head(28) = err.head(28);
+  Eigen::VectorXd random_q = Eigen::VectorXd::Zero(nx);
+  for (int i = 0; i < 28; ++i) random_q(i) = n(rng);
+  const double along_err = length_rate(x, q_only);
+  const double along_random = length_rate(x, random_q);
+  std::cout << "cable length rate along projected error " << along_err << ", along random "
+            << along_random << "\n";
+  EXPECT_LT(along_err, 1e-2);
+  EXPECT_GT(along_random, 1e-1);
+}
+
+// The Simulator (CVODE BDF with projection) and a fine RK4 agree on a swinging hover
+// trajectory with every cable taut, and the state stays on the manifold.
+TEST(SimbodySlungLoadPlant, SimulatorMatchesRk4) {
+  const SlungLoadDescription d = OffsetDescription();
+  SimbodySlungLoadPlant plant("plant", d);
+  std::mt19937 rng(4);
+  SlungLoadState s0 = RandomState(d, &rng, 0.3);
+  for (int j = 0; j < 3; ++j) {  // level quads keep the thrust up and the cables taut
+    s0.q_Ij[j] = Eigen::Quaterniond::Identity();
+    s0.r_I_m[j] *= 0.3;
+  }
+  auto rk4_context = plant.CreateDefaultContext();
+  FixInputs(plant, rk4_context.get(), HoverInput(d));
+  plant.SetState(rk4_context.get(), s0);
+  for (int k = 0; k < 1000; ++k) Rk4Step(plant, rk4_context.get(), 1e-3);
+
+  auto context = plant.CreateDefaultContext();
+  FixInputs(plant, context.get(), HoverInput(d));
+  plant.SetState(context.get(), s0);
+  SimulatorConfig config{"cvode_bdf"};
+  config.accuracy = 1e-10;
+  Simulator sim(plant, std::move(context), config);
+  double max_constraint_error = 0.0;
+  sim.set_monitor([&](const Context& c, std::string*) {
+    for (int j = 0; j < 3; ++j) {
+      max_constraint_error = std::max(
+          max_constraint_error, std::abs(plant.CableDistance(c, j) - d.quads[j].cable_length_m));
+    }
+    return true;
+  });
+  const SimulatorStatus status = sim.AdvanceTo(1.0);
+  ASSERT_TRUE(status.succeeded()) << status.ToString();
+  EXPECT_EQ(sim.statistics().witness_triggers, 0);
+  EXPECT_GT(sim.statistics().projections, 0);
+  const double diff =
+      (sim.get_context().get_continuous_state() - rk4_context->get_continuous_state())
+          .cwiseAbs()
+          .maxCoeff();
+  std::cout << "max |x_cvode - x_rk4| after 1 s: " << diff << "; max |d - l| " << max_constraint_error
+            << " m; steps " << sim.statistics().steps << "\n";
+  EXPECT_LT(diff, 1e-6);
+  EXPECT_LT(max_constraint_error, 1e-9);
+}
+
 // A slack cable exerts nothing: the quad moves under thrust, gravity and disturbance alone.
 TEST(SimbodySlungLoadPlant, SlackCableCarriesNoForce) {
   const SlungLoadDescription d = Table1Description();
