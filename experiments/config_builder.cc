@@ -1,0 +1,246 @@
+#include "config_builder.h"
+
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+namespace slung::experiments {
+
+namespace {
+
+std::string Join(const std::vector<std::string>& items) {
+  std::string out;
+  for (const auto& s : items) out += (out.empty() ? "" : ", ") + s;
+  return out;
+}
+
+// "FILE:LINE" for values read from a file, else the source name.
+std::string Where(const std::string& source, const toml::node& node, bool lines) {
+  const auto& begin = node.source().begin;
+  if (!lines || begin.line == 0) return source;
+  return source + ":" + std::to_string(begin.line);
+}
+
+// Does `value` fit where the default is `like`? Integers fit floats.
+bool Compatible(const toml::node& like, const toml::node& value) {
+  if (like.type() == value.type()) return true;
+  return like.is_floating_point() && value.is_integer();
+}
+
+void CollectNonFinite(const toml::node& node, const std::string& path,
+                      std::vector<std::string>* errors) {
+  if (const auto* t = node.as_table()) {
+    for (auto&& [k, v] : *t) {
+      CollectNonFinite(v, path.empty() ? std::string(k.str()) : path + "." + std::string(k.str()),
+                       errors);
+    }
+  } else if (const auto* a = node.as_array()) {
+    for (size_t i = 0; i < a->size(); ++i) {
+      CollectNonFinite(*a->get(i), path + "[" + std::to_string(i) + "]", errors);
+    }
+  } else if (const auto* f = node.as_floating_point()) {
+    if (!std::isfinite(f->get())) {
+      errors->push_back("key '" + path + "' = " + TomlValueText(node) +
+                        " is not a finite number; use a finite value");
+    }
+  }
+}
+
+}  // namespace
+
+std::string TomlTypeName(toml::node_type type) {
+  switch (type) {
+    case toml::node_type::table: return "table";
+    case toml::node_type::array: return "array";
+    case toml::node_type::string: return "string";
+    case toml::node_type::integer: return "integer";
+    case toml::node_type::floating_point: return "float";
+    case toml::node_type::boolean: return "boolean";
+    case toml::node_type::date: return "date";
+    case toml::node_type::time: return "time";
+    case toml::node_type::date_time: return "date-time";
+    default: return "none";
+  }
+}
+
+std::string TomlValueText(const toml::node& node) {
+  std::ostringstream out;
+  node.visit([&](auto&& n) {
+    if constexpr (toml::is_table<decltype(n)>) {
+      out << "{" << n << "}";
+    } else {
+      out << n;
+    }
+  });
+  return out.str();
+}
+
+std::string ToTomlText(const toml::table& table) {
+  std::ostringstream out;
+  out << table << "\n";
+  return out.str();
+}
+
+std::vector<std::string> LeafKeyPaths(const toml::table& table, const std::string& prefix) {
+  std::vector<std::string> paths;
+  for (auto&& [k, v] : table) {
+    const std::string path = prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
+    if (const auto* sub = v.as_table()) {
+      const auto inner = LeafKeyPaths(*sub, path);
+      paths.insert(paths.end(), inner.begin(), inner.end());
+    } else {
+      paths.push_back(path);
+    }
+  }
+  return paths;
+}
+
+ConfigBuilder::ConfigBuilder(toml::table defaults) : config_(std::move(defaults)) {}
+
+void ConfigBuilder::MergeFile(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    throw ConfigFileNotFound("config file '" + path + "' does not exist; check the --config path");
+  }
+  try {
+    const toml::table overrides = toml::parse_file(path);
+    MergeInto(config_, overrides, "", path, true);
+  } catch (const toml::parse_error& e) {
+    const auto& where = e.source().begin;
+    errors_.push_back(path + ":" + std::to_string(where.line) + ":" + std::to_string(where.column) +
+                      ": TOML syntax error: " + std::string(e.description()));
+  }
+}
+
+void ConfigBuilder::MergeTable(const toml::table& overrides, const std::string& source) {
+  MergeInto(config_, overrides, "", source, false);
+}
+
+void ConfigBuilder::MergeInto(toml::table& target, const toml::table& overrides,
+                              const std::string& prefix, const std::string& source, bool lines) {
+  for (auto&& [key, value] : overrides) {
+    const std::string k(key.str());
+    const std::string path = prefix.empty() ? k : prefix + "." + k;
+    toml::node* existing = target.get(k);
+    if (existing == nullptr) {
+      errors_.push_back(Where(source, value, lines) + ": unknown key '" + path + "'; valid keys" +
+                        (prefix.empty() ? "" : " in [" + prefix + "]") + ": " +
+                        Join(LeafKeyPaths(target, prefix)));
+      continue;
+    }
+    if (!Compatible(*existing, value)) {
+      errors_.push_back(Where(source, value, lines) + ": key '" + path + "' = " + TomlValueText(value) +
+                        " is a " + TomlTypeName(value.type()) + "; expected a " +
+                        TomlTypeName(existing->type()) + " like the default " + path + " = " +
+                        TomlValueText(*existing));
+      continue;
+    }
+    if (auto* sub = existing->as_table()) {
+      MergeInto(*sub, *value.as_table(), path, source, lines);
+      continue;
+    }
+    if (const auto* array = value.as_array(); array != nullptr) {
+      const auto* like = existing->as_array();
+      if (!like->empty()) {
+        bool ok = true;
+        for (size_t i = 0; i < array->size(); ++i) {
+          if (!Compatible(*like->get(0), *array->get(i))) {
+            errors_.push_back(Where(source, value, lines) + ": key '" + path + "[" +
+                              std::to_string(i) + "]' = " + TomlValueText(*array->get(i)) +
+                              " is a " + TomlTypeName(array->get(i)->type()) + "; expected a " +
+                              TomlTypeName(like->get(0)->type()));
+            ok = false;
+          }
+        }
+        if (!ok) continue;
+        toml::array converted;
+        for (size_t i = 0; i < array->size(); ++i) {
+          const toml::node& element = *array->get(i);
+          if (like->get(0)->is_floating_point() && element.is_integer()) {
+            converted.push_back(static_cast<double>(element.as_integer()->get()));
+          } else {
+            element.visit([&](auto&& n) { converted.push_back(n); });
+          }
+        }
+        target.insert_or_assign(k, std::move(converted));
+        continue;
+      }
+    }
+    if (existing->is_floating_point() && value.is_integer()) {
+      target.insert_or_assign(k, static_cast<double>(value.as_integer()->get()));
+    } else {
+      value.visit([&](auto&& n) { target.insert_or_assign(k, n); });
+    }
+  }
+}
+
+void ConfigBuilder::SetNode(const std::string& key_path, const toml::node& value,
+                            const std::string& source) {
+  // Build {a = {b = {c = value}}} and merge it, so --set shares the file's checks.
+  std::vector<std::string> parts;
+  std::string part;
+  std::istringstream in(key_path);
+  while (std::getline(in, part, '.')) parts.push_back(part);
+  for (const auto& p : parts) {
+    if (p.empty()) {
+      throw std::invalid_argument(source + ": key '" + key_path +
+                                  "' has an empty component; write key.path=value");
+    }
+  }
+  toml::table overrides;
+  toml::table* level = &overrides;
+  for (size_t i = 0; i + 1 < parts.size(); ++i) {
+    level = level->insert_or_assign(parts[i], toml::table{}).first->second.as_table();
+  }
+  value.visit([&](auto&& n) { level->insert_or_assign(parts.back(), n); });
+  MergeTable(overrides, source);
+}
+
+void ConfigBuilder::Set(const std::string& assignment, const std::string& source) {
+  const size_t eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    throw std::invalid_argument(source + " '" + assignment +
+                                "' is not an assignment; write key.path=value (e.g. "
+                                "pendulum.length_m=2.0)");
+  }
+  auto trim = [](std::string s) {
+    const auto b = s.find_first_not_of(" \t");
+    const auto e = s.find_last_not_of(" \t");
+    return b == std::string::npos ? std::string() : s.substr(b, e - b + 1);
+  };
+  const std::string key = trim(assignment.substr(0, eq));
+  const std::string text = trim(assignment.substr(eq + 1));
+  if (key.empty()) {
+    throw std::invalid_argument(source + " '" + assignment + "' has an empty key; write key.path=value");
+  }
+  const std::string where = source + " " + key;
+  toml::table parsed;
+  bool is_toml = true;
+  try {
+    parsed = toml::parse("value = " + text);
+  } catch (const toml::parse_error&) {
+    is_toml = false;
+  }
+  if (is_toml && parsed.size() == 1 && parsed.contains("value")) {
+    SetNode(key, *parsed.get("value"), where);
+  } else {
+    SetNode(key, toml::value<std::string>(text), where);
+  }
+}
+
+void ConfigBuilder::SetNumber(const std::string& key_path, double value, const std::string& source) {
+  SetNode(key_path, toml::value<double>(value), source);
+}
+
+void ConfigBuilder::SetInteger(const std::string& key_path, std::int64_t value,
+                               const std::string& source) {
+  SetNode(key_path, toml::value<std::int64_t>(value), source);
+}
+
+std::vector<std::string> ConfigBuilder::Errors() const {
+  std::vector<std::string> errors = errors_;
+  CollectNonFinite(config_, "", &errors);
+  return errors;
+}
+
+}  // namespace slung::experiments

@@ -1,0 +1,19 @@
+#pragma once
+
+namespace slung::experiments {
+
+/// Process exit codes of `slung` (BSD sysexits where one applies).
+namespace exit_code {
+constexpr int kOk = 0;
+constexpr int kNumericalFailure = 3;  ///< the simulation failed; file status "failed: …".
+constexpr int kUsage = 64;            ///< EX_USAGE: bad command line.
+constexpr int kDataError = 65;        ///< EX_DATAERR: bad configuration value or key.
+constexpr int kNoInput = 66;          ///< EX_NOINPUT: a --config or inspected file is missing.
+constexpr int kSoftware = 70;         ///< EX_SOFTWARE: internal error (a bug).
+constexpr int kCannotCreate = 73;     ///< EX_CANTCREAT: the output exists (use --force).
+constexpr int kIoError = 74;          ///< EX_IOERR: the output cannot be written.
+constexpr int kSigInt = 130;          ///< 128 + SIGINT.
+constexpr int kSigTerm = 143;         ///< 128 + SIGTERM.
+}  // namespace exit_code
+
+}  // namespace slung::experiments

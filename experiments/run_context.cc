@@ -1,0 +1,80 @@
+#include "run_context.h"
+
+#include <csignal>
+#include <cstdio>
+
+#include "exit_codes.h"
+
+namespace slung::experiments {
+
+RunContext::RunContext(std::shared_ptr<Hdf5File> file, Options options)
+    : file_(std::move(file)), options_(options), start_(std::chrono::steady_clock::now()) {}
+
+double RunContext::ElapsedWallTime() const {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+}
+
+void RunContext::ReportProgress(double time_s, double t_final_s) {
+  if (options_.progress == nullptr) return;
+  const auto now = std::chrono::steady_clock::now();
+  const double wall_s = std::chrono::duration<double>(now - start_).count();
+  if (wall_s < 2.0) return;
+  if (reported_ && std::chrono::duration<double>(now - last_report_).count() < 1.0) return;
+  reported_ = true;
+  last_report_ = now;
+  char line[160];
+  std::snprintf(line, sizeof(line), "[slung] t = %.3f / %.3f s (%5.1f %%), wall %.1f s\n", time_s,
+                t_final_s, t_final_s > 0 ? 100.0 * time_s / t_final_s : 100.0, wall_s);
+  *options_.progress << line << std::flush;
+}
+
+int RunContext::Simulate(Simulator* simulator, double t_final_s) {
+  simulator->set_stop_flag(options_.stop_flag);
+  simulator->set_monitor([this, t_final_s](const Context& context, std::string*) {
+    ReportProgress(context.get_time(), t_final_s);
+    if (file_) file_->MaybeFlush();
+    return true;
+  });
+  const SimulatorStatus result = simulator->AdvanceTo(t_final_s);
+  simulator->set_monitor(nullptr);
+
+  int code = exit_code::kOk;
+  switch (result.outcome) {
+    case SimulatorStatus::Outcome::kReachedBoundaryTime:
+      status_ = "ok";
+      break;
+    case SimulatorStatus::Outcome::kStopRequested: {
+      status_ = "interrupted";
+      const int signal = options_.stop_signal != nullptr ? options_.stop_signal->load() : 0;
+      code = signal > 0 ? 128 + signal : exit_code::kSigInt;
+      break;
+    }
+    case SimulatorStatus::Outcome::kFailed:
+      status_ = result.ToString();
+      code = exit_code::kNumericalFailure;
+      break;
+  }
+  if (options_.timing && options_.report != nullptr) {
+    const SimulatorStatistics& s = simulator->statistics();
+    std::ostream& out = *options_.report;
+    out << "sim_time_s: " << result.time_s << "\n"
+        << "steps: " << s.steps << "\n"
+        << "rhs_evaluations: " << s.rhs_evaluations << "\n"
+        << "jacobian_evaluations: " << s.jacobian_evaluations << "\n"
+        << "error_test_failures: " << s.error_test_failures << "\n"
+        << "discrete_updates: " << s.discrete_updates << "\n"
+        << "publishes: " << s.publishes << "\n"
+        << "witness_triggers: " << s.witness_triggers << "\n"
+        << "projections: " << s.projections << "\n"
+        << "integrator_restarts: " << s.integrator_restarts << "\n"
+        << "wall_time_s: " << s.wall_time_s << "\n"
+        << "realtime_factor: " << (s.wall_time_s > 0 ? result.time_s / s.wall_time_s : 0.0)
+        << "\n";
+  }
+  if (status_ != "ok" && options_.progress != nullptr) {
+    *options_.progress << "[slung] run ended: " << status_ << " at t = " << result.time_s << " s\n";
+  }
+  return code;
+}
+
+}  // namespace slung::experiments

@@ -1,0 +1,65 @@
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "hdf5_file.h"
+#include "simulator.h"
+
+namespace slung::experiments {
+
+/// What `slung run` gives an Experiment: the output file, the stop flag set
+/// by SIGINT/SIGTERM, progress reporting and timing.
+///
+/// Simulate() is the usual way to run: it attaches the stop flag and a
+/// monitor that reports progress on `progress` (sim time, %, wall time; at
+/// most once per wall second, and only once the run has taken 2 s) and
+/// flushes the file every second; afterwards it sets the status written to
+/// the file and, with --timing, prints simulator statistics as `key: value`
+/// lines on `report`.
+class RunContext {
+ public:
+  struct Options {
+    const std::atomic<bool>* stop_flag = nullptr;
+    /// The signal that set the stop flag (0 if none), for the exit code 128 + n.
+    const std::atomic<int>* stop_signal = nullptr;
+    bool timing = false;
+    std::ostream* progress = &std::cerr;
+    std::ostream* report = &std::cout;
+  };
+
+  RunContext(std::shared_ptr<Hdf5File> file, Options options);
+
+  const std::shared_ptr<Hdf5File>& file() const { return file_; }
+  const std::atomic<bool>* stop_flag() const { return options_.stop_flag; }
+  bool stop_requested() const { return options_.stop_flag != nullptr && options_.stop_flag->load(); }
+
+  /// Status the command line writes to the file: "ok" until set otherwise.
+  const std::string& status() const { return status_; }
+  void set_status(std::string status) { status_ = std::move(status); }
+
+  /// Advances `simulator` to `t_final_s` as described above; returns
+  /// 0 (reached t_final_s), 3 (numerical failure, status "failed: …") or
+  /// 128 + signal (stopped, status "interrupted").
+  int Simulate(Simulator* simulator, double t_final_s);
+
+  /// Prints progress when at least 1 s passed since the last report and 2 s
+  /// since the run started.
+  void ReportProgress(double time_s, double t_final_s);
+
+  /// Wall time since this RunContext was created, s.
+  double ElapsedWallTime() const;
+
+ private:
+  std::shared_ptr<Hdf5File> file_;
+  Options options_;
+  std::string status_ = "ok";
+  std::chrono::steady_clock::time_point start_;
+  std::chrono::steady_clock::time_point last_report_;
+  bool reported_ = false;
+};
+
+}  // namespace slung::experiments

@@ -1,0 +1,282 @@
+#include "slung_main.h"
+
+#include <atomic>
+#include <csignal>
+#include <cstdint>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "config_builder.h"
+#include "exit_codes.h"
+#include "experiment_registry.h"
+#include "hdf5_error.h"
+#include "hdf5_file.h"
+#include "hdf5_inspector.h"
+#include "run_context.h"
+
+namespace slung::experiments {
+
+namespace {
+
+std::atomic<bool> g_stop_requested{false};
+std::atomic<int> g_stop_signal{0};
+static_assert(std::atomic<bool>::is_always_lock_free, "the stop flag must be signal-safe");
+static_assert(std::atomic<int>::is_always_lock_free, "the stop signal must be signal-safe");
+
+extern "C" void HandleStopSignal(int signal) {
+  g_stop_signal.store(signal);
+  g_stop_requested.store(true);
+}
+
+// Installs SIGINT/SIGTERM handlers for its lifetime; a second signal gets the
+// default action (SA_RESETHAND), so a stuck run can still be killed.
+class StopSignalScope {
+ public:
+  StopSignalScope() {
+    struct sigaction action {};
+    action.sa_handler = HandleStopSignal;
+    sigemptyset(&action.sa_mask);
+    action.sa_flags = SA_RESETHAND;
+    sigaction(SIGINT, &action, &old_int_);
+    sigaction(SIGTERM, &action, &old_term_);
+  }
+  ~StopSignalScope() {
+    sigaction(SIGINT, &old_int_, nullptr);
+    sigaction(SIGTERM, &old_term_, nullptr);
+  }
+  StopSignalScope(const StopSignalScope&) = delete;
+  StopSignalScope& operator=(const StopSignalScope&) = delete;
+
+ private:
+  struct sigaction old_int_ {};
+  struct sigaction old_term_ {};
+};
+
+std::string ShellQuote(const std::string& arg) {
+  if (!arg.empty() && arg.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                            "0123456789_-+=./:,@%") == std::string::npos) {
+    return arg;
+  }
+  std::string quoted = "'";
+  for (char c : arg) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return quoted + "'";
+}
+
+struct ConfigOptions {
+  std::string experiment;
+  std::string config_file;
+  std::vector<std::string> sets;
+  std::string t_final;
+  std::string seed;
+};
+
+void AddConfigOptions(CLI::App* command, ConfigOptions* options) {
+  command->add_option("experiment", options->experiment, "Experiment name (see `slung list`)")
+      ->required();
+  command->add_option("--config,-c", options->config_file,
+                      "TOML file overriding the defaults (keys as in `slung config EXPERIMENT`)");
+  command
+      ->add_option("--set", options->sets,
+                   "Override one key: key.path=value, value in TOML syntax (1.5, 3, true, "
+                   "[1, 2]); bare words are strings. Repeatable; applied after --config")
+      ->allow_extra_args(false);
+  command->add_option("--t-final", options->t_final, "Final time, s (sets t_final_s)");
+  command->add_option("--seed", options->seed, "Random seed (sets seed)");
+}
+
+// Runs the config pipeline; on failure prints the problems and returns the exit code.
+int BuildConfig(const ConfigOptions& options, const Experiment** experiment, toml::table* config) {
+  *experiment = ExperimentRegistry::Global().Find(options.experiment);
+  if (*experiment == nullptr) {
+    std::cerr << "slung: unknown experiment '" << options.experiment
+              << "'; available: " << ExperimentRegistry::Global().Names() << "\n";
+    return exit_code::kUsage;
+  }
+  ConfigBuilder builder((*experiment)->DefaultConfig());
+  try {
+    if (!options.config_file.empty()) builder.MergeFile(options.config_file);
+    for (const std::string& set : options.sets) builder.Set(set, "--set");
+    if (!options.t_final.empty()) builder.Set("t_final_s=" + options.t_final, "--t-final");
+    if (!options.seed.empty()) builder.Set("seed=" + options.seed, "--seed");
+  } catch (const ConfigFileNotFound& e) {
+    std::cerr << "slung: " << e.what() << "\n";
+    return exit_code::kNoInput;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "slung: " << e.what() << "\n";
+    return exit_code::kUsage;
+  }
+  std::vector<std::string> problems = builder.Errors();
+  if (problems.empty()) problems = (*experiment)->Validate(builder.config());
+  if (!problems.empty()) {
+    for (const auto& p : problems) std::cerr << "slung: config error: " << p << "\n";
+    std::cerr << "slung: " << problems.size() << " configuration problem"
+              << (problems.size() == 1 ? "" : "s") << "; see `slung config " << options.experiment
+              << "` for every key and its default\n";
+    return exit_code::kDataError;
+  }
+  *config = builder.config();
+  return exit_code::kOk;
+}
+
+int RunExperiment(const ConfigOptions& options, const std::string& out, bool force, bool timing,
+                  const std::string& command_line) {
+  const Experiment* experiment = nullptr;
+  toml::table config;
+  if (int code = BuildConfig(options, &experiment, &config); code != exit_code::kOk) return code;
+
+  std::error_code ec;
+  const std::string partial = out + ".partial";
+  if (!force) {
+    for (const std::string& p : {out, partial}) {
+      if (std::filesystem::exists(p, ec)) {
+        std::cerr << "slung: output '" << p
+                  << "' already exists; pass --force to overwrite it or choose another --out\n";
+        return exit_code::kCannotCreate;
+      }
+    }
+  }
+  const std::filesystem::path parent = std::filesystem::path(out).parent_path();
+  if (!parent.empty() && !std::filesystem::is_directory(parent, ec)) {
+    std::cerr << "slung: output directory '" << parent.string()
+              << "' does not exist; create it or choose another --out\n";
+    return exit_code::kIoError;
+  }
+
+  std::shared_ptr<Hdf5File> file;
+  try {
+    file = std::make_shared<Hdf5File>(out, force);
+    file->SetAttribute("command_line", command_line);
+    file->SetAttribute("experiment", experiment->name());
+    if (const auto seed = config["seed"].value<std::int64_t>()) {
+      file->SetAttribute("seed", *seed);
+    }
+    file->WriteText("/config", ToTomlText(config));
+  } catch (const std::exception& e) {
+    std::cerr << "slung: cannot write '" << out << "': " << e.what() << "\n";
+    return exit_code::kIoError;
+  }
+
+  g_stop_requested.store(false);
+  g_stop_signal.store(0);
+  RunContext::Options run_options;
+  run_options.stop_flag = &g_stop_requested;
+  run_options.stop_signal = &g_stop_signal;
+  run_options.timing = timing;
+  RunContext context(file, run_options);
+  int code = exit_code::kOk;
+  {
+    StopSignalScope signals;
+    try {
+      code = experiment->Run(config, context);
+    } catch (const std::invalid_argument& e) {
+      context.set_status(std::string("failed: ") + e.what());
+      code = exit_code::kDataError;
+    } catch (const Hdf5Error& e) {
+      context.set_status(std::string("failed: ") + e.what());
+      code = exit_code::kIoError;
+    } catch (const std::exception& e) {
+      context.set_status(std::string("failed: internal error: ") + e.what());
+      code = exit_code::kSoftware;
+    }
+  }
+  try {
+    file->Close(context.status());
+  } catch (const std::exception& e) {
+    std::cerr << "slung: cannot finish '" << out << "': " << e.what() << "\n";
+    return exit_code::kIoError;
+  }
+  if (code != exit_code::kOk) {
+    std::cerr << "slung: " << context.status() << "\n";
+  }
+  std::cerr << "slung: wrote " << out << " (status: " << context.status() << ")\n";
+  return code;
+}
+
+int Inspect(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) {
+    std::string hint;
+    if (std::filesystem::exists(path + ".partial", ec)) {
+      hint = "; '" + path + ".partial' exists (an incomplete run): inspect that";
+    }
+    std::cerr << "slung: file '" << path << "' does not exist" << hint << "\n";
+    return exit_code::kNoInput;
+  }
+  try {
+    Hdf5Inspector inspector(path);
+    inspector.Print(std::cout);
+  } catch (const std::exception& e) {
+    std::cerr << "slung: cannot read '" << path << "': " << e.what() << "\n";
+    return exit_code::kIoError;
+  }
+  return exit_code::kOk;
+}
+
+}  // namespace
+
+int SlungMain(int argc, char** argv) {
+  std::string command_line;
+  for (int i = 0; i < argc; ++i) command_line += (i ? " " : "") + ShellQuote(argv[i]);
+
+  CLI::App app{"slung: cooperative slung-load transport simulations"};
+  app.require_subcommand(1);
+  app.footer(
+      "Exit codes: 0 ok, 3 numerical failure, 64 usage, 65 bad configuration, 66 missing input "
+      "file, 73 output exists (use --force), 74 I/O error, 130/143 interrupted by SIGINT/SIGTERM.");
+
+  app.add_subcommand("list", "List the experiments");
+
+  ConfigOptions config_options;
+  CLI::App* config_command =
+      app.add_subcommand("config", "Print an experiment's effective configuration as TOML");
+  AddConfigOptions(config_command, &config_options);
+
+  ConfigOptions run_options;
+  std::string out;
+  bool force = false;
+  bool timing = false;
+  CLI::App* run = app.add_subcommand("run", "Run an experiment into an HDF5 file");
+  AddConfigOptions(run, &run_options);
+  run->add_option("--out,-o", out,
+                  "Output HDF5 file; written as OUT.partial and renamed when the run ends")
+      ->required();
+  run->add_flag("--force", force, "Overwrite an existing output");
+  run->add_flag("--timing", timing, "Print simulator statistics as key: value lines");
+
+  std::string inspect_path;
+  CLI::App* inspect =
+      app.add_subcommand("inspect", "Describe an HDF5 file (also an incomplete .partial one)");
+  inspect->add_option("file", inspect_path, "HDF5 file")->required();
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? exit_code::kOk : exit_code::kUsage;
+  }
+
+  if (app.got_subcommand("list")) {
+    for (const Experiment* e : ExperimentRegistry::Global().List()) {
+      std::cout << e->name() << "  " << e->description() << "\n";
+    }
+    return exit_code::kOk;
+  }
+  if (app.got_subcommand(config_command)) {
+    const Experiment* experiment = nullptr;
+    toml::table config;
+    if (int code = BuildConfig(config_options, &experiment, &config); code != exit_code::kOk) {
+      return code;
+    }
+    std::cout << ToTomlText(config);
+    return exit_code::kOk;
+  }
+  if (app.got_subcommand(run)) return RunExperiment(run_options, out, force, timing, command_line);
+  return Inspect(inspect_path);
+}
+
+}  // namespace slung::experiments

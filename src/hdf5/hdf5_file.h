@@ -1,0 +1,90 @@
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "hdf5_handle.h"
+#include "hdf5_time_series.h"
+#include "signal_info.h"
+
+namespace slung {
+
+/// A crash-safe HDF5 trajectory file.
+///
+/// The file is written as `<path>.partial` and renamed to `<path>` only by
+/// Close(), after the root attribute `status` is written. A run that crashes
+/// or is killed therefore never leaves a file under the final name; whatever
+/// was flushed stays readable in the `.partial` file (`slung inspect` reports
+/// it). Buffered rows and HDF5 metadata are flushed (H5Fflush) at least every
+/// flush_interval_s of wall time (1 s by default) when MaybeFlush() is called,
+/// which Hdf5Logger does after every sample.
+///
+/// Root attributes written at creation: `slung_version`, `git_sha`,
+/// `git_dirty` (int 0/1, from the build). Callers add `command_line`,
+/// `seed`, `experiment` with SetAttribute; Close() adds `status`
+/// ("ok", "failed: …", "interrupted").
+///
+/// Every HDF5 identifier is owned by an Hdf5Handle (RAII). The file uses the
+/// default (earliest) file format, so an unclosed file has no
+/// "file already open" consistency flag and stays readable.
+class Hdf5File {
+ public:
+  /// Creates `<path>.partial`. Unless `overwrite`, throws std::invalid_argument
+  /// when `<path>` or `<path>.partial` exists (nothing on disk is touched).
+  /// Throws Hdf5Error when the file cannot be created (e.g. the directory is
+  /// missing or not writable).
+  explicit Hdf5File(std::string path, bool overwrite = false);
+  /// Closes handles without renaming: an unclosed file stays `.partial`.
+  ~Hdf5File();
+  Hdf5File(const Hdf5File&) = delete;
+  Hdf5File& operator=(const Hdf5File&) = delete;
+
+  const std::string& path() const { return path_; }
+  const std::string& partial_path() const { return partial_path_; }
+  bool is_open() const { return static_cast<bool>(file_); }
+
+  /// Root attributes (replaced if present).
+  void SetAttribute(const std::string& name, const std::string& value);
+  void SetAttribute(const std::string& name, const char* value) {
+    SetAttribute(name, std::string(value));
+  }
+  void SetAttribute(const std::string& name, std::int64_t value);
+  void SetAttribute(const std::string& name, double value);
+
+  /// Writes a scalar UTF-8 string dataset (e.g. "/config").
+  void WriteText(const std::string& dataset_path, const std::string& text);
+
+  /// Creates an extendible dataset of shape (n, *info.shape) at `dataset_path`
+  /// whose `time` attribute is `time_path`. The returned reference stays valid
+  /// for the file's lifetime.
+  Hdf5TimeSeries& CreateTimeSeries(const std::string& dataset_path, const SignalInfo& info,
+                                   const std::string& time_path);
+
+  /// Writes all buffered rows and flushes HDF5 to disk.
+  void Flush();
+  /// Flush() when at least flush_interval_s of wall time passed since the last one.
+  void MaybeFlush();
+  void set_flush_interval_s(double seconds) { flush_interval_s_ = seconds; }
+  long num_flushes() const { return num_flushes_; }
+
+  /// Writes `status`, flushes, closes and renames `<path>.partial` → `<path>`.
+  /// Throws Hdf5Error (file stays `.partial`) on failure. Idempotent: a
+  /// second call does nothing.
+  void Close(const std::string& status);
+
+ private:
+  void CheckOpen(const std::string& what) const;
+
+  std::string path_;
+  std::string partial_path_;
+  Hdf5Handle file_;
+  std::vector<std::unique_ptr<Hdf5TimeSeries>> series_;
+  double flush_interval_s_ = 1.0;
+  std::chrono::steady_clock::time_point last_flush_;
+  long num_flushes_ = 0;
+};
+
+}  // namespace slung

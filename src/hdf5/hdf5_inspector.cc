@@ -1,0 +1,103 @@
+#include "hdf5_inspector.h"
+
+#include <algorithm>
+#include <limits>
+#include <map>
+#include <sstream>
+
+#include "hdf5_reader.h"
+
+namespace slung {
+
+namespace {
+
+bool EndsWith(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+std::string ShapeString(const std::vector<std::uint64_t>& shape) {
+  std::ostringstream out;
+  out << "(";
+  for (size_t i = 0; i < shape.size(); ++i) out << (i ? ", " : "") << shape[i];
+  if (shape.size() == 1) out << ",";
+  out << ")";
+  return out.str();
+}
+
+std::string ParentGroup(const std::string& path) {
+  const size_t slash = path.rfind('/');
+  return slash == 0 ? "/" : path.substr(0, slash);
+}
+
+}  // namespace
+
+Hdf5Inspector::Hdf5Inspector(std::string path) : path_(std::move(path)) {
+  Hdf5Reader reader(path_);
+  complete_ = !EndsWith(path_, ".partial") && reader.Attribute("/", "status").has_value();
+}
+
+void Hdf5Inspector::Print(std::ostream& out) const {
+  Hdf5Reader reader(path_);
+  out << "file: " << path_ << "\n";
+  const auto status = reader.Attribute("/", "status");
+  out << "status: " << (status ? *status : "<none: the run never finished>") << "\n";
+  if (!complete_) {
+    out << "INCOMPLETE RUN: this file was never closed (the run crashed, was killed, or is "
+           "still running); it holds the data flushed to disk before that.\n";
+  }
+  out << "attributes:\n";
+  for (const std::string& name : reader.AttributeNames("/")) {
+    if (name == "status") continue;
+    out << "  " << name << ": " << reader.Attribute("/", name).value_or("") << "\n";
+  }
+
+  // Rows per group (minimum over its datasets), used for the recovery summary.
+  std::map<std::string, std::uint64_t> group_rows;
+  for (const auto& object : reader.ListObjects()) {
+    if (!object.is_dataset) {
+      out << object.path << "/\n";
+      continue;
+    }
+    const auto shape = reader.Shape(object.path);
+    const std::string type = reader.TypeName(object.path);
+    if (shape.empty() && type == "string") {
+      const std::string text = reader.ReadText(object.path);
+      out << object.path << ": text, " << std::count(text.begin(), text.end(), '\n')
+          << " lines\n";
+      std::istringstream lines(text);
+      for (std::string line; std::getline(lines, line);) out << "    | " << line << "\n";
+      continue;
+    }
+    out << object.path << ": " << type << " " << ShapeString(shape);
+    const auto units = reader.Attribute(object.path, "units");
+    const auto frame = reader.Attribute(object.path, "frame");
+    const auto description = reader.Attribute(object.path, "description");
+    const auto time = reader.Attribute(object.path, "time");
+    if (units) out << "  units: " << (units->empty() ? "-" : *units);
+    if (frame && !frame->empty()) out << "  frame: " << *frame;
+    if (time && *time != object.path) out << "  time: " << *time;
+    out << "\n";
+    if (description && !description->empty()) out << "    " << *description << "\n";
+    if (!shape.empty()) {
+      const std::string group = ParentGroup(object.path);
+      auto it = group_rows.find(group);
+      group_rows[group] = it == group_rows.end() ? shape[0] : std::min(it->second, shape[0]);
+    }
+  }
+
+  if (!complete_) {
+    out << "recoverable:\n";
+    if (group_rows.empty()) out << "  nothing (no time series was flushed)\n";
+    for (const auto& [group, rows] : group_rows) {
+      out << "  " << group << ": " << rows << " complete rows";
+      const std::string t_path = (group == "/" ? "" : group) + "/t";
+      if (rows > 0 && reader.IsDataset(t_path)) {
+        const std::vector<double> t = reader.ReadDoubles(t_path);
+        out << ", t = " << t.front() << " .. " << t[rows - 1] << " s";
+      }
+      out << "\n";
+    }
+  }
+}
+
+}  // namespace slung

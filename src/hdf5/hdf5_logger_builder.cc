@@ -1,0 +1,48 @@
+#include "hdf5_logger_builder.h"
+
+#include <stdexcept>
+
+namespace slung {
+
+Hdf5LoggerBuilder::Hdf5LoggerBuilder(std::shared_ptr<Hdf5File> file) : file_(std::move(file)) {
+  if (!file_) throw std::invalid_argument("Hdf5LoggerBuilder: file is null; pass an open Hdf5File");
+}
+
+void Hdf5LoggerBuilder::Log(const OutputPort& port, double period_s, const std::string& group,
+                            const std::string& signal) {
+  const std::string g = group.empty() ? port.system().name() : group;
+  const std::string s = signal.empty() ? port.name() : signal;
+  Hdf5LogGroup* target = nullptr;
+  for (auto& existing : groups_) {
+    if (existing.name == g) target = &existing;
+  }
+  if (target == nullptr) {
+    groups_.push_back(Hdf5LogGroup{g, period_s, {}});
+    target = &groups_.back();
+  } else if (target->period_s != period_s) {
+    throw std::invalid_argument("Hdf5LoggerBuilder: group '" + g + "' is logged every " +
+                                std::to_string(target->period_s) + " s; cannot also log '" + s +
+                                "' every " + std::to_string(period_s) +
+                                " s there; use another group name");
+  }
+  for (const auto& existing : target->signals) {
+    if (existing.name == s) {
+      throw std::invalid_argument("Hdf5LoggerBuilder: '/" + g + "/" + s +
+                                  "' is logged twice; pass a distinct signal name");
+    }
+  }
+  target->signals.push_back(Hdf5LoggedSignal{s, port.info()});
+  entries_.push_back(Entry{&port, g, s});
+}
+
+Hdf5Logger& Hdf5LoggerBuilder::AddTo(DiagramBuilder* builder, const std::string& name) {
+  auto& logger = builder->AddSystem(std::make_unique<Hdf5Logger>(file_, groups_, name));
+  for (const Entry& entry : entries_) {
+    builder->Connect(*entry.port, logger.GetLoggedInputPort(entry.group, entry.signal));
+  }
+  groups_.clear();
+  entries_.clear();
+  return logger;
+}
+
+}  // namespace slung

@@ -1,0 +1,49 @@
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "diagram_builder.h"
+#include "hdf5_file.h"
+#include "hdf5_logger.h"
+
+namespace slung {
+
+/// Collects output ports to log, then adds one Hdf5Logger to a
+/// DiagramBuilder and connects every port to it:
+///
+///   Hdf5LoggerBuilder logs(file);
+///   logs.Log(plant.GetOutputPort("angle"), 0.01);            // → /pendulum/angle
+///   logs.Log(hold.GetOutputPort("y"), 0.01, "controller", "torque_Nm");
+///   logs.AddTo(&builder);
+///
+/// Ports logged into the same group must share the period (one time dataset
+/// per group).
+class Hdf5LoggerBuilder {
+ public:
+  explicit Hdf5LoggerBuilder(std::shared_ptr<Hdf5File> file);
+
+  /// Logs `port` every `period_s` into `/<group>/<signal>`; `group` defaults
+  /// to the port's system name and `signal` to the port name. `info` defaults
+  /// to the port's SignalInfo. Throws std::invalid_argument when the group
+  /// already has a different period or the signal is logged twice.
+  void Log(const OutputPort& port, double period_s, const std::string& group = "",
+           const std::string& signal = "");
+
+  /// Adds the logger (named `name`) to `builder` and connects the logged ports.
+  /// The builder is empty afterwards.
+  Hdf5Logger& AddTo(DiagramBuilder* builder, const std::string& name = "hdf5_logger");
+
+ private:
+  struct Entry {
+    const OutputPort* port;
+    std::string group;
+    std::string signal;
+  };
+  std::shared_ptr<Hdf5File> file_;
+  std::vector<Hdf5LogGroup> groups_;
+  std::vector<Entry> entries_;
+};
+
+}  // namespace slung

@@ -1,0 +1,61 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <hdf5.h>
+
+#include "hdf5_handle.h"
+#include "signal_info.h"
+
+namespace slung {
+
+/// One extendible HDF5 dataset of shape (n, *info.shape) that grows by one
+/// row per Append: float64, chunked along time (about 32 KiB per chunk),
+/// shuffle + deflate level 4. Attributes: `units`, `frame`, `description`
+/// (from the SignalInfo) and `time` (path of the 1-D dataset holding the
+/// time of each row). No dimension scales: Debian's PyTables/pandas readers
+/// crash on them.
+///
+/// Rows are buffered in memory and written a chunk at a time, or when
+/// Flush() is called (Hdf5File flushes all series periodically), so an
+/// interrupted run loses at most the rows since the last flush.
+/// Created only by Hdf5File.
+class Hdf5TimeSeries {
+ public:
+  Hdf5TimeSeries(hid_t file, std::string path, SignalInfo info, std::string time_path);
+  Hdf5TimeSeries(const Hdf5TimeSeries&) = delete;
+  Hdf5TimeSeries& operator=(const Hdf5TimeSeries&) = delete;
+
+  const std::string& path() const { return path_; }
+  const SignalInfo& info() const { return info_; }
+  /// Rows appended so far (written or buffered).
+  std::int64_t rows() const { return written_rows_ + buffered_rows(); }
+  int chunk_rows() const { return chunk_rows_; }
+
+  /// Appends one row of info().size() values. Throws std::logic_error after
+  /// the file was closed.
+  void Append(const double* row);
+  void Append(double value) { Append(&value); }
+
+  /// Writes buffered rows to the file (not an H5Fflush).
+  void Flush();
+  /// Flushes and releases the dataset; later Appends throw.
+  void Close();
+
+ private:
+  std::int64_t buffered_rows() const {
+    return static_cast<std::int64_t>(buffer_.size()) / row_size_;
+  }
+
+  std::string path_;
+  SignalInfo info_;
+  std::int64_t row_size_;
+  int chunk_rows_;
+  Hdf5Handle dataset_;
+  std::vector<double> buffer_;
+  std::int64_t written_rows_ = 0;
+};
+
+}  // namespace slung
