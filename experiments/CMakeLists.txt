@@ -1,1 +1,33 @@
-# slung_experiments
+# slung_experiments: the experiment interface and registry, the configuration
+# pipeline, the `slung` command line and the experiments themselves.
+# An OBJECT library: experiments register themselves from static initializers
+# (SLUNG_REGISTER_EXPERIMENT), which a static archive would drop when nothing
+# references their object file.
+add_library(slung_experiments OBJECT
+  experiment_registry.cc
+  config_builder.cc
+  run_context.cc
+  slung_main.cc
+  simbody_pendulum.cc
+  pd_controller.cc
+  demo_experiment.cc
+  config_reader.cc
+  scenario_config.cc
+  disturbance_source.cc
+  plant_factory.cc
+  slung_load_diagram.cc
+  hover_perturbed_experiment.cc
+)
+target_include_directories(slung_experiments PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(slung_experiments
+  PUBLIC slung_hdf5 slung_systems slung_primitives slung_plant CLI11::CLI11
+  PRIVATE ${Simbody_LIBRARIES})
+target_include_directories(slung_experiments PRIVATE ${Simbody_INCLUDE_DIR})
+
+add_executable(slung main.cc)
+target_link_libraries(slung PRIVATE slung_experiments)
+
+if(benchmark_FOUND)
+  add_executable(slung_benchmark plant_benchmark.cc)
+  target_link_libraries(slung_benchmark PRIVATE slung_experiments benchmark::benchmark)
+endif()
