@@ -1,0 +1,68 @@
+#include "hover_perturbed_experiment.h"
+
+#include "constant_vector_source.h"
+#include "experiment_registry.h"
+#include "run_context.h"
+#include "simulator.h"
+#include "slung_load_diagram.h"
+
+namespace slung::experiments {
+
+std::string HoverPerturbedExperiment::description() const {
+  return "open-loop hover (thrust 1.001 x weight share), payload tilted 10 deg, quad 1 pushed "
+         "0.5 m/s; Simbody or Kane plant";
+}
+
+toml::table HoverPerturbedExperiment::DefaultConfig() const {
+  toml::table t = DefaultScenarioTable(/*with_disturbances=*/false);
+  t.insert_or_assign("payload", [] {
+    toml::table p = *DefaultScenarioTable(false)["payload"].as_table();
+    p.insert_or_assign("initial_position_m", toml::array{0.0, 0.0, -10.0});
+    return p;
+  }());
+  toml::array& quads = *t["quadrotor"].as_array();
+  quads.get(0)->as_table()->insert_or_assign("initial_cable_tip_velocity_mps",
+                                             toml::array{0.5, 0.0});
+  t.insert("open_loop", toml::table{{"thrust_factor", 1.001}});
+  return t;
+}
+
+std::vector<std::string> HoverPerturbedExperiment::Validate(const toml::table& config) const {
+  std::vector<std::string> problems;
+  ParseScenario(config, &problems);
+  ConfigReader(config, "", &problems).Table("open_loop").Positive("thrust_factor", 1.0, "");
+  return problems;
+}
+
+int HoverPerturbedExperiment::Run(const toml::table& config, RunContext& context) const {
+  std::vector<std::string> problems;
+  const ScenarioConfig scenario = ParseScenario(config, &problems);
+  const double factor =
+      ConfigReader(config, "", &problems).Table("open_loop").Positive("thrust_factor", 1.0, "");
+  const auto& d = scenario.description;
+  const int n = d.num_quads();
+
+  DiagramBuilder builder;
+  Hdf5LoggerBuilder logs(context.file());
+  const SlungLoadParts parts = AddSlungLoadParts(scenario, &builder, &logs);
+  Eigen::VectorXd thrust_N(n);
+  for (int j = 0; j < n; ++j) {
+    thrust_N(j) = (d.quads[j].mass_kg + d.payload_mass_kg / n) * d.gravity_mps2 * factor;
+  }
+  auto& thrust = builder.AddSystem<ConstantVectorSource>(
+      "thrust", thrust_N, SignalInfo{{n}, "N", "", "open-loop thrust magnitudes"});
+  auto& torque = builder.AddSystem<ConstantVectorSource>(
+      "torque", Eigen::VectorXd::Zero(3 * n), SignalInfo{{n, 3}, "N*m", "F_j", "zero torques"});
+  builder.Connect(thrust.get_output_port(0), parts.plant->GetInputPort("thrust"));
+  builder.Connect(torque.get_output_port(0), parts.plant->GetInputPort("torque"));
+  logs.AddTo(&builder);
+  auto diagram = builder.Build("hover-perturbed");
+
+  Simulator simulator(*diagram, scenario.simulator);
+  SetInitialState(scenario, *diagram, *parts.plant, &simulator.get_mutable_context());
+  return context.Simulate(&simulator, scenario.t_final_s);
+}
+
+SLUNG_REGISTER_EXPERIMENT(HoverPerturbedExperiment);
+
+}  // namespace slung::experiments

@@ -1,0 +1,56 @@
+// Google Benchmark: cost of one right-hand-side evaluation (ẋ = f(x, u)) of
+// each plant for N = 3 … 48 quadrotors, at a swinging, non-equilibrium state.
+// Run: build/bin/slung_benchmark  (see README "Performance").
+
+#include <random>
+
+#include <benchmark/benchmark.h>
+
+#include "plant_factory.h"
+
+namespace {
+
+using slung::experiments::MakePlant;
+using slung::experiments::RingDescription;
+
+void RunRhs(benchmark::State& bench, const std::string& kind) {
+  const int n = static_cast<int>(bench.range(0));
+  const auto plant = MakePlant(kind, RingDescription(n));
+  auto context = plant->CreateDefaultContext();
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-0.2, 0.2);
+  slung::plant::SlungLoadState s = slung::plant::SlungLoadState::AtRest(n);
+  s.p_IP_I_m = {1.0, 2.0, -10.0};
+  s.w_IP_P_radps = {u(rng), u(rng), u(rng)};
+  for (int j = 0; j < n; ++j) {
+    s.r_I_m[j] = {u(rng), u(rng)};
+    s.v_I_mps[j] = {u(rng), u(rng)};
+  }
+  plant->SetState(context.get(), s);
+  const auto& d = plant->description();
+  Eigen::VectorXd thrust(n);
+  for (int j = 0; j < n; ++j) thrust(j) = (d.quads[j].mass_kg + d.payload_mass_kg / n) * d.gravity_mps2;
+  plant->GetInputPort("thrust").FixValue(context.get(), thrust);
+  plant->GetInputPort("torque").FixValue(context.get(), Eigen::VectorXd::Zero(3 * n));
+  plant->GetInputPort("disturbance_payload_force").FixValue(context.get(), Eigen::VectorXd::Zero(3));
+  plant->GetInputPort("disturbance_payload_torque").FixValue(context.get(), Eigen::VectorXd::Zero(3));
+  plant->GetInputPort("disturbance_quad_force").FixValue(context.get(), Eigen::VectorXd::Zero(3 * n));
+  Eigen::VectorXd xdot;
+  for (auto _ : bench) {
+    context->NoteChanged();  // defeat caching: every evaluation recomputes
+    plant->CalcTimeDerivatives(*context, &xdot);
+    benchmark::DoNotOptimize(xdot.data());
+  }
+  bench.counters["quads"] = n;
+  bench.counters["states"] = static_cast<double>(plant->num_continuous_states());
+}
+
+void BM_SimbodyRhs(benchmark::State& bench) { RunRhs(bench, "simbody"); }
+void BM_KaneRhs(benchmark::State& bench) { RunRhs(bench, "kane"); }
+
+BENCHMARK(BM_SimbodyRhs)->Arg(3)->Arg(6)->Arg(12)->Arg(24)->Arg(48)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_KaneRhs)->Arg(3)->Arg(6)->Arg(12)->Arg(24)->Arg(48)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
