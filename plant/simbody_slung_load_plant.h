@@ -50,7 +50,12 @@ namespace slung::plant {
 /// - discrete group 0 (kInextensible only), size N: 1 while cable j is taut,
 ///   0 while slack. Default: all taut, the AtRest state.
 ///
-/// Ports: those of SlungLoadPlantBase.
+/// Ports: those of SlungLoadPlantBase. The base builds quad_position,
+/// quad_velocity, cable_vector and energy from GetState, i.e. with ‖L_j‖ = l_j;
+/// for a slack or stretched cable use CalcQuadrotorKinematics and
+/// CalcTotalEnergy, which read the Simbody bodies. A state set with every
+/// cable taut while a rod is already in compression stays taut (a witness
+/// needs a crossing); SetState callers should start from tension > 0.
 ///
 /// Evaluation: each Context owns one SimTK::State in Context::scratch(0),
 /// created from the system's default state the first time the context is used.
