@@ -61,13 +61,17 @@ void ArkodeErkIntegrator::Build(double t0, const double* x0) {
   }
   lazy_counters_stale_ = false;
   arkode_.reset();
+  last_accepted_x_.reset();
   x_.reset();
 
   SUNContext context = context_.get();
   const int n = problem_.num_states;
   x_.reset(CheckNotNull(N_VNew_Serial(n, context), "N_VNew_Serial"));
   std::copy(x0, x0 + n, N_VGetArrayPointer(x_.get()));
+  last_accepted_x_.reset(CheckNotNull(N_VClone(x_.get()), "N_VClone"));
+  N_VScale(1.0, x_.get(), last_accepted_x_.get());
   t_ = t0;
+  last_accepted_t_ = t0;
   roots_found_.assign(problem_.num_roots, 0);
 
   arkode_.reset(CheckNotNull(
@@ -77,6 +81,8 @@ void ArkodeErkIntegrator::Build(double t0, const double* x0) {
         "ERKStepSetErrHandlerFn");
   Check(ERKStepSetUserData(mem, this), "ERKStepSetUserData");
   Check(ERKStepSetOrder(mem, 4), "ERKStepSetOrder");
+  Check(ERKStepSetPostprocessStepFn(mem, &ArkodeErkIntegrator::AcceptedStepTrampoline),
+        "ERKStepSetPostprocessStepFn");
   Check(ERKStepSStolerances(mem, options_.relative_tolerance, options_.absolute_tolerance),
         "ERKStepSStolerances");
   Check(ERKStepSetMaxNumSteps(mem, options_.max_num_steps), "ERKStepSetMaxNumSteps");
@@ -107,6 +113,8 @@ void ArkodeErkIntegrator::Restart(double t0, const double* x0) {
   Check(ERKStepReset(arkode_.get(), t0, x_.get()), "ERKStepReset");
   accumulated_ = Sum(accumulated_, Difference(before, ReadCounters()));
   ++reinitializations_;
+  N_VScale(1.0, x_.get(), last_accepted_x_.get());
+  last_accepted_t_ = t0;
   t_ = t0;
   roots_found_.assign(problem_.num_roots, 0);
 }
@@ -170,6 +178,19 @@ StepOutcome ArkodeErkIntegrator::Advance(double t_stop, bool one_step, double* t
   double t_reached = t_;
   const int flag = ERKStepEvolve(mem, t_stop, x_.get(), &t_reached, task);
   lazy_counters_stale_ = false;
+  if (flag < 0) {
+    // Report the last accepted step, not the stage value left in yout.
+    N_VScale(1.0, last_accepted_x_.get(), x_.get());
+    t_ = last_accepted_t_;
+    guard_.RethrowIfCaught();
+    last_error_.flag = flag;
+    last_error_.flag_name = FlagName(&ERKStepGetReturnFlagName, flag);
+    last_error_.message = guard_.last_error_message();
+    last_error_.time_s = t_;
+    *t = t_;
+    std::copy(state, state + n, x);
+    return StepOutcome::kFailure;
+  }
   guard_.RethrowIfCaught();
   t_ = t_reached;
   *t = t_reached;
@@ -182,7 +203,7 @@ StepOutcome ArkodeErkIntegrator::Advance(double t_stop, bool one_step, double* t
     case ARK_ROOT_RETURN:
       Check(ERKStepGetRootInfo(mem, roots_found_.data()), "ERKStepGetRootInfo");
       return StepOutcome::kRootFound;
-    default:
+    default:  // A non-negative flag ERKStepEvolve does not document.
       last_error_.flag = flag;
       last_error_.flag_name = FlagName(&ERKStepGetReturnFlagName, flag);
       last_error_.message = guard_.last_error_message();
@@ -195,6 +216,13 @@ int ArkodeErkIntegrator::RhsTrampoline(double t, N_Vector x, N_Vector xdot, void
   auto* self = static_cast<ArkodeErkIntegrator*>(user_data);
   return self->guard_.Invoke(
       [&] { return self->problem_.rhs(t, N_VGetArrayPointer(x), N_VGetArrayPointer(xdot)); });
+}
+
+int ArkodeErkIntegrator::AcceptedStepTrampoline(double t, N_Vector x, void* user_data) {
+  auto* self = static_cast<ArkodeErkIntegrator*>(user_data);
+  N_VScale(1.0, x, self->last_accepted_x_.get());
+  self->last_accepted_t_ = t;
+  return 0;
 }
 
 int ArkodeErkIntegrator::RootTrampoline(double t, N_Vector x, double* g, void* user_data) {

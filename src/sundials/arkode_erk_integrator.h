@@ -61,6 +61,8 @@ class ArkodeErkIntegrator final : public OdeIntegrator {
 
   static int RhsTrampoline(double t, N_Vector x, N_Vector xdot, void* user_data);
   static int RootTrampoline(double t, N_Vector x, double* g, void* user_data);
+  // ERKStep post-step hook: records each accepted step's (t, x).
+  static int AcceptedStepTrampoline(double t, N_Vector x, void* user_data);
 
   Options options_;
   Problem problem_;
@@ -68,6 +70,10 @@ class ArkodeErkIntegrator final : public OdeIntegrator {
   // Declaration order = reverse destruction order (memory, vector, context).
   ContextPtr context_;
   VectorPtr x_;  // State at t_ (ERKStep's y0 and yout).
+  // Last accepted step. After a failure inside a step ERKStep's yout holds a
+  // stage value, not a solution, so this is what a failure reports.
+  VectorPtr last_accepted_x_;
+  double last_accepted_t_ = 0.0;
   ArkodeMemoryPtr arkode_;
 
   double t_ = 0.0;

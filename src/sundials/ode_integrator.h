@@ -95,10 +95,16 @@ class SLUNG_SUNDIALS_API OdeIntegrator {
   virtual void Reinitialize(double t0, const double* x0) = 0;
   /// Integrates towards t_stop without stepping past it. In one-step mode it
   /// returns after one internal step. On return *t and x hold the reached state.
+  /// An exception thrown by a Problem callback is rethrown from here (it never
+  /// crosses SUNDIALS' C frames). After kFailure or an exception, call Reset
+  /// or Reinitialize before advancing again. Throws std::invalid_argument if
+  /// t_stop is before the current time.
   virtual StepOutcome Advance(double t_stop, bool one_step, double* t, double* x) = 0;
   /// After kRootFound: for each root, +1 rising, -1 falling, 0 not found.
   virtual std::vector<int> roots_found() const = 0;
   virtual const ErrorInfo& last_error() const = 0;
+  /// Totals since Create, summed over every Reset and Reinitialize (whose
+  /// number is `reinitializations`); not reset by them.
   virtual Statistics statistics() const = 0;
   virtual bool supports_projection() const = 0;
   virtual Method method() const = 0;

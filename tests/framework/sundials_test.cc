@@ -212,6 +212,44 @@ TEST_P(OdeIntegratorTest, ReportsFailureWithFlagNameAndTime) {
   EXPECT_NEAR(x[0], std::cos(t), 1e-8);
 }
 
+// A right-hand side that fails for good at t > 0.5 s is reported as a
+// failure, with a state that is the solution at the reported time (not a
+// trial or stage value).
+TEST_P(OdeIntegratorTest, RhsFailureReportsLastGoodState) {
+  Problem problem = Oscillator();
+  problem.rhs = [](double t, const double* x, double* xdot) {
+    if (t > 0.5) return -1;
+    xdot[0] = x[1];
+    xdot[1] = -x[0];
+    return 0;
+  };
+  Options options = MakeOptions(GetParam(), 1e-9);
+  // CVODE Adams (fixed-point iteration) retries failed rhs calls with ever
+  // smaller steps; bound the work it spends before giving up.
+  options.max_num_steps = 5000;
+  auto integrator = OdeIntegrator::Create(options);
+  const std::array<double, 2> x0{1.0, 0.0};
+  integrator->Reset(problem, 0.0, x0.data());
+  std::array<double, 2> x{};
+  double t = 0.0;
+  ASSERT_EQ(integrator->Advance(1.0, false, &t, x.data()), StepOutcome::kFailure);
+  const ErrorInfo& error = integrator->last_error();
+  RecordProperty("flag_name", error.flag_name);
+  if (GetParam() == Method::kArkodeErk) {
+    EXPECT_EQ(error.flag_name, "ARK_RHSFUNC_FAIL");
+  } else if (GetParam() == Method::kCvodeBdf) {
+    EXPECT_EQ(error.flag_name, "CV_RHSFUNC_FAIL");
+  }
+  EXPECT_LT(error.flag, 0);
+  EXPECT_FALSE(error.flag_name.empty());
+  EXPECT_FALSE(error.message.empty());
+  EXPECT_EQ(error.time_s, t);
+  EXPECT_GT(t, 0.3);
+  EXPECT_LE(t, 0.5);
+  EXPECT_NEAR(x[0], std::cos(t), 1e-7);
+  EXPECT_NEAR(x[1], -std::sin(t), 1e-7);
+}
+
 // An exception thrown by the right-hand side leaves Advance unchanged and the
 // integrator usable after Reset.
 TEST_P(OdeIntegratorTest, RhsExceptionPropagatesThroughAdvance) {
