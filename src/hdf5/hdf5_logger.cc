@@ -21,9 +21,9 @@ Hdf5Logger::Hdf5Logger(std::shared_ptr<Hdf5File> file, std::vector<Hdf5LogGroup>
                        std::string name)
     : LeafSystem(std::move(name)), file_(std::move(file)), groups_(std::move(groups)) {
   if (!file_) throw std::invalid_argument("Hdf5Logger: file is null; pass an open Hdf5File");
+  // Validate everything before creating datasets, so a rejected logger leaves the file unchanged.
   std::set<std::string> group_names;
-  for (size_t g = 0; g < groups_.size(); ++g) {
-    const Hdf5LogGroup& group = groups_[g];
+  for (const Hdf5LogGroup& group : groups_) {
     CheckName(group.name, "group");
     if (!group_names.insert(group.name).second) {
       throw std::invalid_argument("Hdf5Logger: group '" + group.name +
@@ -34,12 +34,6 @@ Hdf5Logger::Hdf5Logger(std::shared_ptr<Hdf5File> file, std::vector<Hdf5LogGroup>
                                   std::to_string(group.period_s) +
                                   " is invalid; use a finite period > 0");
     }
-    const std::string prefix = "/" + group.name;
-    GroupSeries series;
-    series.time = &file_->CreateTimeSeries(
-        prefix + "/t",
-        SignalInfo{{}, "s", "", "simulation time of each row of the datasets in " + prefix},
-        prefix + "/t");
     std::set<std::string> signal_names;
     for (const Hdf5LoggedSignal& signal : group.signals) {
       CheckName(signal.name, "signal");
@@ -49,9 +43,21 @@ Hdf5Logger::Hdf5Logger(std::shared_ptr<Hdf5File> file, std::vector<Hdf5LogGroup>
                                     "rename the signal");
       }
       if (!signal_names.insert(signal.name).second) {
-        throw std::invalid_argument("Hdf5Logger: signal '" + signal.name + "' appears twice in group '" +
-                                    group.name + "'; give each signal a unique name");
+        throw std::invalid_argument("Hdf5Logger: signal '" + signal.name +
+                                    "' appears twice in group '" + group.name +
+                                    "'; give each signal a unique name");
       }
+    }
+  }
+  for (size_t g = 0; g < groups_.size(); ++g) {
+    const Hdf5LogGroup& group = groups_[g];
+    const std::string prefix = "/" + group.name;
+    GroupSeries series;
+    series.time = &file_->CreateTimeSeries(
+        prefix + "/t",
+        SignalInfo{{}, "s", "", "simulation time of each row of the datasets in " + prefix},
+        prefix + "/t");
+    for (const Hdf5LoggedSignal& signal : group.signals) {
       series.signals.push_back(
           &file_->CreateTimeSeries(prefix + "/" + signal.name, signal.info, prefix + "/t"));
       series.input_ports.push_back(

@@ -25,7 +25,11 @@ herr_t CollectAttributeName(hid_t /*object*/, const char* name, const H5A_info_t
 
 Hdf5Reader::Hdf5Reader(const std::string& path) : path_(path) {
   SilenceHdf5ErrorPrinting();
-  file_ = Hdf5Handle(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose,
+  // No file lock: a reader must be able to look into the .partial file of a
+  // run that is still writing it (it sees the data flushed so far).
+  Hdf5Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "H5Pcreate(file access)");
+  CheckHdf5(H5Pset_file_locking(fapl.get(), false, true), "H5Pset_file_locking");
+  file_ = Hdf5Handle(H5Fopen(path.c_str(), H5F_ACC_RDONLY, fapl.get()), H5Fclose,
                      "cannot open HDF5 file '" + path + "'");
 }
 

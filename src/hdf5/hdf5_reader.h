@@ -14,7 +14,9 @@ namespace slung {
 /// `slung inspect` and by tests.
 class Hdf5Reader {
  public:
-  /// Opens `path` read-only; throws Hdf5Error when it is not a readable HDF5 file.
+  /// Opens `path` read-only without taking HDF5's file lock (so a running
+  /// writer's .partial file can be read); throws Hdf5Error when it is not a
+  /// readable HDF5 file.
   explicit Hdf5Reader(const std::string& path);
 
   struct Object {

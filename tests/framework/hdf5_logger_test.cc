@@ -1,0 +1,130 @@
+#include <cmath>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "constant_vector_source.h"
+#include "diagram_builder.h"
+#include "hdf5_file.h"
+#include "hdf5_logger.h"
+#include "hdf5_logger_builder.h"
+#include "hdf5_reader.h"
+#include "hdf5_test_util.h"
+#include "simulator.h"
+#include "sine.h"
+
+namespace slung {
+namespace {
+
+using testing::TempDir;
+
+// A sine logged at 100 Hz for 1 s gives 101 rows at t_k = k·0.01 with y = sin(ω t_k).
+TEST(Hdf5LoggerTest, LogsSampledSineAtExactTimes) {
+  TempDir dir("logger_sine");
+  const std::string path = dir.File("run.h5");
+  const double omega = 3.0;
+  {
+    auto file = std::make_shared<Hdf5File>(path);
+    DiagramBuilder builder;
+    auto& sine = builder.AddSystem<Sine>("source", 2.0, omega, 0.0, 1);
+    Hdf5LoggerBuilder logs(file);
+    logs.Log(sine.GetOutputPort("y"), 0.01);
+    logs.AddTo(&builder);
+    auto diagram = builder.Build();
+    Simulator simulator(*diagram);
+    ASSERT_TRUE(simulator.AdvanceTo(1.0).succeeded());
+    file->Close("ok");
+  }
+  Hdf5Reader reader(path);
+  const std::vector<double> t = reader.ReadDoubles("/source/t");
+  const std::vector<double> y = reader.ReadDoubles("/source/y");
+  ASSERT_EQ(t.size(), 101u);
+  ASSERT_EQ(reader.Shape("/source/y"), (std::vector<std::uint64_t>{101, 1}));
+  for (int k = 0; k <= 100; ++k) {
+    EXPECT_NEAR(t[k], 0.01 * k, 1e-15);
+    EXPECT_NEAR(y[k], 2.0 * std::sin(omega * t[k]), 1e-12);
+  }
+}
+
+// Two groups with their own periods get their own time datasets and row counts.
+TEST(Hdf5LoggerTest, GroupsHaveIndependentPeriods) {
+  TempDir dir("logger_groups");
+  const std::string path = dir.File("run.h5");
+  const Eigen::Vector3d value(1.0, -2.0, 3.5);
+  {
+    auto file = std::make_shared<Hdf5File>(path);
+    DiagramBuilder builder;
+    auto& constant = builder.AddSystem<ConstantVectorSource>(
+        "constant", value, SignalInfo{{3}, "N", "F_I (NED)", "force"});
+    auto& sine = builder.AddSystem<Sine>("sine", 1.0, 1.0, 0.5, 1);
+    Hdf5LoggerBuilder logs(file);
+    logs.Log(constant.GetOutputPort("y"), 0.25, "slow", "force_N");
+    logs.Log(sine.GetOutputPort("y"), 0.001, "fast", "y");
+    logs.AddTo(&builder);
+    auto diagram = builder.Build();
+    Simulator simulator(*diagram);
+    ASSERT_TRUE(simulator.AdvanceTo(2.0).succeeded());
+    file->Close("ok");
+  }
+  Hdf5Reader reader(path);
+  EXPECT_EQ(reader.Shape("/slow/force_N"), (std::vector<std::uint64_t>{9, 3}));
+  EXPECT_EQ(reader.Shape("/fast/y"), (std::vector<std::uint64_t>{2001, 1}));
+  EXPECT_EQ(reader.Shape("/fast/t"), (std::vector<std::uint64_t>{2001}));
+  EXPECT_EQ(reader.Attribute("/slow/force_N", "units").value(), "N");
+  EXPECT_EQ(reader.Attribute("/slow/force_N", "frame").value(), "F_I (NED)");
+  EXPECT_EQ(reader.Attribute("/slow/force_N", "time").value(), "/slow/t");
+  const std::vector<double> force = reader.ReadDoubles("/slow/force_N");
+  for (int k = 0; k < 9; ++k) {
+    EXPECT_EQ(force[3 * k + 0], 1.0);
+    EXPECT_EQ(force[3 * k + 1], -2.0);
+    EXPECT_EQ(force[3 * k + 2], 3.5);
+  }
+  EXPECT_NEAR(reader.ReadDoubles("/slow/t").back(), 2.0, 1e-15);
+}
+
+// A multi-dimensional SignalInfo shape becomes the trailing dataset dimensions.
+TEST(Hdf5LoggerTest, MatrixShapedSignalKeepsItsShape) {
+  TempDir dir("logger_shape");
+  const std::string path = dir.File("run.h5");
+  Eigen::VectorXd value(6);
+  value << 1, 2, 3, 4, 5, 6;
+  {
+    auto file = std::make_shared<Hdf5File>(path);
+    DiagramBuilder builder;
+    auto& constant = builder.AddSystem<ConstantVectorSource>(
+        "quads", value, SignalInfo{{2, 3}, "m", "F_I (NED)", "one position per quadrotor"});
+    Hdf5LoggerBuilder logs(file);
+    logs.Log(constant.GetOutputPort("y"), 0.5);
+    logs.AddTo(&builder);
+    auto diagram = builder.Build();
+    Simulator simulator(*diagram);
+    ASSERT_TRUE(simulator.AdvanceTo(1.0).succeeded());
+    file->Close("ok");
+  }
+  Hdf5Reader reader(path);
+  EXPECT_EQ(reader.Shape("/quads/y"), (std::vector<std::uint64_t>{3, 2, 3}));
+  const std::vector<double> rows = reader.ReadDoubles("/quads/y");
+  EXPECT_EQ(rows[6 + 4], 5.0);  // row 1, quad 1, component y.
+}
+
+// Conflicting periods in one group and the reserved name "t" are rejected.
+TEST(Hdf5LoggerTest, RejectsInconsistentGroups) {
+  TempDir dir("logger_reject");
+  auto file = std::make_shared<Hdf5File>(dir.File("run.h5"));
+  DiagramBuilder builder;
+  auto& sine = builder.AddSystem<Sine>("sine", 1.0, 1.0, 0.0, 1);
+  Hdf5LoggerBuilder logs(file);
+  logs.Log(sine.GetOutputPort("y"), 0.1);
+  EXPECT_THROW(logs.Log(sine.GetOutputPort("y"), 0.2, "sine", "y2"), std::invalid_argument);
+  EXPECT_THROW(logs.Log(sine.GetOutputPort("y"), 0.1), std::invalid_argument);
+  EXPECT_THROW(Hdf5Logger(file, {Hdf5LogGroup{"g", 0.1, {{"t", VectorSignal(1)}}}}),
+               std::invalid_argument);
+  EXPECT_THROW(Hdf5Logger(file, {Hdf5LogGroup{"h", std::nan(""), {{"x", VectorSignal(1)}}}}),
+               std::invalid_argument);
+  file->Close("ok");
+}
+
+}  // namespace
+}  // namespace slung
