@@ -17,3 +17,13 @@ target_include_directories(simbody_sundials_coexistence_test PRIVATE ${Simbody_I
 target_link_libraries(simbody_sundials_coexistence_test
   PRIVATE slung_sundials ${Simbody_LIBRARIES} ${CMAKE_DL_LIBS} GTest::gtest_main)
 gtest_discover_tests(simbody_sundials_coexistence_test)
+
+# slung_hdf5 tests (HDF5 files, logger; h5py cross-check through /usr/bin/python3).
+add_executable(hdf5_file_test hdf5_file_test.cc)
+target_link_libraries(hdf5_file_test PRIVATE slung_hdf5 GTest::gtest_main)
+target_compile_definitions(hdf5_file_test PRIVATE
+  SLUNG_TEST_PROJECT_VERSION="${PROJECT_VERSION}" SLUNG_TEST_GIT_SHA="${SLUNG_GIT_SHA}")
+gtest_discover_tests(hdf5_file_test)
+add_executable(hdf5_logger_test hdf5_logger_test.cc)
+target_link_libraries(hdf5_logger_test PRIVATE slung_hdf5 slung_primitives GTest::gtest_main)
+gtest_discover_tests(hdf5_logger_test)
