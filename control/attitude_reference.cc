@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include <Eigen/Geometry>
+
 namespace slung::control {
 
 AttitudeReference CalcAttitudeReference(const Eigen::Vector3d& f_v, double yaw_rad,
