@@ -641,4 +641,14 @@ void SimbodySlungLoadPlant::HandleTaut(Context* context, int j) const {
   }
 }
 
+void SimbodySlungLoadPlant::CalcQuadKinematics(const Context& context,
+                                               std::vector<Eigen::Vector3d>* p_I_m,
+                                               std::vector<Eigen::Vector3d>* v_I_mps) const {
+  p_I_m->resize(num_quads());
+  v_I_mps->resize(num_quads());
+  for (int j = 0; j < num_quads(); ++j) {
+    CalcQuadrotorKinematics(context, j, &(*p_I_m)[j], &(*v_I_mps)[j]);
+  }
+}
+
 }  // namespace slung::plant

@@ -50,10 +50,10 @@ namespace slung::plant {
 /// - discrete group 0 (kInextensible only), size N: 1 while cable j is taut,
 ///   0 while slack. Default: all taut, the AtRest state.
 ///
-/// Ports: those of SlungLoadPlantBase. The base builds quad_position,
-/// quad_velocity, cable_vector and energy from GetState, i.e. with ‖L_j‖ = l_j;
-/// for a slack or stretched cable use CalcQuadrotorKinematics and
-/// CalcTotalEnergy, which read the Simbody bodies. A state set with every
+/// Ports: those of SlungLoadPlantBase. quad_position, quad_velocity,
+/// cable_vector and energy read the Simbody bodies, so they are exact for
+/// slack and stretched cables; cable_tip (r_j) is the x,y part of the actual
+/// cable vector. A state set with every
 /// cable taut while a rod is already in compression stays taut (a witness
 /// needs a crossing); SetState callers should start from tension > 0.
 ///
@@ -77,6 +77,11 @@ class SimbodySlungLoadPlant final : public SlungLoadPlantBase {
                                          const SlungLoadInput& input) const override;
   std::vector<bool> CableTaut(const Context& context) const override;
   double CalcElasticEnergy(const Context& context) const override;
+  /// Exact for slack and stretched cables (reads the Simbody bodies).
+  using SlungLoadPlantBase::CalcQuadKinematics;
+  void CalcQuadKinematics(const Context& context, std::vector<Eigen::Vector3d>* p_I_m,
+                          std::vector<Eigen::Vector3d>* v_I_mps) const override;
+  double CalcEnergy(const Context& context) const override { return CalcTotalEnergy(context); }
 
   bool has_state_projection() const override { return true; }
   /// Simbody's projectQ then projectU (quaternion norms and active rods) to

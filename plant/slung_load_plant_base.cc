@@ -75,7 +75,7 @@ SlungLoadPlantBase::SlungLoadPlantBase(std::string name, SlungLoadDescription de
       "quad_position", SignalInfo{{n, 3}, "m", fI, "quadrotor CM positions x_qj"},
       [this, n](const Context& c, Eigen::VectorXd* y) {
         std::vector<Eigen::Vector3d> p, v;
-        CalcQuadKinematics(GetState(c), &p, &v);
+        CalcQuadKinematics(c, &p, &v);
         for (int j = 0; j < n; ++j) y->segment<3>(3 * j) = p[j];
       },
       F::kStateOnly);
@@ -83,7 +83,7 @@ SlungLoadPlantBase::SlungLoadPlantBase(std::string name, SlungLoadDescription de
       "quad_velocity", SignalInfo{{n, 3}, "m/s", fI, "quadrotor CM velocities v_qj"},
       [this, n](const Context& c, Eigen::VectorXd* y) {
         std::vector<Eigen::Vector3d> p, v;
-        CalcQuadKinematics(GetState(c), &p, &v);
+        CalcQuadKinematics(c, &p, &v);
         for (int j = 0; j < n; ++j) y->segment<3>(3 * j) = v[j];
       },
       F::kStateOnly);
@@ -121,8 +121,16 @@ SlungLoadPlantBase::SlungLoadPlantBase(std::string name, SlungLoadDescription de
   DeclareOutputPort(
       "cable_vector", SignalInfo{{n, 3}, "m", fI, "cable vector L_j, anchor to quad attachment"},
       [this, n](const Context& c, Eigen::VectorXd* y) {
+        // L_j = attachment point − anchor, from the exact quad kinematics.
         const SlungLoadState s = GetState(c);
-        for (int j = 0; j < n; ++j) y->segment<3>(3 * j) = CableVector(s, j);
+        std::vector<Eigen::Vector3d> p, v;
+        CalcQuadKinematics(c, &p, &v);
+        const Eigen::Matrix3d R_IP = s.q_IP.normalized().toRotationMatrix();
+        for (int j = 0; j < n; ++j) {
+          const auto& q = description_.quads[j];
+          y->segment<3>(3 * j) = p[j] + s.q_Ij[j].normalized() * q.attachment_B_m -
+                                 s.p_IP_I_m - R_IP * q.anchor_P_m;
+        }
       },
       F::kStateOnly);
   DeclareOutputPort(
@@ -135,7 +143,7 @@ SlungLoadPlantBase::SlungLoadPlantBase(std::string name, SlungLoadDescription de
   DeclareOutputPort(
       "energy", SignalInfo{{1}, "J", fI, "kinetic + gravitational (NED, -g*sum(m z)) + elastic energy"},
       [this](const Context& c, Eigen::VectorXd* y) {
-        (*y)(0) = CalcMechanicalEnergy(GetState(c)) + CalcElasticEnergy(c);
+        (*y)(0) = CalcEnergy(c);
       },
       F::kStateOnly);
   DeclareOutputPort(
@@ -170,6 +178,16 @@ SlungLoadPlantBase::SlungLoadPlantBase(std::string name, SlungLoadDescription de
 }
 
 double SlungLoadPlantBase::CalcElasticEnergy(const Context&) const { return 0.0; }
+
+void SlungLoadPlantBase::CalcQuadKinematics(const Context& context,
+                                            std::vector<Eigen::Vector3d>* p_I_m,
+                                            std::vector<Eigen::Vector3d>* v_I_mps) const {
+  CalcQuadKinematics(GetState(context), p_I_m, v_I_mps);
+}
+
+double SlungLoadPlantBase::CalcEnergy(const Context& context) const {
+  return CalcMechanicalEnergy(GetState(context)) + CalcElasticEnergy(context);
+}
 
 SlungLoadInput SlungLoadPlantBase::EvalInputs(const Context& context) const {
   const int n = num_quads();

@@ -52,6 +52,14 @@ class SlungLoadPlantBase : public LeafSystem {
   virtual std::vector<bool> CableTaut(const Context& context) const = 0;
   /// Energy stored in elastic cables, J (0 for rigid cables).
   virtual double CalcElasticEnergy(const Context& context) const;
+  /// Quad CM positions and velocities (F_I) at the context's state. The default
+  /// maps GetState, which assumes ‖L_j‖ = l_j; plants whose cables can be slack
+  /// or stretched override it with their exact kinematics.
+  virtual void CalcQuadKinematics(const Context& context, std::vector<Eigen::Vector3d>* p_I_m,
+                                  std::vector<Eigen::Vector3d>* v_I_mps) const;
+  /// Total energy output: kinetic + gravitational + elastic, J. The default
+  /// uses GetState (taut cables); override for exact values with slack cables.
+  virtual double CalcEnergy(const Context& context) const;
 
   /// The inputs currently seen by this plant, as a struct.
   SlungLoadInput EvalInputs(const Context& context) const;

@@ -54,30 +54,18 @@ struct Simulator::Impl {
   bool has_projection = false;
   sundials::Method method = sundials::Method::kCvodeBdf;
   std::unique_ptr<sundials::OdeIntegrator> integrator;
-  sundials::Statistics integrator_base;  // accumulated over restarts
   bool needs_reset = true;
-  bool integrator_started = false;
   Eigen::VectorXd x;
+  long own_projections = 0;  // projections the Simulator applied itself
   std::string rhs_error;  // last recoverable RHS failure (e.g. invalid state)
 };
 
 namespace {
 constexpr double kTimeEps = 1e-12;
 
+
 double Slack(double t) { return kTimeEps * std::max(1.0, std::abs(t)); }
 
-sundials::Statistics Add(const sundials::Statistics& a, const sundials::Statistics& b) {
-  sundials::Statistics s;
-  s.steps = a.steps + b.steps;
-  s.rhs_evaluations = a.rhs_evaluations + b.rhs_evaluations;
-  s.jacobian_evaluations = a.jacobian_evaluations + b.jacobian_evaluations;
-  s.error_test_failures = a.error_test_failures + b.error_test_failures;
-  s.nonlinear_convergence_failures = a.nonlinear_convergence_failures + b.nonlinear_convergence_failures;
-  s.root_evaluations = a.root_evaluations + b.root_evaluations;
-  s.projections = a.projections + b.projections;
-  s.reinitializations = a.reinitializations + b.reinitializations;
-  return s;
-}
 }  // namespace
 
 Simulator::Simulator(const System& system, std::unique_ptr<Context> context,
@@ -123,12 +111,18 @@ SimulatorStatus Simulator::AdvanceTo(double boundary_time_s) {
   auto finish = [&](SimulatorStatus status) {
     status.time_s = context_->get_time();
     if (m.integrator) {
-      const sundials::Statistics s = Add(m.integrator_base, m.integrator->statistics());
+      // The wrapper's counters are cumulative over restarts.
+      const sundials::Statistics s = m.integrator->statistics();
       stats_.steps = s.steps;
       stats_.rhs_evaluations = s.rhs_evaluations;
       stats_.jacobian_evaluations = s.jacobian_evaluations;
       stats_.error_test_failures = s.error_test_failures;
       stats_.root_evaluations = s.root_evaluations;
+      stats_.projections = s.projections + 
+                          // CVODE BDF counts its own calls of the projection callback.
+                          (m.has_projection && m.method == sundials::Method::kCvodeBdf
+                               ? 0
+                               : m.own_projections);
     }
     stats_.wall_time_s =
         wall_before +
@@ -190,7 +184,7 @@ SimulatorStatus Simulator::AdvanceTo(double boundary_time_s) {
                                      error ? &err : nullptr) && ok;
       if (error) error->segment(leaf.offset, leaf.size) = err;
     }
-    ++stats_.projections;
+    ++m.own_projections;
     return ok;
   };
 
@@ -256,9 +250,6 @@ SimulatorStatus Simulator::AdvanceTo(double boundary_time_s) {
       options.use_error_control = config_.use_error_control;
       m.integrator = sundials::OdeIntegrator::Create(options);
     }
-    if (m.integrator_started) {
-      m.integrator_base = Add(m.integrator_base, m.integrator->statistics());
-    }
     // The problem's callbacks capture this call's locals: hand them over once
     // per AdvanceTo, then restart cheaply.
     if (!problem_installed) {
@@ -267,7 +258,6 @@ SimulatorStatus Simulator::AdvanceTo(double boundary_time_s) {
     } else {
       m.integrator->Reinitialize(context_->get_time(), m.x.data());
     }
-    m.integrator_started = true;
     ++stats_.integrator_restarts;
     m.needs_reset = false;
   };
@@ -378,7 +368,6 @@ SimulatorStatus Simulator::AdvanceTo(double boundary_time_s) {
       scatter(t_reached, m.x.data());
       if (outcome == sundials::StepOutcome::kRootFound) {
         const std::vector<int> found = m.integrator->roots_found();
-        bool handled = false;
         for (size_t i = 0; i < found.size(); ++i) {
           if (found[i] == 0) continue;
           const WitnessFunction& w = *m.witnesses[i].witness;
@@ -388,14 +377,14 @@ SimulatorStatus Simulator::AdvanceTo(double boundary_time_s) {
           if (!match) continue;
           w.handler(m.leaves[m.witnesses[i].leaf].context);
           ++stats_.witness_triggers;
-          handled = true;
         }
-        if (handled) m.needs_reset = true;
+        // Restart also after a crossing in the other direction: a guard left
+        // at zero would otherwise make CVODE report a root "at and very near t".
+        m.needs_reset = true;
       } else if (m.has_projection && m.method == sundials::Method::kArkodeErk) {
         // ERKStep has no projection hook: project after every step and restart.
         project_all(nullptr);
         gather();
-        m.integrator_base = Add(m.integrator_base, m.integrator->statistics());
         m.integrator->Reinitialize(context_->get_time(), m.x.data());
       }
       if (!check_after_step(&status)) return finish(status);
