@@ -5,3 +5,8 @@ foreach(name control_configuration_test path_test virtual_control_law_test attit
   target_link_libraries(${name} PRIVATE slung_control GTest::gtest_main GTest::gmock)
   gtest_discover_tests(${name})
 endforeach()
+
+add_executable(closed_loop_kane_test closed_loop_kane_test.cc)
+target_link_libraries(closed_loop_kane_test PRIVATE slung_control slung_estimation slung_primitives
+                      slung_plant GTest::gtest_main)
+gtest_discover_tests(closed_loop_kane_test)
