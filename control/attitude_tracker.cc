@@ -38,6 +38,11 @@ AttitudeTracker::AttitudeTracker(std::string name, plant::SlungLoadDescription m
                                 std::to_string(config_.max_thrust_N) +
                                 "; give a limit > 0 or +inf for none");
   }
+  if (!(config_.max_desired_rate_radps > 0.0)) {
+    throw std::invalid_argument("AttitudeTracker: max_desired_rate_radps = " +
+                                std::to_string(config_.max_desired_rate_radps) +
+                                "; give a limit > 0 or +inf for none");
+  }
   if (!config_.initial_thrust_N.empty() && static_cast<int>(config_.initial_thrust_N.size()) != n) {
     throw std::invalid_argument("AttitudeTracker: initial_thrust_N has " +
                                 std::to_string(config_.initial_thrust_N.size()) +
@@ -141,7 +146,10 @@ void AttitudeTracker::Update(const Context& context, DiscreteValues* next) const
       } else {
         const Eigen::Matrix3d R_prev = MatrixFromRowMajor(ref, at);
         const Eigen::Vector3d w_prev = ref.segment<3>(at + 9);
-        const Eigen::Vector3d w_new = LogSO3(R_prev.transpose() * a.R_Ij_d) / dt;
+        Eigen::Vector3d w_new = LogSO3(R_prev.transpose() * a.R_Ij_d) / dt;
+        if (w_new.norm() > config_.max_desired_rate_radps) {
+          w_new *= config_.max_desired_rate_radps / w_new.norm();
+        }
         ref.segment<3>(at + 9) = w_new;
         ref.segment<3>(at + 12) = (w_new - w_prev) / dt;
       }

@@ -24,6 +24,11 @@ struct AttitudeTrackerConfig {
   /// hover share (m_j + m_p/N) g. It is what a system sampling `thrust` at t = 0
   /// (e.g. UdeEstimator) sees.
   std::vector<double> initial_thrust_N;
+  /// Limit on ‖ω_d,j‖ (rad/s) applied to each raw backward difference before
+  /// ω̇_d,j is differenced from the limited values; +inf (default) keeps the
+  /// paper's raw differences. A step in R_d (e.g. the 90° yaw step at P3)
+  /// otherwise gives ω_d = angle/T_s for one outer period (157 rad/s at 100 Hz).
+  double max_desired_rate_radps = std::numeric_limits<double>::infinity();
 };
 
 /// Inner loop: attitude reference Eq. (19) and the AGAS attitude tracker
@@ -39,7 +44,8 @@ struct AttitudeTrackerConfig {
 /// the `reference_sample_time` input (PathFollowingController's `sample_time`);
 /// with Δt the difference of successive sample times,
 ///   ω_d[k] = vee(log(R_d[k−1]ᵀ R_d[k]))/Δt, ω̇_d[k] = (ω_d[k] − ω_d[k−1])/Δt,
-/// both 0 at the first sample. While the sample time is negative (the outer
+/// both 0 at the first sample; optionally ω_d[k] is scaled down to
+/// ‖ω_d‖ ≤ max_desired_rate_radps (interpretation, off by default). While the sample time is negative (the outer
 /// loop has not updated yet) the tracker follows R_d of the `virtual_force`
 /// input with ω_d = ω̇_d = 0 and does not count it as a sample.
 ///

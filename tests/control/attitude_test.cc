@@ -1,4 +1,6 @@
 #include <cmath>
+#include <cstdio>
+#include <limits>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -138,6 +140,8 @@ TEST(AttitudeTracker, ConvergesFrom150Degrees) {
   }
   for (int j = 0; j < 3; ++j) {
     const double angle = LogSO3(R_d.transpose() * bodies[j].q.toRotationMatrix()).norm();
+    std::printf("quad %d: attitude error after 60 s = %.3e rad, |w| = %.3e rad/s\n", j, angle,
+                bodies[j].w.norm());
     EXPECT_LT(angle, 1e-6) << "quad " << j;
     EXPECT_LT(bodies[j].w.norm(), 1e-6) << "quad " << j;
   }
@@ -181,6 +185,37 @@ TEST(AttitudeTracker, DesiredRateDifferencedAtOuterRate) {
       EXPECT_LT((w_d - w_exact).norm(), 1e-10) << "k = " << k;
       if (sample >= 2) EXPECT_LT(ref.segment<3>(12).norm(), 1e-8) << "k = " << k;
     }
+  }
+}
+
+// A 90° yaw step differenced raw gives ω_d = (π/2)/T_s about the body z axis; the optional
+// rate limit scales it down to the limit in the same direction.
+TEST(AttitudeTracker, DesiredRateLimit) {
+  const plant::SlungLoadDescription d = plant::Table1Description();
+  for (const double limit : {std::numeric_limits<double>::infinity(), 5.0}) {
+    AttitudeTrackerConfig config;
+    config.max_desired_rate_radps = limit;
+    const AttitudeTracker tracker("tracker", d, config);
+    auto context = tracker.CreateDefaultContext();
+    Eigen::VectorXd q(12), f_v(9);
+    for (int j = 0; j < 3; ++j) {
+      q.segment<4>(4 * j) << 1, 0, 0, 0;
+      f_v.segment<3>(3 * j) << 0, 0, -20;
+    }
+    tracker.GetInputPort("virtual_force").FixValue(context.get(), f_v);
+    tracker.GetInputPort("quad_quaternion").FixValue(context.get(), q);
+    tracker.GetInputPort("quad_angular_velocity").FixValue(context.get(), Eigen::VectorXd::Zero(9));
+    for (int k = 0; k < 2; ++k) {
+      tracker.GetInputPort("quad_yaw_command")
+          .FixValue(context.get(), Eigen::VectorXd::Constant(3, k * M_PI / 2));
+      tracker.GetInputPort("reference_sample_time")
+          .FixValue(context.get(), Eigen::VectorXd::Constant(1, 0.01 * k));
+      RunUpdate(tracker, context.get());
+    }
+    const Eigen::Vector3d w_d =
+        tracker.GetOutputPort("desired_angular_velocity").Eval(*context).head<3>();
+    const double expected = std::min(limit, M_PI / 2 / 0.01);
+    EXPECT_LT((w_d - Eigen::Vector3d(0, 0, expected)).norm(), 1e-9 * expected) << limit;
   }
 }
 
