@@ -78,7 +78,11 @@ class KaneSlungLoadModel : public SlungLoadPlantBase {
   int quad_angular_velocity_index(int j) const { return 13 + 8 * num_quads() + 3 * j; }
   int num_generalized_speeds() const { return 6 + 2 * num_quads(); }
 
+  /// Quaternions are returned normalized.
   SlungLoadState GetState(const Context& context) const override;
+  /// Stores normalized quaternions. Throws std::invalid_argument for wrong
+  /// vector sizes, non-finite values, a zero quaternion, or |r_j| >= l_j
+  /// ("cable 2: |r_j| = 1 m >= l_j = 0.98 m; ...").
   void SetState(Context* context, const SlungLoadState& state) const override;
   SlungLoadAcceleration CalcAcceleration(const Context& context,
                                          const SlungLoadInput& input) const override;

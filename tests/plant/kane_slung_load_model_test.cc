@@ -12,6 +12,8 @@
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
 
+#include "simulator.h"
+
 namespace slung::plant {
 namespace {
 
@@ -541,6 +543,56 @@ TEST(KaneSlungLoadModelTest, ProjectStateNormalizesQuaternions) {
   EXPECT_GT(err.segment<4>(plant.payload_quaternion_index()).norm(), 1e-6);
   context->get_mutable_continuous_state().segment<4>(plant.quad_quaternion_index(0)).setZero();
   EXPECT_FALSE(plant.ProjectState(context.get(), 1e-10, nullptr));
+}
+
+// In the Simulator (CVODE BDF with projection), free fall conserves energy and the quaternions stay unit.
+TEST(KaneSlungLoadModelTest, SimulatorConservesEnergyWithProjection) {
+  const SlungLoadDescription d = Table1Description();
+  KaneSlungLoadModel plant("kane", d);
+  auto context = plant.CreateDefaultContext();
+  std::mt19937 rng(900);
+  const SlungLoadState s0 = RandomState(d, rng, 0.4, 0.15);
+  plant.SetState(context.get(), s0);
+  FixInputs(plant, context.get(), SlungLoadInput::Zero(3));
+  const double e0 = plant.GetOutputPort("energy").Eval(*context)(0);
+  double ke0 = 0.5 * d.payload_mass_kg * s0.v_IP_I_mps.squaredNorm();
+  const FullKinematics k0 = ToFullCoordinates(d, s0);
+  for (int j = 0; j < 3; ++j) ke0 += 0.5 * d.quads[j].mass_kg * k0.v_q_I[j].squaredNorm();
+  SimulatorConfig config;
+  config.accuracy = 1e-10;
+  Simulator simulator(plant, std::move(context), config);
+  const SimulatorStatus status = simulator.AdvanceTo(2.0);
+  ASSERT_TRUE(status.succeeded()) << status.ToString();
+  const Context& c = simulator.get_context();
+  const double drift = std::abs(plant.GetOutputPort("energy").Eval(c)(0) - e0) / ke0;
+  std::printf("Simulator (cvode_bdf, accuracy 1e-10): energy drift / KE0 = %.3e, %ld projections\n",
+              drift, simulator.statistics().projections);
+  EXPECT_LT(drift, 1e-6);
+  EXPECT_GT(simulator.statistics().projections, 0);
+  const VectorXd& x = c.get_continuous_state();
+  EXPECT_NEAR(x.segment<4>(plant.payload_quaternion_index()).norm(), 1.0, 1e-12);
+  for (int j = 0; j < 3; ++j) {
+    EXPECT_NEAR(x.segment<4>(plant.quad_quaternion_index(j)).norm(), 1.0, 1e-12);
+  }
+}
+
+// A cable swung past the horizontal makes the Simulator fail (not continue) at the validity limit.
+TEST(KaneSlungLoadModelTest, SimulatorFailsWhenCableReachesHorizontal) {
+  KaneSlungLoadModel plant("kane", Table1Description());
+  auto context = plant.CreateDefaultContext();
+  SlungLoadState s = SlungLoadState::AtRest(3);
+  s.r_I_m[0] = Vector2d(0.8, 0.0);
+  s.v_I_mps[0] = Vector2d(5.0, 0.0);  // outward: reaches |r_1| = l within ~0.05 s
+  plant.SetState(context.get(), s);
+  FixInputs(plant, context.get(), SlungLoadInput::Zero(3));
+  Simulator simulator(plant, std::move(context));
+  const SimulatorStatus status = simulator.AdvanceTo(1.0);
+  std::printf("horizontal cable: %s\n", status.ToString().c_str());
+  EXPECT_EQ(status.outcome, SimulatorStatus::Outcome::kFailed);
+  EXPECT_LT(status.time_s, 0.2);
+  EXPECT_NE(status.ToString().find("cable 1"), std::string::npos) << status.ToString();
+  const SlungLoadState last = plant.GetState(simulator.get_context());
+  EXPECT_LT(last.r_I_m[0].norm(), 0.98);
 }
 
 }  // namespace
