@@ -17,10 +17,15 @@ add_library(slung_experiments OBJECT
   plant_factory.cc
   slung_load_diagram.cc
   hover_perturbed_experiment.cc
+  plant_comparison.cc
+  closed_loop_config.cc
+  closed_loop_diagram.cc
+  sec5_experiment.cc
 )
 target_include_directories(slung_experiments PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(slung_experiments
-  PUBLIC slung_hdf5 slung_systems slung_primitives slung_plant CLI11::CLI11
+  PUBLIC slung_hdf5 slung_systems slung_primitives slung_plant slung_control slung_estimation
+         CLI11::CLI11
   PRIVATE ${Simbody_LIBRARIES})
 target_include_directories(slung_experiments PRIVATE ${Simbody_INCLUDE_DIR})
 

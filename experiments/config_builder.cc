@@ -21,6 +21,11 @@ std::string Where(const std::string& source, const toml::node& node, bool lines)
   return source + ":" + std::to_string(begin.line);
 }
 
+std::string Article(const std::string& noun) {
+  const bool vowel = !noun.empty() && std::string("aeiou").find(noun[0]) != std::string::npos;
+  return (vowel ? "an " : "a ") + noun;
+}
+
 // Does `value` fit where the default is `like`? Integers fit floats.
 bool Compatible(const toml::node& like, const toml::node& value) {
   if (like.type() == value.type()) return true;
@@ -67,7 +72,7 @@ std::string TomlValueText(const toml::node& node) {
   std::ostringstream out;
   node.visit([&](auto&& n) {
     if constexpr (toml::is_table<decltype(n)>) {
-      out << "{" << n << "}";
+      out << "[table with keys " << Join(LeafKeyPaths(n)) << "]";
     } else {
       out << n;
     }
@@ -130,8 +135,8 @@ void ConfigBuilder::MergeInto(toml::table& target, const toml::table& overrides,
     }
     if (!Compatible(*existing, value)) {
       errors_.push_back(Where(source, value, lines) + ": key '" + path + "' = " + TomlValueText(value) +
-                        " is a " + TomlTypeName(value.type()) + "; expected a " +
-                        TomlTypeName(existing->type()) + " like the default " + path + " = " +
+                        " is " + Article(TomlTypeName(value.type())) + "; expected " +
+                        Article(TomlTypeName(existing->type())) + " like the default " + path + " = " +
                         TomlValueText(*existing));
       continue;
     }
@@ -147,8 +152,8 @@ void ConfigBuilder::MergeInto(toml::table& target, const toml::table& overrides,
           if (!Compatible(*like->get(0), *array->get(i))) {
             errors_.push_back(Where(source, value, lines) + ": key '" + path + "[" +
                               std::to_string(i) + "]' = " + TomlValueText(*array->get(i)) +
-                              " is a " + TomlTypeName(array->get(i)->type()) + "; expected a " +
-                              TomlTypeName(like->get(0)->type()));
+                              " is " + Article(TomlTypeName(array->get(i)->type())) +
+                              "; expected " + Article(TomlTypeName(like->get(0)->type())));
             ok = false;
           }
         }

@@ -47,6 +47,18 @@ void ConfigReader::Problem(const std::string& key, const std::string& message) c
   problems_->push_back(Path(key) + ": " + message);
 }
 
+void ConfigReader::CheckKnownKeys(const std::vector<std::string>& allowed) const {
+  for (auto&& [key, value] : table_) {
+    const std::string k(key.str());
+    bool known = false;
+    for (const auto& a : allowed) known = known || a == k;
+    if (known) continue;
+    std::string list;
+    for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+    Problem(k, "unknown key; valid keys here: " + list);
+  }
+}
+
 double ConfigReader::Number(const std::string& key, double fallback) const {
   const toml::node* node = table_.get(key);
   if (!node) return fallback;

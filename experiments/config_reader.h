@@ -38,8 +38,15 @@ class ConfigReader {
   /// The array of tables at `key` (empty when missing).
   std::vector<ConfigReader> TableArray(const std::string& key) const;
 
+  /// Reports every key of this table that `allowed` lacks (arrays of tables
+  /// are replaced whole by the config pipeline, so their elements' keys are
+  /// checked here).
+  void CheckKnownKeys(const std::vector<std::string>& allowed) const;
+
   void Problem(const std::string& key, const std::string& message) const;
-  std::string Path(const std::string& key) const { return prefix_.empty() ? key : prefix_ + "." + key; }
+  std::string Path(const std::string& key) const {
+    return key.empty() ? prefix_ : prefix_.empty() ? key : prefix_ + "." + key;
+  }
 
  private:
   const toml::table& table_;

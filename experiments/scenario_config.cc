@@ -148,6 +148,9 @@ ScenarioConfig ParseScenario(const toml::table& table, std::vector<std::string>*
   const std::vector<ConfigReader> quads = root.TableArray("quadrotor");
   if (quads.empty()) root.Problem("quadrotor", "no [[quadrotor]] tables; give at least one");
   for (const ConfigReader& q : quads) {
+    q.CheckKnownKeys({"mass_kg", "inertia_kgm2", "anchor_m", "attachment_m", "cable_length_m",
+                      "initial_cable_tip_m", "initial_cable_tip_velocity_mps", "initial_euler_deg",
+                      "initial_angular_velocity_radps"});
     plant::QuadrotorDescription qd;
     qd.mass_kg = q.Number("mass_kg", qd.mass_kg);
     qd.inertia_B_kgm2 = q.Inertia("inertia_kgm2", qd.inertia_B_kgm2);

@@ -23,7 +23,7 @@ SlungLoadParts AddSlungLoadParts(const ScenarioConfig& scenario, DiagramBuilder*
     auto& source = builder->AddSystem<BandLimitedWhiteNoise>(
         "noise", 3 + 3 * n, scenario.noise_sample_period_s, scenario.NoiseStdDev(), scenario.seed);
     noise = &source.get_output_port(0);
-    logs->Log(*noise, scenario.noise_sample_period_s, "noise", "force_N");
+    if (logs) logs->Log(*noise, scenario.noise_sample_period_s, "noise", "force_N");
   }
   builder->Connect(*noise, parts.disturbance->GetInputPort("noise"));
   builder->Connect(parts.disturbance->GetOutputPort("payload_force"),
@@ -32,6 +32,7 @@ SlungLoadParts AddSlungLoadParts(const ScenarioConfig& scenario, DiagramBuilder*
                    parts.plant->GetInputPort("disturbance_payload_torque"));
   builder->Connect(parts.disturbance->GetOutputPort("quad_force"),
                    parts.plant->GetInputPort("disturbance_quad_force"));
+  if (!logs) return parts;
   for (int i = 0; i < parts.plant->num_output_ports(); ++i) {
     logs->Log(parts.plant->get_output_port(i), scenario.log_period_s);
   }

@@ -15,7 +15,8 @@ namespace slung::experiments {
 /// disturbance source ("disturbance") fed by seeded band-limited white noise
 /// ("noise"), wired to the plant's disturbance inputs, and every plant output
 /// logged at the scenario's log period into /plant/<port>. The plant's thrust
-/// and torque inputs are left for the caller to connect.
+/// and torque inputs are left for the caller to connect. `logs` may be null
+/// (nothing logged).
 struct SlungLoadParts {
   plant::SlungLoadPlantBase* plant = nullptr;
   DisturbanceSource* disturbance = nullptr;

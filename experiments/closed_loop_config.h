@@ -1,0 +1,38 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <toml++/toml.h>
+
+#include "attitude_tracker.h"
+#include "path.h"
+#include "path_following_controller.h"
+#include "scenario_config.h"
+#include "ude_estimator.h"
+
+namespace slung::experiments {
+
+/// The controller side of a closed-loop experiment: the path, the outer loop
+/// (virtual control force + equilibrium lift), the UDE estimator, the inner
+/// attitude loop, and the controller's model of the plant (which may differ
+/// from the true plant, e.g. Sec. VI scenario C's unmodelled 200 g).
+struct ClosedLoopConfig {
+  std::vector<control::PathSegment> segments;
+  control::PathOptions path_options;
+  control::PathFollowingControllerConfig controller;
+  control::AttitudeTrackerConfig attitude;
+  estimation::UdeEstimatorConfig estimator;
+  plant::SlungLoadDescription model;
+};
+
+/// [controller], [estimator], [attitude], [controller_model] and [path] with
+/// Sec. V defaults (Table 2 gains, Table 3 path per NOTES.md §11).
+toml::table DefaultClosedLoopTable();
+
+/// Parses the closed-loop tables of `table`; `scenario` supplies the true plant
+/// (the default controller model). Appends every problem to `problems`.
+ClosedLoopConfig ParseClosedLoop(const toml::table& table, const ScenarioConfig& scenario,
+                                 std::vector<std::string>* problems);
+
+}  // namespace slung::experiments

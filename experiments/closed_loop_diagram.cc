@@ -1,0 +1,92 @@
+#include "closed_loop_diagram.h"
+
+#include "diagram_builder.h"
+#include "hdf5_logger_builder.h"
+
+namespace slung::experiments {
+
+ClosedLoopDiagram BuildClosedLoopDiagram(const ScenarioConfig& scenario,
+                                         const ClosedLoopConfig& closed_loop,
+                                         std::shared_ptr<Hdf5File> file) {
+  DiagramBuilder builder;
+  std::unique_ptr<Hdf5LoggerBuilder> logs;
+  if (file) logs = std::make_unique<Hdf5LoggerBuilder>(file);
+  const SlungLoadParts parts = AddSlungLoadParts(scenario, &builder, logs.get());
+  ClosedLoopDiagram out;
+  out.plant = parts.plant;
+  auto& plant = *parts.plant;
+
+  control::Path path(closed_loop.segments, closed_loop.path_options);
+  auto& estimator =
+      builder.AddSystem<estimation::UdeEstimator>("estimator", closed_loop.model, closed_loop.estimator);
+  auto& controller = builder.AddSystem<control::PathFollowingController>(
+      "controller", closed_loop.model, path, closed_loop.controller);
+  auto& tracker =
+      builder.AddSystem<control::AttitudeTracker>("attitude_tracker", closed_loop.model, closed_loop.attitude);
+  auto& truth = builder.AddSystem<estimation::DisturbanceTruth>("disturbance_truth", scenario.description);
+  out.controller = &controller;
+  out.tracker = &tracker;
+  out.estimator = &estimator;
+  out.truth = &truth;
+
+  // Every input of a controller block named like a plant output is fed by it.
+  auto feed_from_plant = [&](const System& block) {
+    for (int i = 0; i < block.num_input_ports(); ++i) {
+      const InputPort& in = block.get_input_port(i);
+      if (plant.HasOutputPort(in.name())) builder.Connect(plant.GetOutputPort(in.name()), in);
+    }
+  };
+  feed_from_plant(estimator);
+  feed_from_plant(controller);
+  feed_from_plant(tracker);
+  for (const char* port : {"payload_rotation", "cable_tip"}) {
+    builder.Connect(plant.GetOutputPort(port), truth.GetInputPort(port));
+  }
+  builder.Connect(parts.disturbance->GetOutputPort("payload_force"),
+                  truth.GetInputPort("disturbance_payload_force"));
+  builder.Connect(parts.disturbance->GetOutputPort("payload_torque"),
+                  truth.GetInputPort("disturbance_payload_torque"));
+  builder.Connect(parts.disturbance->GetOutputPort("quad_force"),
+                  truth.GetInputPort("disturbance_quad_force"));
+
+  builder.Connect(tracker.GetOutputPort("thrust"), estimator.GetInputPort("thrust"));
+  for (const char* port : {"delta_T_hat", "delta_R_hat", "delta_perp_hat"}) {
+    builder.Connect(estimator.GetOutputPort(port), controller.GetInputPort(port));
+  }
+  for (const char* port : {"virtual_force", "quad_yaw_command"}) {
+    builder.Connect(controller.GetOutputPort(port), tracker.GetInputPort(port));
+  }
+  builder.Connect(controller.GetOutputPort("sample_time"), tracker.GetInputPort("reference_sample_time"));
+  builder.Connect(tracker.GetOutputPort("thrust"), plant.GetInputPort("thrust"));
+  builder.Connect(tracker.GetOutputPort("torque"), plant.GetInputPort("torque"));
+
+  if (logs) {
+    const double tc = closed_loop.controller.period_s;
+    const std::pair<const char*, const char*> controller_logs[] = {
+        {"segment_index", "segment"},        {"position_error", "path_error"},
+        {"velocity_error", "velocity_error"}, {"attitude_error", "attitude_error"},
+        {"virtual_force", "virtual_force"},   {"payload_yaw_command", "payload_yaw_command"},
+        {"equilibrium_lift", "equilibrium_lift"}, {"cable_tip_command", "cable_tip_command"},
+        {"filter_state", "filter_state"}};
+    for (const auto& [port, name] : controller_logs) {
+      logs->Log(controller.GetOutputPort(port), tc, "controller", name);
+    }
+    logs->Log(tracker.GetOutputPort("thrust"), tc, "controller", "lift");
+    logs->Log(tracker.GetOutputPort("torque"), tc, "controller", "torque");
+    for (int i = 0; i < tracker.num_output_ports(); ++i) {
+      logs->Log(tracker.get_output_port(i), closed_loop.attitude.period_s);
+    }
+    const double te = closed_loop.estimator.period_s;
+    for (const char* port : {"delta_T_hat", "delta_R_hat", "delta_perp_hat"}) {
+      logs->Log(estimator.GetOutputPort(port), te, "estimator", port);
+    }
+    for (const char* port : {"delta_T_true", "delta_R_true", "delta_perp_true"}) {
+      logs->Log(truth.GetOutputPort(port), te, "estimator", port);
+    }
+    logs->AddTo(&builder);
+  }
+  out.diagram = builder.Build("closed_loop");
+  return out;
+}
+
+}  // namespace slung::experiments

@@ -1,0 +1,52 @@
+#pragma once
+
+#include <memory>
+
+#include "attitude_tracker.h"
+#include "closed_loop_config.h"
+#include "diagram.h"
+#include "disturbance_truth.h"
+#include "hdf5_file.h"
+#include "path_following_controller.h"
+#include "slung_load_diagram.h"
+#include "ude_estimator.h"
+
+namespace slung::experiments {
+
+/// The closed loop of the paper, Fig. 2:
+///
+///   plant ──(sampled at 100 Hz)──► estimator (UDE) ──► controller (virtual force + lift)
+///     ▲                                                   │ f_v,j, ψ_j
+///     └── thrust f_j, torque τ_j ◄── attitude_tracker (500 Hz) ◄┘
+///
+/// Every controller block is a discrete system that samples its inputs at its
+/// own update times and holds its outputs (state-only ports) until the next
+/// update: the zero-order holds between the continuous plant and the discrete
+/// controller. Systems: "plant", "disturbance", "noise", "estimator",
+/// "controller", "attitude_tracker", "disturbance_truth" (Δ_T, Δ_R, Δ_⊥j
+/// computed from the disturbance inputs and the plant state), and the logger.
+///
+/// Logged (HDF5 group = system unless noted):
+/// - /plant/* and /disturbance/* at the scenario's log period;
+/// - /controller/* at the controller period: segment, path_error (e_p),
+///   velocity_error, attitude_error, virtual_force, payload_yaw_command,
+///   equilibrium_lift, cable_tip_command, filter_state, and the tracker's lift
+///   (thrust f_j) and torque sampled on the controller's time axis;
+/// - /attitude_tracker/* at the inner-loop period;
+/// - /estimator/* at the estimator period: delta_T_hat, delta_R_hat,
+///   delta_perp_hat and their truths delta_T_true, delta_R_true, delta_perp_true.
+struct ClosedLoopDiagram {
+  std::unique_ptr<Diagram> diagram;
+  plant::SlungLoadPlantBase* plant = nullptr;
+  control::PathFollowingController* controller = nullptr;
+  control::AttitudeTracker* tracker = nullptr;
+  estimation::UdeEstimator* estimator = nullptr;
+  estimation::DisturbanceTruth* truth = nullptr;
+};
+
+/// Builds the closed loop; logs into `file` (no logging when null).
+ClosedLoopDiagram BuildClosedLoopDiagram(const ScenarioConfig& scenario,
+                                         const ClosedLoopConfig& closed_loop,
+                                         std::shared_ptr<Hdf5File> file);
+
+}  // namespace slung::experiments

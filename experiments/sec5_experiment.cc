@@ -1,0 +1,47 @@
+#include "sec5_experiment.h"
+
+#include "closed_loop_diagram.h"
+#include "experiment_registry.h"
+#include "run_context.h"
+#include "simulator.h"
+
+namespace slung::experiments {
+
+std::string Sec5Experiment::description() const {
+  return "the paper's Sec. V path-following simulation (Tables 1-4): virtual force + UDE + "
+         "attitude tracker, Simbody or Kane plant";
+}
+
+toml::table Sec5Experiment::DefaultConfig() const {
+  toml::table t = DefaultScenarioTable(/*with_disturbances=*/true);
+  for (auto&& [k, v] : DefaultClosedLoopTable()) t.insert(k, v);
+  t.insert_or_assign("t_final_s", 100.0);
+  // The discrete loops restart the integrator every 2 ms: a one-step method
+  // restarts for free, where BDF falls back to order 1 (10x the cost here).
+  // 1 ms steps at most: the attitude loop runs at 500 Hz.
+  (*t["simulator"].as_table()).insert_or_assign("integration_scheme", "arkode_erk");
+  (*t["simulator"].as_table()).insert_or_assign("max_step_size", 0.001);
+  (*t["simulator"].as_table()).insert_or_assign("accuracy", 1e-6);
+  return t;
+}
+
+std::vector<std::string> Sec5Experiment::Validate(const toml::table& config) const {
+  std::vector<std::string> problems;
+  const ScenarioConfig scenario = ParseScenario(config, &problems);
+  ParseClosedLoop(config, scenario, &problems);
+  return problems;
+}
+
+int Sec5Experiment::Run(const toml::table& config, RunContext& context) const {
+  std::vector<std::string> problems;
+  const ScenarioConfig scenario = ParseScenario(config, &problems);
+  const ClosedLoopConfig closed_loop = ParseClosedLoop(config, scenario, &problems);
+  ClosedLoopDiagram loop = BuildClosedLoopDiagram(scenario, closed_loop, context.file());
+  Simulator simulator(*loop.diagram, scenario.simulator);
+  SetInitialState(scenario, *loop.diagram, *loop.plant, &simulator.get_mutable_context());
+  return context.Simulate(&simulator, scenario.t_final_s);
+}
+
+SLUNG_REGISTER_EXPERIMENT(Sec5Experiment);
+
+}  // namespace slung::experiments
