@@ -183,7 +183,9 @@ TEST(AttitudeTracker, DesiredRateDifferencedAtOuterRate) {
       EXPECT_LT(w_d.norm(), 1e-15) << "k = " << k;  // first sample and before: 0
     } else {
       EXPECT_LT((w_d - w_exact).norm(), 1e-10) << "k = " << k;
-      if (sample >= 2) EXPECT_LT(ref.segment<3>(12).norm(), 1e-8) << "k = " << k;
+      if (sample >= 2) {
+        EXPECT_LT(ref.segment<3>(12).norm(), 1e-8) << "k = " << k;
+      }
     }
   }
 }

@@ -145,7 +145,9 @@ void CheckConvergence(const RigidTranslation& traj, bool use_imu) {
                     err(i), norms(i), 100 * err(i) / norms(i));
       }
     }
-    if (k == 30000) EXPECT_LT(err.maxCoeff(), 1e-9 * norms.maxCoeff());
+    if (k == 30000) {
+      EXPECT_LT(err.maxCoeff(), 1e-9 * norms.maxCoeff());
+    }
   }
 }
 

@@ -1,1 +1,26 @@
 # tests for experiments
+add_executable(config_builder_test config_builder_test.cc)
+target_include_directories(config_builder_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/framework)
+target_link_libraries(config_builder_test PRIVATE slung_experiments GTest::gtest_main)
+gtest_discover_tests(config_builder_test)
+
+add_executable(simbody_pendulum_test simbody_pendulum_test.cc)
+target_include_directories(simbody_pendulum_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/framework)
+target_link_libraries(simbody_pendulum_test PRIVATE slung_experiments GTest::gtest_main)
+gtest_discover_tests(simbody_pendulum_test)
+
+# Runs the `slung` executable (exit codes, signals, files on disk).
+add_executable(slung_cli_test slung_cli_test.cc)
+target_include_directories(slung_cli_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/framework)
+target_link_libraries(slung_cli_test PRIVATE slung_hdf5 GTest::gtest_main)
+target_compile_definitions(slung_cli_test PRIVATE SLUNG_EXECUTABLE="$<TARGET_FILE:slung>")
+add_dependencies(slung_cli_test slung)
+gtest_discover_tests(slung_cli_test)
+
+# Table-driven rejection of bad command lines and configurations by `slung`.
+add_executable(cli_validation_test cli_validation_test.cc)
+target_include_directories(cli_validation_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/framework)
+target_link_libraries(cli_validation_test PRIVATE GTest::gtest_main)
+target_compile_definitions(cli_validation_test PRIVATE SLUNG_BINARY="$<TARGET_FILE:slung>")
+add_dependencies(cli_validation_test slung)
+gtest_discover_tests(cli_validation_test)

@@ -1,0 +1,325 @@
+// Table-driven checks of how `slung` rejects bad input: each row is a command
+// line (optionally with a config file), the expected exit code and a fragment
+// that the message on stderr must contain. A rejected `run` must not leave an
+// output file behind; a refused existing output must keep its bytes.
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <sys/wait.h>
+
+#include <gtest/gtest.h>
+
+#include "hdf5_test_util.h"
+
+namespace slung::experiments {
+namespace {
+
+namespace fs = std::filesystem;
+using slung::testing::TempDir;
+
+const std::string kSlung = SLUNG_BINARY;
+
+// One command line and the expected outcome. In `args`, "{CONFIG}" is
+// replaced by the path of a file holding `config_text`, "{OUT}" by a fresh
+// output path and "{DIR}" by the row's temp directory.
+struct Row {
+  std::string name;  // GoogleTest parameter name: letters, digits, '_'
+  std::vector<std::string> args;
+  std::string config_text;
+  int exit_code;
+  std::string stderr_fragment;
+  // When non-empty, {OUT} exists with these bytes before the run and must keep them.
+  std::string existing_output = "";
+  // When non-empty, {OUT}.partial exists with these bytes before the run.
+  std::string existing_partial = "";
+};
+
+std::ostream& operator<<(std::ostream& os, const Row& row) { return os << row.name; }
+
+std::string Quote(const std::string& arg) {
+  std::string q = "'";
+  for (char c : arg) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+std::string Replace(std::string text, const std::string& from, const std::string& to) {
+  for (size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size())) {
+    text.replace(at, from.size(), to);
+  }
+  return text;
+}
+
+std::string ReadAll(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+// A [[quadrotor]] table as `slung config hover-perturbed` prints it, with `extra` lines appended.
+std::string Quad(const std::string& anchor, const std::string& extra = "") {
+  return "[[quadrotor]]\nmass_kg = 1.63\ninertia_kgm2 = [0.1, 0.1, 0.2]\nanchor_m = " + anchor +
+         "\nattachment_m = [0.0, 0.0, 0.0]\ncable_length_m = 0.98\n"
+         "initial_cable_tip_m = [0.0, 0.0]\ninitial_cable_tip_velocity_mps = [0.0, 0.0]\n"
+         "initial_euler_deg = [0.0, 0.0, 0.0]\ninitial_angular_velocity_radps = [0.0, 0.0, 0.0]\n" +
+         extra;
+}
+const std::string kAnchor1 = "[1.085, 0.0, 0.0]";
+const std::string kAnchor2 = "[-0.5425, -0.9396, 0.0]";
+const std::string kAnchor3 = "[-0.5425, 0.9396, 0.0]";
+
+// Three Table 1 quadrotors; in quadrotor `j` (1-based) the first `from` becomes `to`.
+std::string QuadsWith(int j, const std::string& from, const std::string& to) {
+  const std::string anchors[3] = {kAnchor1, kAnchor2, kAnchor3};
+  std::string text;
+  for (int i = 1; i <= 3; ++i) {
+    std::string quad = Quad(anchors[i - 1]);
+    if (i == j) quad.replace(quad.find(from), from.size(), to);
+    text += quad;
+  }
+  return text;
+}
+
+// Three Table 1 quadrotors; `extra_first` is appended to the first one.
+std::string ThreeQuads(const std::string& extra_first) {
+  return Quad(kAnchor1, extra_first) + Quad(kAnchor2) + Quad(kAnchor3);
+}
+
+// `slung run hover-perturbed --out {OUT}` followed by `more`.
+std::vector<std::string> Hover(std::vector<std::string> more) {
+  std::vector<std::string> args{"run", "hover-perturbed", "--out", "{OUT}", "--t-final", "0.01"};
+  args.insert(args.end(), more.begin(), more.end());
+  return args;
+}
+
+std::vector<std::string> HoverFile(std::vector<std::string> more = {}) {
+  more.insert(more.begin(), {"--config", "{CONFIG}"});
+  return Hover(more);
+}
+
+const std::vector<Row>& Rows() {
+  static const std::vector<Row> rows = {
+      // Non-finite numbers (TOML allows nan and inf).
+      {"NanPayloadMass", Hover({"--set", "payload.mass_kg=nan"}), "", 65,
+       "key 'payload.mass_kg' = nan is not a finite number"},
+      {"InfPayloadMass", Hover({"--set", "payload.mass_kg=inf"}), "", 65,
+       "key 'payload.mass_kg' = inf is not a finite number"},
+      {"InfInInertiaArray", Hover({"--set", "payload.inertia_kgm2=[0.5, inf, 0.5]"}), "", 65,
+       "key 'payload.inertia_kgm2[1]' = inf is not a finite number"},
+      {"MinusInfInFileArray", HoverFile(),
+       "[payload]\ninitial_position_m = [0.0, -inf, -10.0]\n", 65,
+       "payload.initial_position_m[1]' = -inf is not a finite number"},
+      {"NanInQuadrotorTable", HoverFile(), QuadsWith(1, "mass_kg = 1.63", "mass_kg = nan"), 65,
+       "quadrotor[0].mass_kg' = nan is not a finite number"},
+      {"NanTFinalOption", Hover({"--t-final", "nan"}), "", 65,
+       "key 't_final_s' = nan is not a finite number"},
+      // Masses, inertias, cables.
+      {"ZeroPayloadMass", Hover({"--set", "payload.mass_kg=0"}), "", 65,
+       "payload.mass_kg = 0 kg; it must be finite and > 0"},
+      {"NegativePayloadMass", Hover({"--set", "payload.mass_kg=-1.3"}), "", 65,
+       "payload.mass_kg = -1.3 kg; it must be finite and > 0"},
+      {"ZeroQuadMass", HoverFile(), QuadsWith(1, "mass_kg = 1.63", "mass_kg = 0.0"),
+       65, "quadrotor[1].mass_kg = 0 kg; it must be finite and > 0"},
+      {"PayloadInertiaNotPositiveDefinite",
+       Hover({"--set", "payload.inertia_kgm2=[0.5, -0.5, 0.5]"}), "", 65,
+       "payload.inertia_kgm2 has principal moments [-0.5, 0.5, 0.5] kg*m^2; all must be > 0"},
+      {"PayloadInertiaZeroMoment", Hover({"--set", "payload.inertia_kgm2=[0.5, 0.0, 0.5]"}), "",
+       65, "all must be > 0 (positive definite)"},
+      {"QuadInertiaTable1Triangle", HoverFile(),
+       QuadsWith(1, "[0.1, 0.1, 0.2]", "[0.1, 0.1, 0.3]"), 65,
+       "quadrotor[1].inertia_kgm2 has principal moments [0.1, 0.1, 0.3] kg*m^2 that violate the "
+       "triangle inequality"},
+      {"PayloadInertiaNotSymmetric",
+       Hover({"--set", "payload.inertia_kgm2=[[0.5, 0.1, 0.0], [0.0, 0.5, 0.0], [0.0, 0.0, 0.5]]"}),
+       "", 65, "key 'payload.inertia_kgm2[0]' = [ 0.5, 0.1, 0.0 ] is an array; expected a float"},
+      {"ZeroCableLength", HoverFile(),
+       QuadsWith(1, "cable_length_m = 0.98", "cable_length_m = 0.0"),
+       65, "quadrotor[1].cable_length_m = 0 m; it must be finite and > 0"},
+      {"NegativeCableLength", HoverFile(),
+       QuadsWith(3, "cable_length_m = 0.98", "cable_length_m = -1.0"),
+       65, "quadrotor[3].cable_length_m = -1 m; it must be finite and > 0"},
+      {"CableTipAtLength", HoverFile(),
+       QuadsWith(1, "initial_cable_tip_m = [0.0, 0.0]", "initial_cable_tip_m = [0.98, 0.0]"),
+       65, "quadrotor[1].initial_cable_tip_m: |r_j| = 0.98 m must be < cable_length_m = 0.98 m"},
+      {"CableTipBeyondLength", HoverFile(),
+       QuadsWith(1, "initial_cable_tip_m = [0.0, 0.0]", "initial_cable_tip_m = [0.7, 0.7]"),
+       65, "must be < cable_length_m = 0.98 m"},
+      // Unknown keys and wrong types.
+      {"UnknownTopLevelKeySet", Hover({"--set", "bogus=1"}), "", 65,
+       "unknown key 'bogus'; valid keys: t_final_s"},
+      {"UnknownNestedKeySet", Hover({"--set", "payload.mas_kg=1.3"}), "", 65,
+       "unknown key 'payload.mas_kg'; valid keys in [payload]: payload.mass_kg"},
+      {"UnknownKeyInFileWithLine", HoverFile(), "t_final_s = 1.0\n\n[cable]\nstifness = 3.0\n", 65,
+       ":4: unknown key 'cable.stifness'"},
+      {"UnknownKeyInQuadrotorTable", HoverFile(), ThreeQuads("thrust_scale = 2.0\n"), 65,
+       "thrust_scale"},
+      {"StringForNumberSet", Hover({"--set", "payload.mass_kg=heavy"}), "", 65,
+       "key 'payload.mass_kg' = \"heavy\" is a string; expected a float"},
+      {"StringForNumberInFile", HoverFile(), "t_final_s = \"10\"\n", 65,
+       ":1: key 't_final_s' = \"10\" is a string; expected a float"},
+      {"StringInNumberArray", Hover({"--set", "payload.initial_position_m=[0, \"x\", -10]"}), "",
+       65, "key 'payload.initial_position_m[1]' = \"x\" is a string; expected a float"},
+      {"BooleanForTable", Hover({"--set", "payload=true"}), "", 65,
+       "key 'payload' = true is a boolean; expected a table"},
+      {"StringForQuadrotorTable", HoverFile(), "quadrotor = [\"a\", \"b\", \"c\"]\n", 65,
+       "key 'quadrotor[0]' = \"a\" is a string; expected a table"},
+      {"FloatSeed", Hover({"--seed", "1.5"}), "", 65,
+       "key 'seed' = 1.5 is a float; expected an integer"},
+      {"WrongLengthVector", Hover({"--set", "payload.initial_position_m=[0, 0]"}), "", 65,
+       "payload.initial_position_m: expected an array of 3 numbers"},
+      {"NoQuadrotors", HoverFile(), "quadrotor = []\n", 65, "give at least one"},
+      {"QuadForceCountMismatch", Hover({"--set", "disturbance.quad_force_N=[[0, 0, 0]]"}), "", 65,
+       "disturbance.quad_force_N: expected 3 3-vectors (one per [[quadrotor]])"},
+      // TOML syntax.
+      {"DuplicatedKeyInFile", HoverFile(), "t_final_s = 1.0\nseed = 2\nt_final_s = 2.0\n", 65,
+       ":3:1: TOML syntax error"},
+      {"DuplicatedTableInFile", HoverFile(),
+       "[payload]\nmass_kg = 1.0\n[noise]\nmode = \"off\"\n[payload]\nmass_kg = 2.0\n", 65,
+       ":5:"},
+      {"BrokenTomlInFile", HoverFile(), "[payload\nmass_kg = 1.0\n", 65, ":1:"},
+      // Time, accuracy, scheme, seed, plant.
+      {"ZeroTFinal", Hover({"--t-final", "0"}), "", 65, "t_final_s: = 0 s; it must be > 0"},
+      {"NegativeTFinalSet", Hover({"--set", "t_final_s=-5"}), "", 65,
+       "t_final_s: = -5 s; it must be > 0"},
+      {"ZeroAccuracy", Hover({"--set", "simulator.accuracy=0"}), "", 65,
+       "simulator.accuracy: = 0 (relative); it must be > 0"},
+      {"NegativeAccuracy", Hover({"--set", "simulator.accuracy=-1e-6"}), "", 65,
+       "simulator.accuracy: = -1e-06 (relative); it must be > 0"},
+      {"UnknownIntegrationScheme", Hover({"--set", "simulator.integration_scheme=rk4"}), "", 65,
+       "simulator.integration_scheme: = \"rk4\" is not one of \"cvode_bdf\", \"cvode_adams\", "
+       "\"arkode_erk\""},
+      {"FixedStepNeedsErk", Hover({"--set", "simulator.use_error_control=false"}), "", 65,
+       "use_error_control: = false is supported only with integration_scheme = \"arkode_erk\""},
+      {"NegativeSeed", Hover({"--seed", "-1"}), "", 65, "seed: = -1; give a seed >= 0"},
+      {"BadPlantName", Hover({"--set", "plant=drake"}), "", 65,
+       "plant: = \"drake\" is not one of \"simbody\", \"kane\""},
+      {"KaneWithAttachmentOffset", HoverFile({"--set", "plant=kane"}),
+       QuadsWith(1, "attachment_m = [0.0, 0.0, 0.0]", "attachment_m = [0.0, 0.0, 0.05]"),
+       65, "quadrotor[1].attachment_m must be [0, 0, 0] with plant = \"kane\""},
+      {"KaneWithElasticCable", Hover({"--set", "plant=kane", "--set", "cable.model=elastic"}), "",
+       65, "cable.model = \"elastic\" needs plant = \"simbody\""},
+      {"ZeroLogPeriod", Hover({"--set", "log_period_s=0"}), "", 65,
+       "log_period_s: = 0 s; it must be > 0"},
+      // Noise and disturbances.
+      {"ZeroNoiseSamplePeriod", Hover({"--set", "noise.sample_period_s=0"}), "", 65,
+       "noise.sample_period_s: = 0 s; it must be > 0"},
+      {"NegativeNoiseSamplePeriod",
+       Hover({"--set", "noise.mode=force", "--set", "noise.sample_period_s=-0.01"}), "", 65,
+       "noise.sample_period_s: = -0.01 s; it must be > 0"},
+      {"UnknownNoiseMode", Hover({"--set", "noise.mode=loud"}), "", 65,
+       "noise.mode: = \"loud\" is not one of \"off\", \"force\", \"simulink\""},
+      {"SinusoidOffBeforeOn",
+       Hover({"--set", "disturbance.sinusoid_on_s=5", "--set", "disturbance.sinusoid_off_s=2"}), "",
+       65, "disturbance.sinusoid_off_s: = 2 s is before sinusoid_on_s = 5 s"},
+      {"GustOffBeforeOn",
+       Hover({"--set", "disturbance.gust_on_s=3", "--set", "disturbance.gust_off_s=1"}), "", 65,
+       "disturbance.gust_off_s: = 1 s is before gust_on_s = 3 s"},
+      {"ZeroThrustFactor", Hover({"--set", "open_loop.thrust_factor=0"}), "", 65,
+       "open_loop.thrust_factor: = 0 ; it must be > 0"},
+      {"AllProblemsReportedAtOnce",
+       Hover({"--set", "payload.mass_kg=0", "--set", "simulator.accuracy=0"}), "", 65,
+       "2 configuration problems; see `slung config hover-perturbed`"},
+      // The demo experiment's own validation.
+      {"DemoZeroPendulumLength",
+       {"run", "demo", "--out", "{OUT}", "--set", "pendulum.length_m=0"}, "", 65,
+       "key 'pendulum.length_m' = 0 must be > 0 m"},
+      {"DemoAccuracyAboveOne", {"config", "demo", "--set", "simulator.accuracy=2"}, "", 65,
+       "key 'simulator.accuracy' = 2 must be in (0, 1)"},
+      // Files.
+      {"MissingConfigFile", Hover({"--config", "{DIR}/absent.toml"}), "", 66,
+       "absent.toml' does not exist; check the --config path"},
+      {"ConfigPathIsDirectory", Hover({"--config", "{DIR}"}), "", 66, "does not exist"},
+      {"OutputDirectoryMissing",
+       {"run", "hover-perturbed", "--out", "{DIR}/no/such/dir/run.h5", "--t-final", "0.01"}, "",
+       74, "output directory '{DIR}/no/such/dir' does not exist"},
+      {"OutputParentIsAFile",
+       {"run", "hover-perturbed", "--out", "{CONFIG}/run.h5", "--t-final", "0.01"}, "seed = 1\n",
+       74, "does not exist; create it or choose another --out"},
+      {"OutputDirectoryNotWritable",
+       {"run", "hover-perturbed", "--out", "/proc/slung_run.h5", "--t-final", "0.01"}, "", 74,
+       "cannot write '/proc/slung_run.h5'"},
+      {"ExistingOutputWithoutForce", Hover({}), "", 73,
+       "already exists; pass --force to overwrite it", "precious bytes\n\x01\x02"},
+      {"ExistingPartialWithoutForce", Hover({}), "", 73, ".partial' already exists", "",
+       "half a run"},
+      // Usage.
+      {"UnknownExperiment", {"run", "hover", "--out", "{OUT}"}, "", 64,
+       "unknown experiment 'hover'; available: "},
+      {"UnknownExperimentConfig", {"config", "nope"}, "", 64, "unknown experiment 'nope'"},
+      {"MissingOut", {"run", "hover-perturbed"}, "", 64, "--out is required"},
+      {"SetWithoutEquals", Hover({"--set", "payload.mass_kg"}), "", 64,
+       "is not an assignment; write key.path=value"},
+      {"SetEmptyKeyComponent", Hover({"--set", "payload..mass_kg=1"}), "", 64,
+       "has an empty component"},
+      {"NoSubcommand", {}, "", 64, "A subcommand is required"},
+      {"UnknownOption", Hover({"--speed", "3"}), "", 64, "--speed"},
+  };
+  return rows;
+}
+
+class CliValidationTest : public ::testing::TestWithParam<Row> {};
+
+// The command exits with the row's code, says why on stderr and, when it was
+// refused, leaves no output (or the pre-existing output byte-for-byte).
+TEST_P(CliValidationTest, RejectsWithCodeAndMessage) {
+  const Row& row = GetParam();
+  TempDir dir("cli_validation_" + row.name);
+  const std::string dir_path = fs::path(dir.File("x")).parent_path().string();
+  const std::string config = dir.File("config.toml");
+  const std::string out = dir.File("run.h5");
+  const std::string err = dir.File("stderr.txt");
+  if (!row.config_text.empty()) std::ofstream(config, std::ios::binary) << row.config_text;
+  if (!row.existing_output.empty()) std::ofstream(out, std::ios::binary) << row.existing_output;
+  if (!row.existing_partial.empty()) {
+    std::ofstream(out + ".partial", std::ios::binary) << row.existing_partial;
+  }
+
+  auto expand = [&](const std::string& s) {
+    return Replace(Replace(Replace(s, "{CONFIG}", config), "{OUT}", out), "{DIR}", dir_path);
+  };
+  std::string command = kSlung;
+  for (const auto& a : row.args) command += " " + Quote(expand(a));
+  command += " >/dev/null 2>" + Quote(err);
+  const int status = std::system(command.c_str());
+  ASSERT_TRUE(WIFEXITED(status)) << command << " did not exit normally (status " << status << ")";
+  const std::string text = ReadAll(err);
+  EXPECT_EQ(WEXITSTATUS(status), row.exit_code) << command << "\n" << text;
+  EXPECT_NE(text.find(expand(row.stderr_fragment)), std::string::npos)
+      << "expected '" << expand(row.stderr_fragment) << "' in the stderr of\n"
+      << command << "\n" << text;
+
+  if (!row.existing_output.empty()) {
+    EXPECT_EQ(ReadAll(out), row.existing_output) << "the existing output was modified";
+  } else if (row.existing_partial.empty()) {
+    EXPECT_FALSE(fs::exists(out)) << "a rejected run created " << out;
+    EXPECT_FALSE(fs::exists(out + ".partial")) << "a rejected run created " << out << ".partial";
+  } else {
+    EXPECT_EQ(ReadAll(out + ".partial"), row.existing_partial);
+    EXPECT_FALSE(fs::exists(out));
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Rows, CliValidationTest, ::testing::ValuesIn(Rows()),
+                         [](const ::testing::TestParamInfo<Row>& info) { return info.param.name; });
+
+// A `slung config` round trip of the defaults is accepted (the table's rows
+// fail because of their one change, not because the base config is invalid).
+TEST(CliValidationBaseTest, DefaultsAndBaseQuadrotorsAreValid) {
+  TempDir dir("cli_validation_base");
+  const std::string config = dir.File("config.toml");
+  std::ofstream(config) << ThreeQuads("");
+  const std::string err = dir.File("stderr.txt");
+  for (const std::string& extra : {std::string(), " --config " + Quote(config)}) {
+    const std::string command =
+        kSlung + " config hover-perturbed" + extra + " >/dev/null 2>" + Quote(err);
+    const int status = std::system(command.c_str());
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 0) << command << "\n" << ReadAll(err);
+  }
+}
+
+}  // namespace
+}  // namespace slung::experiments

@@ -1,0 +1,268 @@
+#include <csignal>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include "hdf5_reader.h"
+#include "hdf5_test_util.h"
+
+namespace slung::experiments {
+namespace {
+
+namespace fs = std::filesystem;
+using slung::testing::RunCommand;
+using slung::testing::TempDir;
+
+const std::string kSlung = SLUNG_EXECUTABLE;
+
+std::string Quote(const std::string& arg) {
+  std::string q = "'";
+  for (char c : arg) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+// Runs slung with `args`; returns stdout+stderr and the exit code.
+std::string Slung(const std::vector<std::string>& args, int* code) {
+  std::string command = kSlung;
+  for (const auto& a : args) command += " " + Quote(a);
+  return RunCommand(command, code);
+}
+
+// Starts slung with `args` (stdout/stderr to `log`) and returns its pid.
+pid_t Spawn(const std::vector<std::string>& args, const std::string& log) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    ::dup2(fd, 1);
+    ::dup2(fd, 2);
+    std::vector<char*> argv{const_cast<char*>(kSlung.c_str())};
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    ::execv(kSlung.c_str(), argv.data());
+    ::_exit(127);
+  }
+  return pid;
+}
+
+// Waits until `path` exists (up to 20 s); returns whether it appeared.
+bool WaitForFile(const std::string& path) {
+  for (int i = 0; i < 2000; ++i) {
+    if (fs::exists(path)) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return false;
+}
+
+bool Contains(const std::string& text, const std::string& fragment) {
+  return text.find(fragment) != std::string::npos;
+}
+
+// An existing output is refused with 73 and left untouched; --force replaces it.
+TEST(SlungCliTest, ExistingOutputRefusedWithoutForce) {
+  TempDir dir("cli_exists");
+  const std::string out = dir.File("run.h5");
+  std::ofstream(out) << "precious";
+  int code = 0;
+  const std::string text = Slung({"run", "demo", "--out", out, "--t-final", "0.1"}, &code);
+  EXPECT_EQ(code, 73) << text;
+  EXPECT_TRUE(Contains(text, "already exists; pass --force")) << text;
+  std::ifstream in(out);
+  std::string content;
+  in >> content;
+  EXPECT_EQ(content, "precious");
+  Slung({"run", "demo", "--out", out, "--t-final", "0.1", "--force"}, &code);
+  EXPECT_EQ(code, 0);
+  EXPECT_EQ(Hdf5Reader(out).Attribute("/", "status").value(), "ok");
+}
+
+// An unknown key exits 65 naming the key and listing the valid ones; nothing is written.
+TEST(SlungCliTest, UnknownKeyIsDataError) {
+  TempDir dir("cli_unknown");
+  const std::string out = dir.File("run.h5");
+  int code = 0;
+  const std::string text = Slung({"run", "demo", "--out", out, "--set", "pendulum.lenght_m=2"}, &code);
+  EXPECT_EQ(code, 65) << text;
+  EXPECT_TRUE(Contains(text, "unknown key 'pendulum.lenght_m'")) << text;
+  EXPECT_TRUE(Contains(text, "pendulum.length_m")) << text;
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_FALSE(fs::exists(out + ".partial"));
+}
+
+// NaN values exit 65 naming the key, from --set and from --t-final.
+TEST(SlungCliTest, NanIsDataError) {
+  TempDir dir("cli_nan");
+  const std::string out = dir.File("run.h5");
+  int code = 0;
+  std::string text = Slung({"run", "demo", "--out", out, "--set", "controller.kp=nan"}, &code);
+  EXPECT_EQ(code, 65) << text;
+  EXPECT_TRUE(Contains(text, "'controller.kp' = nan is not a finite number")) << text;
+  text = Slung({"run", "demo", "--out", out, "--t-final", "nan"}, &code);
+  EXPECT_EQ(code, 65) << text;
+  EXPECT_TRUE(Contains(text, "'t_final_s' = nan")) << text;
+}
+
+// A missing --config file exits 66.
+TEST(SlungCliTest, MissingConfigFileIsNoInput) {
+  TempDir dir("cli_noconfig");
+  int code = 0;
+  const std::string text =
+      Slung({"run", "demo", "--out", dir.File("run.h5"), "--config", dir.File("none.toml")}, &code);
+  EXPECT_EQ(code, 66) << text;
+  EXPECT_TRUE(Contains(text, "none.toml' does not exist")) << text;
+}
+
+// A missing output directory exits 74; usage mistakes exit 64.
+TEST(SlungCliTest, IoAndUsageErrors) {
+  TempDir dir("cli_io");
+  int code = 0;
+  std::string text = Slung({"run", "demo", "--out", dir.File("missing/run.h5")}, &code);
+  EXPECT_EQ(code, 74) << text;
+  text = Slung({"run", "nosuch", "--out", dir.File("run.h5")}, &code);
+  EXPECT_EQ(code, 64) << text;
+  EXPECT_TRUE(Contains(text, "available: ")) << text;
+  text = Slung({"run", "demo", "--out", dir.File("run.h5"), "--set", "oops"}, &code);
+  EXPECT_EQ(code, 64) << text;
+  text = Slung({"run", "demo"}, &code);
+  EXPECT_EQ(code, 64) << text;
+}
+
+// SIGINT ends the run: exit 130, a readable file under the final name with status "interrupted".
+TEST(SlungCliTest, SigintClosesFileAsInterrupted) {
+  TempDir dir("cli_sigint");
+  const std::string out = dir.File("run.h5");
+  const pid_t pid = Spawn({"run", "demo", "--out", out, "--t-final", "1000"}, dir.File("log"));
+  ASSERT_TRUE(WaitForFile(out + ".partial"));
+  std::this_thread::sleep_for(std::chrono::milliseconds(700));
+  ::kill(pid, SIGINT);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  ASSERT_TRUE(fs::exists(out));
+  EXPECT_FALSE(fs::exists(out + ".partial"));
+  Hdf5Reader reader(out);
+  EXPECT_EQ(reader.Attribute("/", "status").value(), "interrupted");
+  const auto rows = reader.Shape("/pendulum/t")[0];
+  EXPECT_GT(rows, 1u);
+  EXPECT_EQ(reader.Shape("/pendulum/angle")[0], rows);
+  EXPECT_LT(reader.ReadDoubles("/pendulum/t").back(), 1000.0);
+}
+
+// SIGTERM is handled like SIGINT, with exit 143.
+TEST(SlungCliTest, SigtermClosesFileAsInterrupted) {
+  TempDir dir("cli_sigterm");
+  const std::string out = dir.File("run.h5");
+  const pid_t pid = Spawn({"run", "demo", "--out", out, "--t-final", "1000"}, dir.File("log"));
+  ASSERT_TRUE(WaitForFile(out + ".partial"));
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  ::kill(pid, SIGTERM);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 143);
+  EXPECT_EQ(Hdf5Reader(out).Attribute("/", "status").value(), "interrupted");
+}
+
+// SIGKILL never leaves a file under the final name; the .partial holds the flushed rows.
+TEST(SlungCliTest, SigkillLeavesOnlyRecoverablePartial) {
+  TempDir dir("cli_sigkill");
+  const std::string out = dir.File("run.h5");
+  const pid_t pid = Spawn({"run", "demo", "--out", out, "--t-final", "1000"}, dir.File("log"));
+  ASSERT_TRUE(WaitForFile(out + ".partial"));
+  std::this_thread::sleep_for(std::chrono::milliseconds(2500));  // past at least one 1 s flush.
+  ::kill(pid, SIGKILL);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status));
+  EXPECT_FALSE(fs::exists(out));
+  ASSERT_TRUE(fs::exists(out + ".partial"));
+  Hdf5Reader reader(out + ".partial");
+  EXPECT_FALSE(reader.Attribute("/", "status").has_value());
+  EXPECT_GT(reader.Shape("/pendulum/t")[0], 100u);
+  int code = 0;
+  std::string text = Slung({"inspect", out + ".partial"}, &code);
+  EXPECT_EQ(code, 0) << text;
+  EXPECT_TRUE(Contains(text, "INCOMPLETE RUN")) << text;
+  EXPECT_TRUE(Contains(text, "/pendulum: ")) << text;
+  EXPECT_TRUE(Contains(text, " complete rows, t = 0 .. ")) << text;
+  text = Slung({"inspect", out}, &code);
+  EXPECT_EQ(code, 66) << text;
+  EXPECT_TRUE(Contains(text, ".partial' exists")) << text;
+}
+
+// The /config of a run, saved and passed back with --config, reproduces the run exactly.
+TEST(SlungCliTest, SavedConfigReproducesRun) {
+  TempDir dir("cli_repro");
+  const std::string first = dir.File("first.h5");
+  const std::string second = dir.File("second.h5");
+  int code = 0;
+  std::string text = Slung({"run", "demo", "--out", first, "--t-final", "3", "--seed", "7", "--set",
+                            "pendulum.initial_angle_noise_rad=0.2", "--set", "controller.kp=35"},
+                           &code);
+  ASSERT_EQ(code, 0) << text;
+  const std::string config = Hdf5Reader(first).ReadText("/config");
+  const std::string config_path = dir.File("saved.toml");
+  std::ofstream(config_path) << config;
+  text = Slung({"run", "demo", "--out", second, "--config", config_path}, &code);
+  ASSERT_EQ(code, 0) << text;
+  Hdf5Reader a(first), b(second);
+  EXPECT_EQ(b.ReadText("/config"), config);
+  EXPECT_EQ(a.Attribute("/", "seed").value(), "7");
+  EXPECT_EQ(b.Attribute("/", "seed").value(), "7");
+  EXPECT_EQ(a.Shape("/pendulum/angle"), (std::vector<std::uint64_t>{301, 1}));
+  EXPECT_EQ(a.ReadDoubles("/pendulum/angle"), b.ReadDoubles("/pendulum/angle"));
+  EXPECT_EQ(a.ReadDoubles("/controller/torque_Nm"), b.ReadDoubles("/controller/torque_Nm"));
+  // The seed matters: another seed draws another initial angle.
+  const std::string third = dir.File("third.h5");
+  Slung({"run", "demo", "--out", third, "--config", config_path, "--seed", "8"}, &code);
+  ASSERT_EQ(code, 0);
+  EXPECT_NE(Hdf5Reader(third).ReadDoubles("/pendulum/angle")[0], a.ReadDoubles("/pendulum/angle")[0]);
+}
+
+// inspect lists status, attributes and dataset shapes; h5py reads the same file.
+TEST(SlungCliTest, InspectAndH5pyReadDemoOutput) {
+  TempDir dir("cli_inspect");
+  const std::string out = dir.File("run.h5");
+  int code = 0;
+  Slung({"run", "demo", "--out", out, "--t-final", "2", "--set", "logging.period_s=0.02"}, &code);
+  ASSERT_EQ(code, 0);
+  std::string text = Slung({"inspect", out}, &code);
+  EXPECT_EQ(code, 0) << text;
+  EXPECT_TRUE(Contains(text, "status: ok")) << text;
+  EXPECT_TRUE(Contains(text, "experiment: demo")) << text;
+  EXPECT_TRUE(Contains(text, "/pendulum/angle: float64 (101, 1)  units: rad")) << text;
+  EXPECT_TRUE(Contains(text, "/controller/torque_Nm: float64 (201, 1)  units: N*m")) << text;
+  EXPECT_FALSE(Contains(text, "INCOMPLETE")) << text;
+  text = RunCommand("/usr/bin/python3 -c \"import h5py; f = h5py.File('" + out +
+                        "', 'r'); print(f.attrs['status'], f['pendulum/angle'].shape, "
+                        "f['pendulum/t'][100], f['pendulum/angle'].attrs['units'])\"",
+                    &code);
+  EXPECT_EQ(code, 0) << text;
+  EXPECT_EQ(text, "ok (101, 1) 2.0 rad\n");
+}
+
+// --timing prints simulator statistics as key: value lines.
+TEST(SlungCliTest, TimingPrintsStatistics) {
+  TempDir dir("cli_timing");
+  int code = 0;
+  const std::string text =
+      Slung({"run", "demo", "--out", dir.File("run.h5"), "--t-final", "1", "--timing"}, &code);
+  EXPECT_EQ(code, 0) << text;
+  for (const char* key : {"\nsteps: ", "\nrhs_evaluations: ", "\nwall_time_s: ",
+                          "\nrealtime_factor: ", "\ndiscrete_updates: 101\n"}) {
+    EXPECT_TRUE(Contains("\n" + text, key)) << key << " missing in\n" << text;
+  }
+}
+
+}  // namespace
+}  // namespace slung::experiments
