@@ -88,7 +88,7 @@ def main():
         if s["type"] == "line":
             path_pts.append(("line", np.array(s["point_m"]), np.array(s["direction"]) / np.linalg.norm(s["direction"])))
         else:
-            path_pts.append(("arc", np.array(s["center_m"]), s["radius_m"]))
+            path_pts.append(("arc", np.array(s["point_m"]), s["radius_m"]))
 
     # ---- Fig. 3 -----------------------------------------------------------
     fig = plt.figure(figsize=(8, 6.5))
@@ -126,44 +126,43 @@ def main():
     plt.close(fig)
 
     # ---- Fig. 4 -----------------------------------------------------------
-    fig = plt.figure(figsize=(12, 5))
-    ax = fig.add_subplot(121, projection="3d")
-    snaps = [tp[0] + 0.0, 30.0, 56.0, min(90.0, tp[-1])]
-    for tm in snaps:
-        k = min(np.searchsorted(tp, tm), len(tp) - 1)
+    fig = plt.figure(figsize=(13, 8))
+    snaps = [0.0, 30.0, 59.0, min(90.0, float(tp[-1]))]
+    for i, tm in enumerate(snaps):
+        k = min(int(np.searchsorted(tp, tm)), len(tp) - 1)
+        ax = fig.add_subplot(2, 4, i + 1, projection="3d")
         R = quat_to_R(qp[k])
         a = xp[k] + (R @ anchors.T).T
         tri = np.vstack([a, a[:1]])
-        ax.plot(tri[:, 0], tri[:, 1], -tri[:, 2], "b-")
+        ax.plot(tri[:, 0], tri[:, 1], -tri[:, 2], "b-", lw=2)
+        ax.plot(*[[xp[k, 0], xp[k, 0] + R[0, 0]], [xp[k, 1], xp[k, 1] + R[1, 0]], [-xp[k, 2], -xp[k, 2] - R[2, 0]]],
+                "g-", lw=1.5)  # payload x axis
         for j in range(n):
             ax.plot([a[j, 0], quads[k, j, 0]], [a[j, 1], quads[k, j, 1]], [-a[j, 2], -quads[k, j, 2]], "k-", lw=0.8)
-            ax.scatter(quads[k, j, 0], quads[k, j, 1], -quads[k, j, 2], color="r", s=12)
-        ax.text(xp[k, 0], xp[k, 1], -xp[k, 2] - 1.5, f"t={tp[k]:.0f}s")
-    ax.set_xlabel("x, m")
-    ax.set_ylabel("y, m")
-    ax.set_zlabel("-z, m")
-    ax.set_title("(a) payload attitude snapshots")
-    ax2 = fig.add_subplot(222)
+            ax.scatter(quads[k, j, 0], quads[k, j, 1], -quads[k, j, 2], color="r", s=15)
+        c0 = xp[k]
+        ax.set_xlim(c0[0] - 1.5, c0[0] + 1.5)
+        ax.set_ylim(c0[1] - 1.5, c0[1] + 1.5)
+        ax.set_zlim(-c0[2] - 0.5, -c0[2] + 1.5)
+        ax.set_title(f"t = {tp[k]:.0f} s", fontsize=9)
+        ax.tick_params(labelsize=6)
+    ax2 = fig.add_subplot(2, 2, 3)
     for i, lab in enumerate("xyz"):
         ax2.plot(tc, ep[:, i], label=f"$e_{{p,{lab}}}$")
     ax2.plot(tc, np.linalg.norm(ep, axis=1), "k", lw=0.8, label="$\\|e_p\\|$")
-    ax2.set_ylabel("path error, m")
+    ax2.set_ylabel("(b) path error $e_p$, m (F_I)")
+    ax2.set_xlabel("t, s")
     ax2.legend(ncol=4, fontsize=8)
-    ax2.set_title("(b) path-following error")
-    ax3 = fig.add_subplot(224)
+    ax3 = fig.add_subplot(2, 2, 4)
     if euler is not None:
-        te_ = tp
         for i, lab in enumerate(["roll", "pitch", "yaw"]):
-            ax3.plot(te_, euler[:, i], label=lab)
+            ax3.plot(tp, euler[:, i], label=lab)
         ax3.set_ylabel("payload Euler ZYX, deg")
-    else:
-        for i in range(3):
-            ax3.plot(tc, er[:, i], label=f"$e_{{r,{i}}}$")
-        ax3.set_ylabel("attitude error")
     ax3.set_xlabel("t, s")
     ax3.legend(fontsize=8)
+    fig.suptitle("Fig. 4  (a) payload attitude snapshots (blue: payload, green: its x axis, red: quadrotors)")
     fig.tight_layout()
-    fig.savefig(os.path.join(outdir, "fig4.png"), dpi=120)
+    fig.savefig(os.path.join(outdir, "fig4.png"), dpi=110)
     plt.close(fig)
 
     # ---- Fig. 5 -----------------------------------------------------------
