@@ -6,7 +6,7 @@ foreach(name control_configuration_test path_test virtual_control_law_test attit
   gtest_discover_tests(${name})
 endforeach()
 
-add_executable(closed_loop_kane_test closed_loop_kane_test.cc)
-target_link_libraries(closed_loop_kane_test PRIVATE slung_control slung_estimation slung_primitives
+add_executable(closed_loop_test closed_loop_test.cc)
+target_link_libraries(closed_loop_test PRIVATE slung_control slung_estimation slung_primitives
                       slung_plant GTest::gtest_main)
-gtest_discover_tests(closed_loop_kane_test)
+gtest_discover_tests(closed_loop_test)

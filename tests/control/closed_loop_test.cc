@@ -8,6 +8,7 @@
 #include "diagram_builder.h"
 #include "disturbance_truth.h"
 #include "kane_slung_load_model.h"
+#include "simbody_slung_load_plant.h"
 #include "path_following_controller.h"
 #include "simulator.h"
 #include "so3.h"
@@ -16,21 +17,22 @@
 namespace slung::control {
 namespace {
 
-// Wires Kane plant → UdeEstimator → PathFollowingController → AttitudeTracker → plant with
+// Wires a plant → UdeEstimator → PathFollowingController → AttitudeTracker → plant with
 // Table 4's constant disturbances, and returns the diagram plus the systems.
 struct Loop {
   std::unique_ptr<Diagram> diagram;
-  const plant::KaneSlungLoadModel* plant = nullptr;
+  const plant::SlungLoadPlantBase* plant = nullptr;
   const PathFollowingController* controller = nullptr;
   const estimation::UdeEstimator* estimator = nullptr;
   const estimation::DisturbanceTruth* truth = nullptr;
 };
 
+template <typename PlantT>
 Loop BuildLoop() {
   const plant::SlungLoadDescription d = plant::Table1Description();
   DiagramBuilder b;
   Loop loop;
-  auto& p = b.AddSystem<plant::KaneSlungLoadModel>("plant", d);
+  auto& p = b.AddSystem<PlantT>("plant", d);
   auto& e = b.AddSystem<estimation::UdeEstimator>("estimator", d);
   auto& c = b.AddSystem<PathFollowingController>("controller", d, Section5Path());
   auto& t = b.AddSystem<AttitudeTracker>("tracker", d);
@@ -74,10 +76,12 @@ Loop BuildLoop() {
   return loop;
 }
 
-// Closed loop on the Kane model from the Sec. V initial state (x_p = [5, 5, −3], φ = 10°):
-// the payload reaches the first line and the estimates approach the truth.
-TEST(ClosedLoopKane, Section5FirstLineConverges) {
-  Loop loop = BuildLoop();
+// Closed loop from the Sec. V initial state (x_p = [5, 5, −3], φ = 10°) along the first line:
+// the path error decreases monotonically and the estimate of Δ_T approaches the truth.
+// Returns e_p at t_end_s.
+template <typename PlantT>
+Eigen::Vector3d RunFirstLine(double t_end_s) {
+  Loop loop = BuildLoop<PlantT>();
   auto context = loop.diagram->CreateDefaultContext();
   plant::SlungLoadState s = plant::SlungLoadState::AtRest(3);
   s.p_IP_I_m = Eigen::Vector3d(5, 5, -3);
@@ -91,11 +95,14 @@ TEST(ClosedLoopKane, Section5FirstLineConverges) {
     return loop.diagram->GetSubsystemContext(sys, root);
   };
   double last_e_p = INFINITY, e_T_12 = 0.0;
-  for (double t = 2.0; t <= 26.0; t += 2.0) {
+  Eigen::Vector3d e_p_vec = Eigen::Vector3d::Constant(NAN);
+  for (double t = 2.0; t <= t_end_s; t += 2.0) {
     const SimulatorStatus status = sim.AdvanceTo(t);
-    ASSERT_TRUE(status.succeeded()) << status.ToString();
+    EXPECT_TRUE(status.succeeded()) << status.ToString();
+    if (!status.succeeded()) break;
     const Context& cc = sub(*loop.controller);
-    const double e_p = loop.controller->GetOutputPort("position_error").Eval(cc).norm();
+    e_p_vec = loop.controller->GetOutputPort("position_error").Eval(cc);
+    const double e_p = e_p_vec.norm();
     const double e_v = loop.controller->GetOutputPort("velocity_error").Eval(cc).norm();
     const double e_r = loop.controller->GetOutputPort("attitude_error").Eval(cc).norm();
     const double e_T = (loop.estimator->GetOutputPort("delta_T_hat").Eval(sub(*loop.estimator)) -
@@ -113,6 +120,19 @@ TEST(ClosedLoopKane, Section5FirstLineConverges) {
       EXPECT_LT(e_T, 0.5 * e_T_12);
     }
   }
+  return e_p_vec;
+}
+
+// On the Kane reduced model, 26 s.
+TEST(ClosedLoop, Section5FirstLineConvergesOnKane) { RunFirstLine<plant::KaneSlungLoadModel>(26.0); }
+
+// The Simbody plant (rope cables, taut throughout) gives the same closed-loop path error.
+TEST(ClosedLoop, SimbodyAgreesWithKane) {
+  const Eigen::Vector3d kane = RunFirstLine<plant::KaneSlungLoadModel>(8.0);
+  const Eigen::Vector3d simbody = RunFirstLine<plant::SimbodySlungLoadPlant>(8.0);
+  std::printf("e_p at 8 s: Kane [%.6f %.6f %.6f], Simbody [%.6f %.6f %.6f] m\n", kane(0), kane(1),
+              kane(2), simbody(0), simbody(1), simbody(2));
+  EXPECT_LT((kane - simbody).norm(), 1e-4);
 }
 
 }  // namespace
