@@ -23,6 +23,10 @@ add_library(slung_experiments OBJECT
   sec5_experiment.cc
 )
 target_include_directories(slung_experiments PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# toml++ disables std::to_chars for floats on GCC (old GCC lacked it; GCC 12 has
+# it): enable it so configs print floats in shortest round-trip form (0.1, not
+# 0.10000000000000001). PUBLIC: every translation unit including toml++ must agree.
+target_compile_definitions(slung_experiments PUBLIC TOML_FLOAT_CHARCONV=1)
 target_link_libraries(slung_experiments
   PUBLIC slung_hdf5 slung_systems slung_primitives slung_plant slung_control slung_estimation
          CLI11::CLI11

@@ -68,21 +68,23 @@ std::string TomlTypeName(toml::node_type type) {
   }
 }
 
+// Basic (double-quoted) strings: the form users type on a command line.
+constexpr toml::format_flags kFormat =
+    toml::toml_formatter::default_flags & ~toml::format_flags::allow_literal_strings;
+
 std::string TomlValueText(const toml::node& node) {
   std::ostringstream out;
-  node.visit([&](auto&& n) {
-    if constexpr (toml::is_table<decltype(n)>) {
-      out << "[table with keys " << Join(LeafKeyPaths(n)) << "]";
-    } else {
-      out << n;
-    }
-  });
+  if (const auto* table = node.as_table()) {
+    out << "[table with keys " << Join(LeafKeyPaths(*table)) << "]";
+  } else {
+    out << toml::toml_formatter(node, kFormat);
+  }
   return out.str();
 }
 
 std::string ToTomlText(const toml::table& table) {
   std::ostringstream out;
-  out << table << "\n";
+  out << toml::toml_formatter(table, kFormat) << "\n";
   return out.str();
 }
 

@@ -78,15 +78,20 @@ struct ConfigOptions {
 void AddConfigOptions(CLI::App* command, ConfigOptions* options) {
   command->add_option("experiment", options->experiment, "Experiment name (see `slung list`)")
       ->required();
-  command->add_option("--config,-c", options->config_file,
-                      "TOML file overriding the defaults (keys as in `slung config EXPERIMENT`)");
+  // Single-valued options given twice: the last one wins, as in most tools.
+  command
+      ->add_option("--config,-c", options->config_file,
+                   "TOML file overriding the defaults (keys as in `slung config EXPERIMENT`)")
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   command
       ->add_option("--set", options->sets,
                    "Override one key: key.path=value, value in TOML syntax (1.5, 3, true, "
                    "[1, 2]); bare words are strings. Repeatable; applied after --config")
       ->allow_extra_args(false);
-  command->add_option("--t-final", options->t_final, "Final time, s (sets t_final_s)");
-  command->add_option("--seed", options->seed, "Random seed (sets seed)");
+  command->add_option("--t-final", options->t_final, "Final time, s (sets t_final_s, after --set)")
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+  command->add_option("--seed", options->seed, "Random seed (sets seed, after --set)")
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
 }
 
 // Runs the config pipeline; on failure prints the problems and returns the exit code.
@@ -244,7 +249,8 @@ int SlungMain(int argc, char** argv) {
   AddConfigOptions(run, &run_options);
   run->add_option("--out,-o", out,
                   "Output HDF5 file; written as OUT.partial and renamed when the run ends")
-      ->required();
+      ->required()
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   run->add_flag("--force", force, "Overwrite an existing output");
   run->add_flag("--timing", timing, "Print simulator statistics as key: value lines");
 

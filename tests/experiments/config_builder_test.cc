@@ -79,7 +79,7 @@ TEST(ConfigBuilderTest, TypeMismatchRejected) {
   builder.Set("simulator.integration_scheme=3");
   const auto errors = builder.Errors();
   ASSERT_EQ(errors.size(), 3u) << Joined(errors);
-  EXPECT_TRUE(AnyContains(errors, "'pendulum.length_m' = 'long' is a string; expected a float"));
+  EXPECT_TRUE(AnyContains(errors, "'pendulum.length_m' = \"long\" is a string; expected a float"));
   EXPECT_TRUE(AnyContains(errors, "'seed' = 1.5 is a float; expected an integer"));
   EXPECT_TRUE(AnyContains(errors, "'simulator.integration_scheme' = 3 is an integer; expected a string"));
   EXPECT_EQ(At(builder.config(), "pendulum.length_m"), 1.0);
