@@ -38,6 +38,9 @@ struct PathFollowingControllerConfig {
 /// feedthrough: outputs on (t_k, t_k+1] are those computed at t_k. Before the
 /// first update `virtual_force` holds the zero-disturbance hover trim
 /// −(m_j + a_j m_p) g_I and `sample_time` is −1.
+/// Timing: with UdeEstimator at the same period and offset, the controller
+/// at t_k reads the estimates stored at t_{k−1} (all discrete updates at one
+/// instant see pre-update values), i.e. a one-period delay on Δ̂.
 ///
 /// Input ports (the plant's outputs and UdeEstimator's):
 /// - `payload_position` (3, m, F_I), `payload_velocity` (3, m/s, F_I),
