@@ -71,9 +71,6 @@ int RunContext::Simulate(Simulator* simulator, double t_final_s) {
         << "realtime_factor: " << (s.wall_time_s > 0 ? result.time_s / s.wall_time_s : 0.0)
         << "\n";
   }
-  if (status_ != "ok" && options_.progress != nullptr) {
-    *options_.progress << "[slung] run ended: " << status_ << " at t = " << result.time_s << " s\n";
-  }
   return code;
 }
 

@@ -251,6 +251,20 @@ TEST(SlungCliTest, InspectAndH5pyReadDemoOutput) {
   EXPECT_EQ(text, "ok (101, 1) 2.0 rad\n");
 }
 
+// An integrator failure exits 3 and closes the file with status "failed: <flag> at t = …".
+TEST(SlungCliTest, NumericalFailureIsExit3WithFailedStatus) {
+  TempDir dir("cli_failure");
+  const std::string out = dir.File("run.h5");
+  int code = 0;
+  const std::string text =
+      Slung({"run", "demo", "--out", out, "--set", "simulator.accuracy=1e-18"}, &code);
+  EXPECT_EQ(code, 3) << text;
+  ASSERT_TRUE(fs::exists(out)) << text;
+  const std::string status = Hdf5Reader(out).Attribute("/", "status").value();
+  EXPECT_EQ(status.rfind("failed: CV_TOO_MUCH_ACC at t = 0 s", 0), 0u) << status;
+  EXPECT_TRUE(Contains(text, status)) << text;
+}
+
 // --timing prints simulator statistics as key: value lines.
 TEST(SlungCliTest, TimingPrintsStatistics) {
   TempDir dir("cli_timing");
