@@ -69,7 +69,8 @@ int RunContext::Simulate(Simulator* simulator, double t_final_s) {
         << "integrator_restarts: " << s.integrator_restarts << "\n"
         << "wall_time_s: " << s.wall_time_s << "\n"
         << "realtime_factor: " << (s.wall_time_s > 0 ? result.time_s / s.wall_time_s : 0.0)
-        << "\n";
+        << "\n"
+        << std::flush;
   }
   return code;
 }
