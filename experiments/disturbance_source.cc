@@ -45,7 +45,7 @@ DisturbanceSource::DisturbanceSource(std::string name, DisturbanceProfile profil
       [this](const Context& c, Eigen::VectorXd* y) {
         Eigen::Vector3d f, tau;
         std::vector<Eigen::Vector3d> q;
-        CalcDeterministic(c.get_time(), &f, &tau, &q);
+        CalcDeterministic(c, &f, &tau, &q);
         *y = f + EvalInput(c, 0).head<3>();
       });
   DeclareOutputPort(
@@ -53,7 +53,7 @@ DisturbanceSource::DisturbanceSource(std::string name, DisturbanceProfile profil
       [this](const Context& c, Eigen::VectorXd* y) {
         Eigen::Vector3d f, tau;
         std::vector<Eigen::Vector3d> q;
-        CalcDeterministic(c.get_time(), &f, &tau, &q);
+        CalcDeterministic(c, &f, &tau, &q);
         *y = tau;
       },
       Feedthrough::kStateOnly);
@@ -62,29 +62,43 @@ DisturbanceSource::DisturbanceSource(std::string name, DisturbanceProfile profil
       [this, n](const Context& c, Eigen::VectorXd* y) {
         Eigen::Vector3d f, tau;
         std::vector<Eigen::Vector3d> q;
-        CalcDeterministic(c.get_time(), &f, &tau, &q);
+        CalcDeterministic(c, &f, &tau, &q);
         const Eigen::VectorXd& noise = EvalInput(c, 0);
         for (int j = 0; j < n; ++j) y->segment<3>(3 * j) = q[j] + noise.segment<3>(3 + 3 * j);
       });
-  for (double edge : {profile_.sinusoid_on_s, profile_.sinusoid_off_s, profile_.gust_on_s,
-                      profile_.gust_off_s}) {
-    if (!(edge > 0.0)) continue;
-    DeclareWitnessFunction(WitnessFunction{
-        "disturbance window edge at t = " + std::to_string(edge) + " s",
-        WitnessDirection::kNegativeThenNonNegative,
-        [edge](const Context& c) { return c.get_time() - edge; }, [](Context*) {}});
+  // Discrete state [sinusoids on, gust on], switched by the witness handlers
+  // at the window edges (default: the windows' state at t = 0).
+  auto active = [](double on, double off) { return (0.0 >= on && 0.0 < off) ? 1.0 : 0.0; };
+  DeclareDiscreteState(Eigen::Vector2d(active(profile_.sinusoid_on_s, profile_.sinusoid_off_s),
+                                       active(profile_.gust_on_s, profile_.gust_off_s)));
+  const std::pair<int, std::pair<double, double>> windows[] = {
+      {0, {profile_.sinusoid_on_s, profile_.sinusoid_off_s}},
+      {1, {profile_.gust_on_s, profile_.gust_off_s}}};
+  for (const auto& [index, edges] : windows) {
+    if (!(edges.second > edges.first)) continue;  // empty window
+    for (const double edge : {edges.first, edges.second}) {
+      if (!(edge > 0.0)) continue;
+      const double value = edge == edges.first ? 1.0 : 0.0;
+      DeclareWitnessFunction(WitnessFunction{
+          "disturbance window edge at t = " + std::to_string(edge) + " s",
+          WitnessDirection::kNegativeThenNonNegative,
+          [edge](const Context& c) { return c.get_time() - edge; },
+          [i = index, value](Context* c) { c->get_mutable_discrete_state(0)(i) = value; }});
+    }
   }
 }
 
-void DisturbanceSource::CalcDeterministic(double t, Eigen::Vector3d* payload_force_I_N,
+void DisturbanceSource::CalcDeterministic(const Context& context, Eigen::Vector3d* payload_force_I_N,
                                           Eigen::Vector3d* payload_torque_P_Nm,
                                           std::vector<Eigen::Vector3d>* quad_force_I_N) const {
   const DisturbanceProfile& p = profile_;
+  const double t = context.get_time();
+  const Eigen::VectorXd& window = context.get_discrete_state(0);
   const Eigen::Vector3d ones = Eigen::Vector3d::Ones();
   *payload_force_I_N = p.payload_force_I_N;
   *payload_torque_P_Nm = p.payload_torque_P_Nm;
   *quad_force_I_N = p.quad_force_I_N;
-  if (t >= p.sinusoid_on_s && t < p.sinusoid_off_s) {
+  if (window(0) > 0.5) {
     *payload_force_I_N += p.payload_force_amplitude_N * std::sin(p.payload_force_frequency_radps * t) * ones;
     *payload_torque_P_Nm +=
         p.payload_torque_amplitude_Nm * std::sin(p.payload_torque_frequency_radps * t) * ones;
@@ -94,7 +108,7 @@ void DisturbanceSource::CalcDeterministic(double t, Eigen::Vector3d* payload_for
           p.quad_force_amplitude_N * std::sin(p.quad_force_frequency_radps * t + phase) * ones;
     }
   }
-  if (t >= p.gust_on_s && t < p.gust_off_s) *payload_force_I_N += p.gust_force_I_N;
+  if (window(1) > 0.5) *payload_force_I_N += p.gust_force_I_N;
 }
 
 }  // namespace slung::experiments

@@ -49,15 +49,17 @@ struct DisturbanceProfile {
 /// Outputs: `payload_force` (3, N, F_I), `payload_torque` (3, N·m, F_P),
 /// `quad_force` (N×3, N, F_I).
 /// The window edges are witness functions, so the integrator stops exactly at
-/// each discontinuity instead of stepping across it.
+/// each discontinuity instead of stepping across it; their handlers switch the
+/// discrete state [sinusoids on, gust on] that w and g read (default: the
+/// windows' state at t = 0).
 class DisturbanceSource final : public LeafSystem {
  public:
   DisturbanceSource(std::string name, DisturbanceProfile profile);
 
   const DisturbanceProfile& profile() const { return profile_; }
 
-  /// The deterministic part at time t (no noise): payload force, torque, quad forces.
-  void CalcDeterministic(double t, Eigen::Vector3d* payload_force_I_N,
+  /// The deterministic part (no noise) in `context`: payload force, torque, quad forces.
+  void CalcDeterministic(const Context& context, Eigen::Vector3d* payload_force_I_N,
                          Eigen::Vector3d* payload_torque_P_Nm,
                          std::vector<Eigen::Vector3d>* quad_force_I_N) const;
 

@@ -188,6 +188,37 @@ SimulatorStatus Simulator::AdvanceTo(double boundary_time_s) {
     return ok;
   };
 
+  // Guards that jump across a discontinuity (a discrete update or a handler
+  // changing an input) are invisible to the integrator's root finding, which
+  // only sees sign changes inside a step. Compare the guards just before and
+  // just after every discontinuity and run the handlers of those that crossed.
+  auto eval_guards = [&]() {
+    std::vector<double> g(m.witnesses.size());
+    for (size_t i = 0; i < g.size(); ++i) {
+      g[i] = m.witnesses[i].witness->guard(*m.leaves[m.witnesses[i].leaf].context);
+    }
+    return g;
+  };
+  auto crossed = [](WitnessDirection direction, double before, double after) {
+    const bool down = before > 0.0 && after <= 0.0;
+    const bool up = before < 0.0 && after >= 0.0;
+    switch (direction) {
+      case WitnessDirection::kPositiveThenNonPositive: return down;
+      case WitnessDirection::kNegativeThenNonNegative: return up;
+      case WitnessDirection::kCrossesZero: return down || up;
+    }
+    return false;
+  };
+  auto fire_jump_crossings = [&](const std::vector<double>& before, const std::vector<bool>& skip) {
+    const std::vector<double> after = eval_guards();
+    for (size_t i = 0; i < after.size(); ++i) {
+      if (skip[i] || !crossed(m.witnesses[i].witness->direction, before[i], after[i])) continue;
+      m.witnesses[i].witness->handler(m.leaves[m.witnesses[i].leaf].context);
+      ++stats_.witness_triggers;
+      m.needs_reset = true;
+    }
+  };
+
   sundials::Problem problem;
   problem.num_states = m.num_states;
   problem.rhs = [&](double t, const double* x, double* xdot) -> int {
@@ -336,7 +367,9 @@ SimulatorStatus Simulator::AdvanceTo(double boundary_time_s) {
           project_all(nullptr);
           m.needs_reset = true;
         }
+        const std::vector<double> before = eval_guards();
         process_events(t);
+        if (m.needs_reset) fire_jump_crossings(before, std::vector<bool>(before.size(), false));
         if (!check_after_step(&status)) return finish(status);
         continue;
       }
@@ -368,6 +401,8 @@ SimulatorStatus Simulator::AdvanceTo(double boundary_time_s) {
       scatter(t_reached, m.x.data());
       if (outcome == sundials::StepOutcome::kRootFound) {
         const std::vector<int> found = m.integrator->roots_found();
+        const std::vector<double> before = eval_guards();
+        std::vector<bool> handled(found.size(), false);
         for (size_t i = 0; i < found.size(); ++i) {
           if (found[i] == 0) continue;
           const WitnessFunction& w = *m.witnesses[i].witness;
@@ -377,7 +412,9 @@ SimulatorStatus Simulator::AdvanceTo(double boundary_time_s) {
           if (!match) continue;
           w.handler(m.leaves[m.witnesses[i].leaf].context);
           ++stats_.witness_triggers;
+          handled[i] = true;
         }
+        fire_jump_crossings(before, handled);
         // Restart also after a crossing in the other direction: a guard left
         // at zero would otherwise make CVODE report a root "at and very near t".
         m.needs_reset = true;

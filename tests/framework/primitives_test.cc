@@ -145,7 +145,8 @@ TEST(SineTest, RejectsSizeMismatch) {
 
 // ------------------------------------------------------------------------- Pulse
 
-// y = value on [t_on, t_off), 0 elsewhere (both edges checked at the exact time).
+// y = value on [t_on, t_off), 0 elsewhere (both edges checked at the exact time,
+// with the on/off state set for that time as the witness handlers would).
 TEST(PulseTest, TimeWindow) {
   Pulse pulse("gust", Vec({0, 5, 0}), 68.0, 73.0);
   auto context = pulse.CreateDefaultContext();
@@ -155,6 +156,7 @@ TEST(PulseTest, TimeWindow) {
       {0.0, 0.0}, {before_on, 0.0}, {68.0, 5.0}, {70.0, 5.0}, {before_off, 5.0}, {73.0, 0.0}};
   for (const auto& [t, y1] : expected) {
     context->SetTime(t);
+    pulse.SetStateForTime(context.get());
     EXPECT_EQ(pulse.EvalOutput(*context, 0), Vec({0, y1, 0})) << "t = " << t;
   }
 }
@@ -174,6 +176,8 @@ TEST(PulseTest, WitnessGuards) {
   EXPECT_EQ(step->witness_functions().size(), 1u);
   auto c2 = step->CreateDefaultContext();
   c2->SetTime(1e6);
+  EXPECT_EQ(step->EvalOutput(*c2, 0), Vec({0}));  // the state switches only in the handler
+  step->witness_functions()[0].handler(c2.get());
   EXPECT_EQ(step->EvalOutput(*c2, 0), Vec({2}));
 }
 
