@@ -5,6 +5,7 @@ namespace slung::experiments {
 /// Process exit codes of `slung` (BSD sysexits where one applies).
 namespace exit_code {
 constexpr int kOk = 0;
+constexpr int kToleranceExceeded = 1;  ///< `slung compare`: a --tol-* bound was exceeded.
 constexpr int kNumericalFailure = 3;  ///< the simulation failed; file status "failed: …".
 constexpr int kUsage = 64;            ///< EX_USAGE: bad command line.
 constexpr int kDataError = 65;        ///< EX_DATAERR: bad configuration value or key.

@@ -1,6 +1,7 @@
 #include "slung_main.h"
 
 #include <atomic>
+#include <cmath>
 #include <csignal>
 #include <cstdint>
 #include <filesystem>
@@ -17,6 +18,7 @@
 #include "hdf5_error.h"
 #include "hdf5_file.h"
 #include "hdf5_inspector.h"
+#include "plant_comparison.h"
 #include "run_context.h"
 
 namespace slung::experiments {
@@ -128,12 +130,8 @@ int BuildConfig(const ConfigOptions& options, const Experiment** experiment, tom
   return exit_code::kOk;
 }
 
-int RunExperiment(const ConfigOptions& options, const std::string& out, bool force, bool timing,
-                  const std::string& command_line) {
-  const Experiment* experiment = nullptr;
-  toml::table config;
-  if (int code = BuildConfig(options, &experiment, &config); code != exit_code::kOk) return code;
-
+// Refuses an existing output (without --force) or a missing directory.
+int CheckOutput(const std::string& out, bool force) {
   std::error_code ec;
   const std::string partial = out + ".partial";
   if (!force) {
@@ -151,7 +149,12 @@ int RunExperiment(const ConfigOptions& options, const std::string& out, bool for
               << "' does not exist; create it or choose another --out\n";
     return exit_code::kIoError;
   }
+  return exit_code::kOk;
+}
 
+// Runs a validated configuration into `out`.
+int RunConfig(const Experiment* experiment, const toml::table& config, const std::string& out,
+              bool force, bool timing, const std::string& command_line) {
   std::shared_ptr<Hdf5File> file;
   try {
     file = std::make_shared<Hdf5File>(out, force);
@@ -202,6 +205,84 @@ int RunExperiment(const ConfigOptions& options, const std::string& out, bool for
   return code;
 }
 
+int RunExperiment(const ConfigOptions& options, const std::string& out, bool force, bool timing,
+                  const std::string& command_line) {
+  const Experiment* experiment = nullptr;
+  toml::table config;
+  if (int code = BuildConfig(options, &experiment, &config); code != exit_code::kOk) return code;
+  if (int code = CheckOutput(out, force); code != exit_code::kOk) return code;
+  return RunConfig(experiment, config, out, force, timing, command_line);
+}
+
+struct CompareTolerances {
+  double position_m = 0.0;  ///< 0 = not checked.
+  double attitude_rad = 0.0;
+  double cable_tip_m = 0.0;
+  double tension_N = 0.0;
+};
+
+// Runs the experiment on the Simbody plant and on the Kane model (same
+// configuration otherwise, so the same inputs for an open-loop experiment)
+// and writes both trajectories and their deviations into `out`.
+int Compare(const ConfigOptions& options, const std::string& out, bool force, bool timing,
+            const CompareTolerances& tol, const std::string& command_line) {
+  const Experiment* experiment = nullptr;
+  toml::table config;
+  if (int code = BuildConfig(options, &experiment, &config); code != exit_code::kOk) return code;
+  if (!config.contains("plant")) {
+    std::cerr << "slung: experiment '" << experiment->name()
+              << "' has no 'plant' key, so it cannot be compared across plants\n";
+    return exit_code::kUsage;
+  }
+  if (int code = CheckOutput(out, force); code != exit_code::kOk) return code;
+  const std::string labels[2] = {"simbody", "kane"};
+  std::string runs[2];
+  for (int i = 0; i < 2; ++i) {
+    toml::table c = config;
+    c.insert_or_assign("plant", labels[i]);
+    std::vector<std::string> problems = experiment->Validate(c);
+    if (!problems.empty()) {
+      for (const auto& p : problems) std::cerr << "slung: config error (plant = " << labels[i] << "): " << p << "\n";
+      return exit_code::kDataError;
+    }
+    runs[i] = out + "." + labels[i] + ".run.h5";
+    std::cerr << "slung: running " << experiment->name() << " on plant = " << labels[i] << "\n";
+    const int code = RunConfig(experiment, c, runs[i], /*force=*/true, timing, command_line);
+    if (code != exit_code::kOk) {
+      std::cerr << "slung: the " << labels[i] << " run did not finish; its file is kept: " << runs[i] << "\n";
+      return code;
+    }
+  }
+  PlantDeviation deviation;
+  try {
+    Hdf5File file(out, force);
+    file.SetAttribute("command_line", command_line);
+    file.SetAttribute("experiment", experiment->name());
+    if (const auto seed = config["seed"].value<std::int64_t>()) file.SetAttribute("seed", *seed);
+    file.WriteText("/config", ToTomlText(config));
+    deviation = WritePlantComparison(runs[0], labels[0], runs[1], labels[1], &file);
+    file.Close("ok");
+  } catch (const std::exception& e) {
+    std::cerr << "slung: cannot write '" << out << "': " << e.what() << "\n";
+    return exit_code::kIoError;
+  }
+  for (const auto& r : runs) std::filesystem::remove(r);
+  deviation.Print(std::cout);
+  std::cerr << "slung: wrote " << out << "\n";
+  bool exceeded = false;
+  auto check = [&](const char* name, double value, double limit) {
+    if (limit > 0.0 && !(value <= limit)) {
+      std::cerr << "slung: " << name << " = " << value << " exceeds the tolerance " << limit << "\n";
+      exceeded = true;
+    }
+  };
+  check("max_position_deviation_m", deviation.max_position_deviation_m, tol.position_m);
+  check("max_attitude_deviation_rad", deviation.max_attitude_deviation_rad, tol.attitude_rad);
+  check("max_cable_tip_deviation_m", deviation.max_cable_tip_deviation_m, tol.cable_tip_m);
+  check("max_tension_deviation_N", deviation.max_tension_deviation_N, tol.tension_N);
+  return exceeded ? exit_code::kToleranceExceeded : exit_code::kOk;
+}
+
 int Inspect(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) {
@@ -231,7 +312,7 @@ int SlungMain(int argc, char** argv) {
   CLI::App app{"slung: cooperative slung-load transport simulations"};
   app.require_subcommand(1);
   app.footer(
-      "Exit codes: 0 ok, 3 numerical failure, 64 usage, 65 bad configuration, 66 missing input "
+      "Exit codes: 0 ok, 1 compare tolerance exceeded, 3 numerical failure, 64 usage, 65 bad configuration, 66 missing input "
       "file, 73 output exists (use --force), 74 I/O error, 130/143 interrupted by SIGINT/SIGTERM.");
 
   app.add_subcommand("list", "List the experiments");
@@ -253,6 +334,34 @@ int SlungMain(int argc, char** argv) {
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   run->add_flag("--force", force, "Overwrite an existing output");
   run->add_flag("--timing", timing, "Print simulator statistics as key: value lines");
+
+  ConfigOptions compare_options;
+  std::string compare_out;
+  bool compare_force = false;
+  bool compare_timing = false;
+  CompareTolerances tolerances;
+  CLI::App* compare = app.add_subcommand(
+      "compare", "Run an experiment on the Simbody plant and the Kane model; write both and their deviations");
+  AddConfigOptions(compare, &compare_options);
+  compare->add_option("--out,-o", compare_out, "Output HDF5 file (/simbody, /kane, /deviation)")->required();
+  compare->add_flag("--force", compare_force, "Overwrite an existing output");
+  compare->add_flag("--timing", compare_timing, "Print simulator statistics of each run");
+  auto finite_positive = [](const std::string& text) -> std::string {
+    try {
+      const double v = std::stod(text);
+      if (std::isfinite(v) && v > 0.0) return "";
+    } catch (const std::exception&) {
+    }
+    return "must be a finite number > 0, got '" + text + "'";
+  };
+  compare->add_option("--tol-position", tolerances.position_m, "Fail (exit 1) above this payload position deviation, m")
+      ->check(finite_positive);
+  compare->add_option("--tol-attitude", tolerances.attitude_rad, "Fail (exit 1) above this payload attitude deviation, rad")
+      ->check(finite_positive);
+  compare->add_option("--tol-cable-tip", tolerances.cable_tip_m, "Fail (exit 1) above this cable tip deviation, m")
+      ->check(finite_positive);
+  compare->add_option("--tol-tension", tolerances.tension_N, "Fail (exit 1) above this tension deviation, N")
+      ->check(finite_positive);
 
   std::string inspect_path;
   CLI::App* inspect =
@@ -282,6 +391,9 @@ int SlungMain(int argc, char** argv) {
     return exit_code::kOk;
   }
   if (app.got_subcommand(run)) return RunExperiment(run_options, out, force, timing, command_line);
+  if (app.got_subcommand(compare)) {
+    return Compare(compare_options, compare_out, compare_force, compare_timing, tolerances, command_line);
+  }
   return Inspect(inspect_path);
 }
 
