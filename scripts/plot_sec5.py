@@ -166,32 +166,44 @@ def main():
     plt.close(fig)
 
     # ---- Fig. 5 -----------------------------------------------------------
+    # Truths include the white noise (100 Hz), so they are drawn faint; the
+    # errors are shown as 1 s moving averages, the estimators' bandwidth scale.
+    def smooth(x, n=100):
+        k = np.ones(n) / n
+        return np.stack([np.convolve(x[:, i], k, mode="same") for i in range(x.shape[1])], 1)
+
     fig, axs = plt.subplots(3, 2, figsize=(12, 9), sharex=True)
+    colors = ["C0", "C1", "C2"]
     for i, lab in enumerate("xyz"):
-        axs[0, 0].plot(te, dT[:, i], label=f"$\\hat\\Delta_{{T,{lab}}}$")
-        axs[0, 0].plot(te, dTt[:, i], "--", lw=0.8, color=axs[0, 0].lines[-1].get_color())
-        axs[1, 0].plot(te, dR[:, i], label=f"$\\hat\\Delta_{{R,{lab}}}$")
-        axs[1, 0].plot(te, dRt[:, i], "--", lw=0.8, color=axs[1, 0].lines[-1].get_color())
-        axs[0, 1].plot(te, dT[:, i] - dTt[:, i], label=lab)
-        axs[1, 1].plot(te, dR[:, i] - dRt[:, i], label=lab)
+        axs[0, 0].plot(te, dTt[:, i], color=colors[i], lw=0.5, alpha=0.3)
+        axs[1, 0].plot(te, dRt[:, i], color=colors[i], lw=0.5, alpha=0.3)
+    for i, lab in enumerate("xyz"):
+        axs[0, 0].plot(te, dT[:, i], color=colors[i], lw=1.5, label=f"$\\hat\\Delta_{{T,{lab}}}$")
+        axs[1, 0].plot(te, dR[:, i], color=colors[i], lw=1.5, label=f"$\\hat\\Delta_{{R,{lab}}}$")
+    eT, eR = smooth(dT - dTt), smooth(dR - dRt)
+    for i, lab in enumerate("xyz"):
+        axs[0, 1].plot(te, eT[:, i], color=colors[i], label=lab)
+        axs[1, 1].plot(te, eR[:, i], color=colors[i], label=lab)
     for j in range(n):
-        axs[2, 0].plot(te, np.linalg.norm(dP[:, j], axis=1), label=f"$\\|\\hat\\Delta_{{\\perp{j+1}}}\\|$")
-        axs[2, 0].plot(te, np.linalg.norm(dPt[:, j], axis=1), "--", lw=0.8, color=axs[2, 0].lines[-1].get_color())
-        axs[2, 1].plot(te, np.linalg.norm(dP[:, j] - dPt[:, j], axis=1), label=f"quad {j+1}")
+        axs[2, 0].plot(te, np.linalg.norm(dPt[:, j], axis=1), color=f"C{j}", lw=0.5, alpha=0.3)
+    for j in range(n):
+        axs[2, 0].plot(te, np.linalg.norm(dP[:, j], axis=1), color=f"C{j}", lw=1.5,
+                       label=f"$\\|\\hat\\Delta_{{\\perp{j+1}}}\\|$")
+        axs[2, 1].plot(te, np.linalg.norm(smooth(dP[:, j] - dPt[:, j]), axis=1), color=f"C{j}", label=f"quad {j+1}")
     axs[0, 0].set_ylabel("$\\Delta_T$, N (F_I)")
     axs[1, 0].set_ylabel("$\\Delta_R$, N m (F_P)")
     axs[2, 0].set_ylabel("$\\|\\Delta_{\\perp j}\\|$, N")
     axs[0, 1].set_ylabel("error, N")
     axs[1, 1].set_ylabel("error, N m")
     axs[2, 1].set_ylabel("error norm, N")
-    axs[0, 0].set_title("(a) estimates (solid) and truths (dashed)")
-    axs[0, 1].set_title("(b) estimation errors")
+    axs[0, 0].set_title("(a) estimates (bold) and true values incl. noise (faint)")
+    axs[0, 1].set_title("(b) estimation errors (1 s moving average)")
     for a in axs.flat:
         a.legend(fontsize=7, ncol=3)
     axs[2, 0].set_xlabel("t, s")
     axs[2, 1].set_xlabel("t, s")
     fig.tight_layout()
-    fig.savefig(os.path.join(outdir, "fig5.png"), dpi=120)
+    fig.savefig(os.path.join(outdir, "fig5.png"), dpi=110)
     plt.close(fig)
 
     # ---- Fig. 6 -----------------------------------------------------------
