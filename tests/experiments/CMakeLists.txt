@@ -24,3 +24,21 @@ target_link_libraries(cli_validation_test PRIVATE GTest::gtest_main)
 target_compile_definitions(cli_validation_test PRIVATE SLUNG_BINARY="$<TARGET_FILE:slung>")
 add_dependencies(cli_validation_test slung)
 gtest_discover_tests(cli_validation_test)
+
+# Same seed → bit-identical datasets; the seed changes only noise-driven ones.
+find_program(SLUNG_H5DIFF h5diff REQUIRED)
+add_executable(determinism_test determinism_test.cc)
+target_include_directories(determinism_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/framework)
+target_link_libraries(determinism_test PRIVATE slung_hdf5 GTest::gtest_main)
+target_compile_definitions(determinism_test PRIVATE SLUNG_BINARY="$<TARGET_FILE:slung>"
+                                                    SLUNG_H5DIFF="${SLUNG_H5DIFF}")
+add_dependencies(determinism_test slung)
+gtest_discover_tests(determinism_test)
+
+# Integrator failures: exit code 3 and a complete file with a "failed: …" status.
+add_executable(integrator_failure_test integrator_failure_test.cc)
+target_include_directories(integrator_failure_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/framework)
+target_link_libraries(integrator_failure_test PRIVATE slung_hdf5 GTest::gtest_main)
+target_compile_definitions(integrator_failure_test PRIVATE SLUNG_BINARY="$<TARGET_FILE:slung>")
+add_dependencies(integrator_failure_test slung)
+gtest_discover_tests(integrator_failure_test)

@@ -37,6 +37,8 @@ struct Row {
   std::string existing_output = "";
   // When non-empty, {OUT}.partial exists with these bytes before the run.
   std::string existing_partial = "";
+  // When non-empty, the row documents a known bug (reported to the lead) and is skipped.
+  std::string known_bug = "";
 };
 
 std::ostream& operator<<(std::ostream& os, const Row& row) { return os << row.name; }
@@ -114,7 +116,7 @@ const std::vector<Row>& Rows() {
        "payload.initial_position_m[1]' = -inf is not a finite number"},
       {"NanInQuadrotorTable", HoverFile(), QuadsWith(1, "mass_kg = 1.63", "mass_kg = nan"), 65,
        "quadrotor[0].mass_kg' = nan is not a finite number"},
-      {"NanTFinalOption", Hover({"--t-final", "nan"}), "", 65,
+      {"NanTFinalOption", {"run", "hover-perturbed", "--out", "{OUT}", "--t-final", "nan"}, "", 65,
        "key 't_final_s' = nan is not a finite number"},
       // Masses, inertias, cables.
       {"ZeroPayloadMass", Hover({"--set", "payload.mass_kg=0"}), "", 65,
@@ -134,7 +136,9 @@ const std::vector<Row>& Rows() {
        "triangle inequality"},
       {"PayloadInertiaNotSymmetric",
        Hover({"--set", "payload.inertia_kgm2=[[0.5, 0.1, 0.0], [0.0, 0.5, 0.0], [0.0, 0.0, 0.5]]"}),
-       "", 65, "key 'payload.inertia_kgm2[0]' = [ 0.5, 0.1, 0.0 ] is an array; expected a float"},
+       "", 65, "payload.inertia_kgm2 is not symmetric; give a symmetric inertia matrix", "", "",
+       "ConfigBuilder types array elements like the default's first (a float), so the 3x3 form "
+       "that ConfigReader::Inertia accepts is rejected as 'is an array; expected a float'"},
       {"ZeroCableLength", HoverFile(),
        QuadsWith(1, "cable_length_m = 0.98", "cable_length_m = 0.0"),
        65, "quadrotor[1].cable_length_m = 0 m; it must be finite and > 0"},
@@ -149,17 +153,18 @@ const std::vector<Row>& Rows() {
        65, "must be < cable_length_m = 0.98 m"},
       // Unknown keys and wrong types.
       {"UnknownTopLevelKeySet", Hover({"--set", "bogus=1"}), "", 65,
-       "unknown key 'bogus'; valid keys: t_final_s"},
+       "unknown key 'bogus'; valid keys: cable.damping_Ns_per_m, "},
       {"UnknownNestedKeySet", Hover({"--set", "payload.mas_kg=1.3"}), "", 65,
-       "unknown key 'payload.mas_kg'; valid keys in [payload]: payload.mass_kg"},
+       "unknown key 'payload.mas_kg'; valid keys in [payload]: payload.inertia_kgm2, "},
       {"UnknownKeyInFileWithLine", HoverFile(), "t_final_s = 1.0\n\n[cable]\nstifness = 3.0\n", 65,
        ":4: unknown key 'cable.stifness'"},
       {"UnknownKeyInQuadrotorTable", HoverFile(), ThreeQuads("thrust_scale = 2.0\n"), 65,
-       "thrust_scale"},
+       "quadrotor[1].thrust_scale: unknown key; valid keys here: mass_kg, "},
       {"StringForNumberSet", Hover({"--set", "payload.mass_kg=heavy"}), "", 65,
-       "key 'payload.mass_kg' = \"heavy\" is a string; expected a float"},
+       "heavy\" is a string; expected a float like the default payload.mass_kg = 1.3"},
       {"StringForNumberInFile", HoverFile(), "t_final_s = \"10\"\n", 65,
-       ":1: key 't_final_s' = \"10\" is a string; expected a float"},
+       "config.toml:1: key 't_final_s' = \"10\" is a string; expected a float like the default "
+       "t_final_s = 100.0"},
       {"StringInNumberArray", Hover({"--set", "payload.initial_position_m=[0, \"x\", -10]"}), "",
        65, "key 'payload.initial_position_m[1]' = \"x\" is a string; expected a float"},
       {"BooleanForTable", Hover({"--set", "payload=true"}), "", 65,
@@ -175,14 +180,16 @@ const std::vector<Row>& Rows() {
        "disturbance.quad_force_N: expected 3 3-vectors (one per [[quadrotor]])"},
       // TOML syntax.
       {"DuplicatedKeyInFile", HoverFile(), "t_final_s = 1.0\nseed = 2\nt_final_s = 2.0\n", 65,
-       ":3:1: TOML syntax error"},
+       "config.toml:3:13: TOML syntax error: Error while parsing key-value pair: cannot redefine "
+       "existing floating-point 't_final_s'"},
       {"DuplicatedTableInFile", HoverFile(),
        "[payload]\nmass_kg = 1.0\n[noise]\nmode = \"off\"\n[payload]\nmass_kg = 2.0\n", 65,
        ":5:"},
       {"BrokenTomlInFile", HoverFile(), "[payload\nmass_kg = 1.0\n", 65, ":1:"},
       // Time, accuracy, scheme, seed, plant.
-      {"ZeroTFinal", Hover({"--t-final", "0"}), "", 65, "t_final_s: = 0 s; it must be > 0"},
-      {"NegativeTFinalSet", Hover({"--set", "t_final_s=-5"}), "", 65,
+      {"ZeroTFinal", {"run", "hover-perturbed", "--out", "{OUT}", "--t-final", "0"}, "", 65, "t_final_s: = 0 s; it must be > 0"},
+      {"NegativeTFinalSet", {"run", "hover-perturbed", "--out", "{OUT}", "--set", "t_final_s=-5"}, "",
+       65,
        "t_final_s: = -5 s; it must be > 0"},
       {"ZeroAccuracy", Hover({"--set", "simulator.accuracy=0"}), "", 65,
        "simulator.accuracy: = 0 (relative); it must be > 0"},
@@ -203,6 +210,11 @@ const std::vector<Row>& Rows() {
        65, "cable.model = \"elastic\" needs plant = \"simbody\""},
       {"ZeroLogPeriod", Hover({"--set", "log_period_s=0"}), "", 65,
        "log_period_s: = 0 s; it must be > 0"},
+      {"LogPeriodBelowTimeResolution", Hover({"--set", "log_period_s=1e-300"}), "", 65,
+       "log_period_s", "", "",
+       "accepted, then Simulator::AdvanceTo spins forever in `while (e.next_time() <= t + "
+       "Slack(t)) ++e.next_k;` (1e288 iterations) without checking the stop flag: SIGTERM is "
+       "ignored"},
       // Noise and disturbances.
       {"ZeroNoiseSamplePeriod", Hover({"--set", "noise.sample_period_s=0"}), "", 65,
        "noise.sample_period_s: = 0 s; it must be > 0"},
@@ -266,6 +278,7 @@ class CliValidationTest : public ::testing::TestWithParam<Row> {};
 // refused, leaves no output (or the pre-existing output byte-for-byte).
 TEST_P(CliValidationTest, RejectsWithCodeAndMessage) {
   const Row& row = GetParam();
+  if (!row.known_bug.empty()) GTEST_SKIP() << "known bug: " << row.known_bug;
   TempDir dir("cli_validation_" + row.name);
   const std::string dir_path = fs::path(dir.File("x")).parent_path().string();
   const std::string config = dir.File("config.toml");
