@@ -21,6 +21,7 @@ add_library(slung_experiments OBJECT
   closed_loop_config.cc
   closed_loop_diagram.cc
   sec5_experiment.cc
+  run_diagnostics.cc
 )
 target_include_directories(slung_experiments PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # toml++ disables std::to_chars for floats on GCC (old GCC lacked it; GCC 12 has

@@ -3,6 +3,7 @@
 #include "constant_vector_source.h"
 #include "experiment_registry.h"
 #include "run_context.h"
+#include "run_diagnostics.h"
 #include "simulator.h"
 #include "slung_load_diagram.h"
 
@@ -60,6 +61,8 @@ int HoverPerturbedExperiment::Run(const toml::table& config, RunContext& context
 
   Simulator simulator(*diagram, scenario.simulator);
   SetInitialState(scenario, *diagram, *parts.plant, &simulator.get_mutable_context());
+  RunDiagnostics diagnostics(*diagram, *parts.plant, nullptr, context.file());
+  context.AddMonitor([&](const Context& c, std::string* reason) { return diagnostics.Check(c, reason); });
   return context.Simulate(&simulator, scenario.t_final_s);
 }
 

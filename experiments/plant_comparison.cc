@@ -32,7 +32,6 @@ Series Read(const Hdf5Reader& reader, const std::string& path) {
 SignalInfo InfoOf(const Hdf5Reader& reader, const std::string& path, const Series& s) {
   SignalInfo info;
   for (std::size_t i = 1; i < s.shape.size(); ++i) info.shape.push_back(static_cast<int>(s.shape[i]));
-  if (info.shape.empty()) info.shape = {1};
   info.units = reader.Attribute(path, "units").value_or("");
   info.frame = reader.Attribute(path, "frame").value_or("");
   info.description = reader.Attribute(path, "description").value_or("");
@@ -90,13 +89,13 @@ PlantDeviation WritePlantComparison(const std::string& path_a, const std::string
   const int num_quads = static_cast<int>(fa.row_size());
 
   const std::string g = "/deviation";
-  Hdf5TimeSeries& t = out->CreateTimeSeries(g + "/t", SignalInfo{{1}, "s", "", "plant time"}, g + "/t");
+  Hdf5TimeSeries& t = out->CreateTimeSeries(g + "/t", SignalInfo{{}, "s", "", "plant time"}, g + "/t");
   Hdf5TimeSeries& dp = out->CreateTimeSeries(
       g + "/payload_position",
-      SignalInfo{{1}, "m", "F_I (NED)", "|x_p,a - x_p,b| (" + label_a + " vs " + label_b + ")"}, g + "/t");
+      SignalInfo{{}, "m", "F_I (NED)", "|x_p,a - x_p,b| (" + label_a + " vs " + label_b + ")"}, g + "/t");
   Hdf5TimeSeries& dq = out->CreateTimeSeries(
       g + "/payload_attitude",
-      SignalInfo{{1}, "rad", "", "rotation angle of R_IP,a R_IP,b^T"}, g + "/t");
+      SignalInfo{{}, "rad", "", "rotation angle of R_IP,a R_IP,b^T"}, g + "/t");
   Hdf5TimeSeries& dr = out->CreateTimeSeries(
       g + "/cable_tip", SignalInfo{{num_quads}, "m", "F_I (x, y)", "|r_j,a - r_j,b| per cable"}, g + "/t");
   Hdf5TimeSeries& df = out->CreateTimeSeries(

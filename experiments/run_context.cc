@@ -30,9 +30,12 @@ void RunContext::ReportProgress(double time_s, double t_final_s) {
 
 int RunContext::Simulate(Simulator* simulator, double t_final_s) {
   simulator->set_stop_flag(options_.stop_flag);
-  simulator->set_monitor([this, t_final_s](const Context& context, std::string*) {
+  simulator->set_monitor([this, t_final_s](const Context& context, std::string* reason) {
     ReportProgress(context.get_time(), t_final_s);
     if (file_) file_->MaybeFlush();
+    for (auto& monitor : monitors_) {
+      if (!monitor(context, reason)) return false;
+    }
     return true;
   });
   const SimulatorStatus result = simulator->AdvanceTo(t_final_s);

@@ -5,6 +5,7 @@
 #include <iostream>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "hdf5_file.h"
 #include "simulator.h"
@@ -41,6 +42,10 @@ class RunContext {
   const std::string& status() const { return status_; }
   void set_status(std::string status) { status_ = std::move(status); }
 
+  /// Adds a monitor run after every step with the progress one (e.g.
+  /// RunDiagnostics); a monitor returning false fails the run with its reason.
+  void AddMonitor(Simulator::Monitor monitor) { monitors_.push_back(std::move(monitor)); }
+
   /// Advances `simulator` to `t_final_s` as described above; returns
   /// 0 (reached t_final_s), 3 (numerical failure, status "failed: …") or
   /// 128 + signal (stopped, status "interrupted").
@@ -57,6 +62,7 @@ class RunContext {
   std::shared_ptr<Hdf5File> file_;
   Options options_;
   std::string status_ = "ok";
+  std::vector<Simulator::Monitor> monitors_;
   std::chrono::steady_clock::time_point start_;
   std::chrono::steady_clock::time_point last_report_;
   bool reported_ = false;

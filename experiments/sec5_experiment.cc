@@ -3,6 +3,7 @@
 #include "closed_loop_diagram.h"
 #include "experiment_registry.h"
 #include "run_context.h"
+#include "run_diagnostics.h"
 #include "simulator.h"
 
 namespace slung::experiments {
@@ -45,6 +46,8 @@ int Sec5Experiment::Run(const toml::table& config, RunContext& context) const {
   ClosedLoopDiagram loop = BuildClosedLoopDiagram(scenario, closed_loop, context.file());
   Simulator simulator(*loop.diagram, scenario.simulator);
   SetInitialState(scenario, *loop.diagram, *loop.plant, &simulator.get_mutable_context());
+  RunDiagnostics diagnostics(*loop.diagram, *loop.plant, loop.tracker, context.file());
+  context.AddMonitor([&](const Context& c, std::string* reason) { return diagnostics.Check(c, reason); });
   return context.Simulate(&simulator, scenario.t_final_s);
 }
 

@@ -5,6 +5,7 @@
 // sampling outputs every `sample_period_s`.
 
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,7 @@
 #include "closed_loop_diagram.h"
 #include "config_builder.h"
 #include "experiment_registry.h"
+#include "run_diagnostics.h"
 #include "simulator.h"
 
 namespace slung::experiments::testing {
@@ -38,6 +40,8 @@ struct ClosedLoopRun {
   std::vector<double> min_tension_N;
   std::vector<Eigen::Vector3d> delta_T_error_N;  ///< Δ̂_T − Δ_T.
   std::vector<Eigen::Vector3d> delta_R_error_Nm;
+  /// RunDiagnostics onsets per condition name.
+  std::map<std::string, int> diagnostics;
 };
 
 /// Runs a closed-loop configuration to its t_final_s.
@@ -49,6 +53,8 @@ inline ClosedLoopRun RunClosedLoop(const toml::table& config, double sample_peri
   ClosedLoopDiagram loop = BuildClosedLoopDiagram(scenario, closed_loop, nullptr);
   Simulator simulator(*loop.diagram, scenario.simulator);
   SetInitialState(scenario, *loop.diagram, *loop.plant, &simulator.get_mutable_context());
+  RunDiagnostics diagnostics(*loop.diagram, *loop.plant, loop.tracker, nullptr);
+  simulator.set_monitor([&](const Context& c, std::string* reason) { return diagnostics.Check(c, reason); });
   const Diagram& d = *loop.diagram;
   ClosedLoopRun run;
   const long samples = std::lround(scenario.t_final_s / sample_period_s);
@@ -69,6 +75,10 @@ inline ClosedLoopRun RunClosedLoop(const toml::table& config, double sample_peri
                                   loop.truth->GetOutputPort("delta_T_true").Eval(tc));
     run.delta_R_error_Nm.push_back(loop.estimator->GetOutputPort("delta_R_hat").Eval(ec) -
                                    loop.truth->GetOutputPort("delta_R_true").Eval(tc));
+  }
+  for (const char* name : {"quaternion_drift", "constraint_violation", "cable_near_horizontal",
+                           "negative_tension", "thrust_saturation"}) {
+    run.diagnostics[name] = diagnostics.onsets(name);
   }
   return run;
 }

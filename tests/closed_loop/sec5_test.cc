@@ -31,6 +31,13 @@ void CheckSec5(const std::string& plant) {
   EXPECT_LT(l2, 0.05);
   EXPECT_LT(end, 0.05);
   for (double tension : run.min_tension_N) EXPECT_GE(tension, 0.0);
+  // The monitors see a healthy run: quaternions unit, ropes at their length.
+  EXPECT_EQ(run.diagnostics.at("quaternion_drift"), 0);
+  EXPECT_EQ(run.diagnostics.at("constraint_violation"), 0);
+  // The P3 switch swings the cables close to horizontal (|r_j| > 0.95 l), and
+  // the reduced model's cables would briefly go slack there.
+  EXPECT_GE(run.diagnostics.at("cable_near_horizontal"), 1);
+  if (plant == "kane") EXPECT_GE(run.diagnostics.at("negative_tension"), 1);
 }
 
 // Sec. V on the Kane reduced model.
