@@ -48,7 +48,7 @@ toml::table DefaultClosedLoopTable() {
   t.insert("attitude", toml::table{{"period_s", a.period_s},
                                    {"b_r", a.b_r},
                                    {"b_omega", a.b_omega},
-                                   {"max_tilt_deg", a.max_tilt_rad / kDegToRad},
+                                   {"max_tilt_deg", 60.0},
                                    {"max_thrust_N", 0.0}});
   t.insert("controller_model", toml::table{{"payload_mass_kg", 0.0}});
   toml::array segments;
