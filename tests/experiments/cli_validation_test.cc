@@ -90,6 +90,23 @@ std::string ThreeQuads(const std::string& extra_first) {
   return Quad(kAnchor1, extra_first) + Quad(kAnchor2) + Quad(kAnchor3);
 }
 
+// `slung run sec5 --out {OUT}` followed by `more`.
+std::vector<std::string> Sec5(std::vector<std::string> more) {
+  std::vector<std::string> args{"run", "sec5", "--out", "{OUT}", "--t-final", "0.01"};
+  args.insert(args.end(), more.begin(), more.end());
+  return args;
+}
+
+std::vector<std::string> Sec5File() { return Sec5({"--config", "{CONFIG}"}); }
+
+// One [[path.segment]] table.
+std::string Segment(const std::string& type, const std::string& direction, const std::string& radius,
+                    const std::string& speed) {
+  return "[[path.segment]]\ntype = \"" + type + "\"\npoint_m = [0.0, 3.0, -10.0]\ndirection = " +
+         direction + "\nradius_m = " + radius + "\nspeed_mps = " + speed +
+         "\npayload_yaw_deg = 0.0\n";
+}
+
 // `slung run hover-perturbed --out {OUT}` followed by `more`.
 std::vector<std::string> Hover(std::vector<std::string> more) {
   std::vector<std::string> args{"run", "hover-perturbed", "--out", "{OUT}", "--t-final", "0.01"};
@@ -240,6 +257,56 @@ const std::vector<Row>& Rows() {
        "key 'pendulum.length_m' = 0 must be > 0 m"},
       {"DemoAccuracyAboveOne", {"config", "demo", "--set", "simulator.accuracy=2"}, "", 65,
        "key 'simulator.accuracy' = 2 must be in (0, 1)"},
+      // sec5: path, controller rates, configuration requirement (Eq. 11-13).
+      {"Sec5ZeroPathDirection", Sec5File(), Segment("line", "[0.0, 0.0, 0.0]", "0.0", "3.0"), 65,
+       "path.segment[1]: path line: direction [0, 0, 0] is zero or not finite"},
+      {"Sec5NanPathDirection", Sec5File(), Segment("line", "[nan, 1.0, 0.0]", "0.0", "3.0"), 65,
+       "key 'path.segment[0].direction[0]' = nan is not a finite number"},
+      {"Sec5InfPathDirection", Sec5File(), Segment("line", "[1.0, inf, 0.0]", "0.0", "3.0"), 65,
+       "key 'path.segment[0].direction[1]' = inf is not a finite number"},
+      {"Sec5NegativeSpeed", Sec5File(), Segment("line", "[1.0, 0.0, 0.0]", "0.0", "-3.0"), 65,
+       "path.segment[1]: path line: speed_mps = -3"},
+      {"Sec5ZeroArcRadius", Sec5File(), Segment("arc", "[0.0, 0.0, 0.0]", "0.0", "3.0"), 65,
+       "path.segment[1]: path arc: radius_m = 0"},
+      {"Sec5NegativeArcRadius", Sec5File(), Segment("arc", "[0.0, 0.0, 0.0]", "-2.0", "3.0"), 65,
+       "path.segment[1]: path arc: radius_m = -2"},
+      {"Sec5UnknownSegmentType", Sec5File(), "[[path.segment]]\ntype = \"spiral\"\n", 65,
+       "path.segment[1].type: = \"spiral\" is not one of \"line\", \"arc\", \"point\""},
+      {"Sec5UnknownSegmentKey", Sec5File(), "[[path.segment]]\ntype = \"line\"\nbogus = 1\n", 65,
+       "path.segment[1].bogus: unknown key; valid keys here: type, "},
+      {"Sec5NoSegments", Sec5File(), "[path]\nsegment = []\n", 65,
+       "path.segment: no [[path.segment]] tables; give at least one"},
+      {"Sec5ZeroControllerPeriod", Sec5({"--set", "controller.period_s=0"}), "", 65,
+       "controller.period_s: = 0 s; it must be > 0"},
+      {"Sec5NegativeEstimatorPeriod", Sec5({"--set", "estimator.period_s=-0.01"}), "", 65,
+       "estimator.period_s: = -0.01 s; it must be > 0"},
+      {"Sec5ZeroAttitudePeriod", Sec5({"--set", "attitude.period_s=0"}), "", 65,
+       "attitude.period_s: = 0 s; it must be > 0"},
+      {"Sec5AttitudePeriodNotDivisor", Sec5({"--set", "attitude.period_s=0.003"}), "", 65,
+       "attitude.period_s: = 0.003 s must divide controller.period_s = 0.01 s"},
+      {"Sec5TiltAt90", Sec5({"--set", "attitude.max_tilt_deg=90"}), "", 65,
+       "attitude.max_tilt_deg: = 90 deg must be < 90"},
+      {"Sec5TwoQuadrotors", Sec5File(),
+       Quad(kAnchor1) + Quad("[-1.085, 0.0, 0.0]") +
+           "[disturbance]\nquad_force_N = [[0.0, 0.0, 0.0], [0.0, 0.0, 0.0]]\n",
+       65, "N = 2 quadrotors; at least 3 are needed to control the payload attitude"},
+      {"Sec5CollinearAnchors", Sec5File(),
+       Quad("[1.0, 0.0, 0.0]") + Quad("[0.0, 0.0, 0.0]") + Quad("[-1.0, 0.0, 0.0]"), 65,
+       "rank < 3 (Eq. 11): the anchors are collinear through the payload CM"},
+      {"Sec5ZeroWeight", Sec5({"--set", "controller.weights=[1.0, 0.0, 1.0]"}), "", 65,
+       "a_2 = 0; every weight must be finite and > 0 (Eq. 11)"},
+      {"Sec5NegativeWeight", Sec5({"--set", "controller.weights=[0.5, -0.25, 0.75]"}), "", 65,
+       "a_2 = -0.25; every weight must be finite and > 0 (Eq. 11)"},
+      {"Sec5WeightsUnnormalized", Sec5({"--set", "controller.weights=[1.0, 1.0, 1.0]"}), "", 65,
+       "sum of a_j = 3; it must be 1 (Eq. 11)"},
+      {"Sec5WeightCount", Sec5({"--set", "controller.weights=[0.5, 0.5]"}), "", 65,
+       "controller.weights: has 2 entries for 3 quadrotors"},
+      {"Sec5WeightStrings", Sec5({"--set", "controller.weights=[\"a\", \"b\", \"c\"]"}), "", 65,
+       "controller.weights[0]", "", "",
+       "the default weights = [] gives ConfigBuilder no element type, so strings pass; "
+       "closed_loop_config.cc turns them into NaN and reports 'a_1 = nan' instead of a type error"},
+      {"Sec5UnknownQuadYaw", Sec5({"--set", "controller.quad_yaw=north"}), "", 65,
+       "controller.quad_yaw: = \"north\" is not one of \"payload\", \"zero\""},
       // Files.
       {"MissingConfigFile", Hover({"--config", "{DIR}/absent.toml"}), "", 66,
        "absent.toml' does not exist; check the --config path"},
