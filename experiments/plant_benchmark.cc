@@ -35,9 +35,15 @@ void RunRhs(benchmark::State& bench, const std::string& kind) {
   plant->GetInputPort("disturbance_payload_force").FixValue(context.get(), Eigen::VectorXd::Zero(3));
   plant->GetInputPort("disturbance_payload_torque").FixValue(context.get(), Eigen::VectorXd::Zero(3));
   plant->GetInputPort("disturbance_quad_force").FixValue(context.get(), Eigen::VectorXd::Zero(3 * n));
+  // Alternate between two nearby states so that neither the output cache nor
+  // Simbody's own realization cache can answer from a previous evaluation.
+  const Eigen::VectorXd x_a = context->get_continuous_state();
+  Eigen::VectorXd x_b = x_a;
+  for (Eigen::Index i = 0; i < x_b.size(); ++i) x_b(i) += 1e-7 * (1 + i % 3);
   Eigen::VectorXd xdot;
+  bool flip = false;
   for (auto _ : bench) {
-    context->NoteChanged();  // defeat caching: every evaluation recomputes
+    context->get_mutable_continuous_state() = (flip = !flip) ? x_b : x_a;
     plant->CalcTimeDerivatives(*context, &xdot);
     benchmark::DoNotOptimize(xdot.data());
   }
