@@ -75,7 +75,14 @@ TEST_P(DeterminismTest, SameSeedGivesBitIdenticalDatasets) {
     EXPECT_TRUE(BitIdentical(a, b, d)) << d;
     EXPECT_EQ(H5diff(a, b, d), 0) << d;
   }
-  EXPECT_EQ(Hdf5Reader(a).Attribute("/", "status"), "ok");
+  // Root attributes agree too, except the command line (it names the --out file).
+  const Hdf5Reader ra(a);
+  const Hdf5Reader rb(b);
+  ASSERT_EQ(ra.AttributeNames("/"), rb.AttributeNames("/"));
+  for (const std::string& name : ra.AttributeNames("/")) {
+    if (name != "command_line") EXPECT_EQ(ra.Attribute("/", name), rb.Attribute("/", name)) << name;
+  }
+  EXPECT_EQ(ra.Attribute("/", "status"), "ok");
 }
 
 // With noise on, another seed changes the noise and the trajectory it drives,
