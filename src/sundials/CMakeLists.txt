@@ -19,6 +19,7 @@ add_library(slung_sundials SHARED
   ode_integrator.cc
   callback_guard.cc
   integrator_support.cc
+  sundials_integrator_base.cc
   cvode_integrator.cc
   arkode_erk_integrator.cc
 )

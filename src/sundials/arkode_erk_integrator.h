@@ -1,10 +1,10 @@
 #pragma once
 
-#include <vector>
+#include <memory>
 
-#include "callback_guard.h"
 #include "ode_integrator.h"
 #include "sundials_handles.h"
+#include "sundials_integrator_base.h"
 
 namespace slung::sundials::internal {
 
@@ -24,23 +24,13 @@ namespace slung::sundials::internal {
 /// No projection hook: supports_projection() is false and
 /// Problem::projection is ignored (the Simulator projects between steps).
 /// Exceptions from callbacks are rethrown from Advance, as in CvodeIntegrator.
-class ArkodeErkIntegrator final : public OdeIntegrator {
+class ArkodeErkIntegrator final : public SundialsIntegratorBase {
  public:
   /// `options.method` must be kArkodeErk.
   explicit ArkodeErkIntegrator(const Options& options);
   ~ArkodeErkIntegrator() override;
 
-  ArkodeErkIntegrator(const ArkodeErkIntegrator&) = delete;
-  ArkodeErkIntegrator& operator=(const ArkodeErkIntegrator&) = delete;
-
-  void Reset(const Problem& problem, double t0, const double* x0) override;
-  void Reinitialize(double t0, const double* x0) override;
-  StepOutcome Advance(double t_stop, bool one_step, double* t, double* x) override;
-  std::vector<int> roots_found() const override { return roots_found_; }
-  const ErrorInfo& last_error() const override { return last_error_; }
-  Statistics statistics() const override;
   bool supports_projection() const override { return false; }
-  Method method() const override { return Method::kArkodeErk; }
 
  private:
   struct ArkodeMemoryDeleter {
@@ -48,42 +38,35 @@ class ArkodeErkIntegrator final : public OdeIntegrator {
   };
   using ArkodeMemoryPtr = std::unique_ptr<void, ArkodeMemoryDeleter>;
 
-  // Frees and recreates every SUNDIALS object for problem_.
-  void Build(double t0, const double* x0);
-  // Restarts the existing ERKStep memory at (t0, x0) (ERKStepReset).
-  void Restart(double t0, const double* x0);
+  bool has_memory() const override { return arkode_ != nullptr; }
+  // num_states and num_roots are the whole structure.
+  bool HasSameStructure(const Problem& problem) const override;
+  void FreeMemory() override;
+  void BuildMemory(double t0) override;
+  // ERKStepReset.
+  void RestartMemory(double t0) override;
   // Step counters as ERKStep reports them.
-  Statistics ReadCounters() const;
+  Statistics ReadCounters() const override;
   // Root-function evaluations, which ERKStep zeroes only at the first
-  // ERKStepEvolve after a reset; zero while lazy_counters_stale_.
-  Statistics ReadLazilyResetCounters() const;
-  void Check(int flag, const char* call) const;
+  // ERKStepEvolve after a reset.
+  Statistics ReadLazilyResetCounters() const override;
+  double ReadCurrentTime() const override;
+  void SetStopTime(double t_stop) override;
+  int Evolve(double t_stop, bool one_step, double* t_reached) override;
+  EvolveReturn Classify(int flag) const override;
+  void ReadRootInfo(int* roots_found) const override;
+  bool RestoreLastAcceptedStep(double* t) override;
 
-  static int RhsTrampoline(double t, N_Vector x, N_Vector xdot, void* user_data);
-  static int RootTrampoline(double t, N_Vector x, double* g, void* user_data);
   // ERKStep post-step hook: records each accepted step's (t, x).
   static int AcceptedStepTrampoline(double t, N_Vector x, void* user_data);
 
-  Options options_;
-  Problem problem_;
-  CallbackGuard guard_;
-  // Declaration order = reverse destruction order (memory, vector, context).
-  ContextPtr context_;
-  VectorPtr x_;  // State at t_ (ERKStep's y0 and yout).
+  // Declaration order = reverse destruction order (memory, this vector, then
+  // the base's x_ and context).
   // Last accepted step. After a failure inside a step ERKStep's yout holds a
   // stage value, not a solution, so this is what a failure reports.
   VectorPtr last_accepted_x_;
   double last_accepted_t_ = 0.0;
   ArkodeMemoryPtr arkode_;
-
-  double t_ = 0.0;
-  std::vector<int> roots_found_;
-  ErrorInfo last_error_;
-  Statistics accumulated_;  // Counts ERKStep no longer reports (freed or zeroed).
-  // Between ERKStepReset and the next ERKStepEvolve the root count still
-  // includes evaluations already banked in accumulated_.
-  bool lazy_counters_stale_ = false;
-  long reinitializations_ = 0;
 };
 
 }  // namespace slung::sundials::internal

@@ -1,10 +1,10 @@
 #pragma once
 
-#include <vector>
+#include <memory>
 
-#include "callback_guard.h"
 #include "ode_integrator.h"
 #include "sundials_handles.h"
+#include "sundials_integrator_base.h"
 
 namespace slung::sundials::internal {
 
@@ -28,23 +28,13 @@ namespace slung::sundials::internal {
 /// is told the callback failed unrecoverably, and the exception is rethrown
 /// from Advance after CVode returns. After a failure or exception the caller
 /// must Reset or Reinitialize before advancing again.
-class CvodeIntegrator final : public OdeIntegrator {
+class CvodeIntegrator final : public SundialsIntegratorBase {
  public:
   /// `options.method` must be kCvodeBdf or kCvodeAdams.
   explicit CvodeIntegrator(const Options& options);
   ~CvodeIntegrator() override;
 
-  CvodeIntegrator(const CvodeIntegrator&) = delete;
-  CvodeIntegrator& operator=(const CvodeIntegrator&) = delete;
-
-  void Reset(const Problem& problem, double t0, const double* x0) override;
-  void Reinitialize(double t0, const double* x0) override;
-  StepOutcome Advance(double t_stop, bool one_step, double* t, double* x) override;
-  std::vector<int> roots_found() const override { return roots_found_; }
-  const ErrorInfo& last_error() const override { return last_error_; }
-  Statistics statistics() const override;
   bool supports_projection() const override { return options_.method == Method::kCvodeBdf; }
-  Method method() const override { return options_.method; }
 
  private:
   struct CvodeMemoryDeleter {
@@ -53,45 +43,36 @@ class CvodeIntegrator final : public OdeIntegrator {
   using CvodeMemoryPtr = std::unique_ptr<void, CvodeMemoryDeleter>;
 
   bool uses_projection() const;
-  // Frees and recreates every SUNDIALS object for `problem_`.
-  void Build(double t0, const double* x0);
-  // Restarts the existing CVODE memory at (t0, x0) (CVodeReInit).
-  void Restart(double t0, const double* x0);
-  // Integrator counters since the last (re)initialization, read from CVODE.
-  Statistics ReadCounters() const;
-  // BDF counters CVODE resets only at the first CVode call after a restart:
-  // Jacobian evaluations, their rhs calls and projections. Zero while
-  // lazy_counters_stale_.
-  Statistics ReadLazilyResetCounters() const;
-  void Check(int flag, const char* call) const;
 
-  static int RhsTrampoline(double t, N_Vector x, N_Vector xdot, void* user_data);
-  static int RootTrampoline(double t, N_Vector x, double* g, void* user_data);
+  bool has_memory() const override { return cvode_ != nullptr; }
+  // Whether a projection is installed is part of the structure.
+  bool HasSameStructure(const Problem& problem) const override;
+  void FreeMemory() override;
+  void BuildMemory(double t0) override;
+  // CVodeReInit.
+  void RestartMemory(double t0) override;
+  // Integrator counters, which CVodeReInit zeroes at once.
+  Statistics ReadCounters() const override;
+  // BDF counters CVODE resets only at the first CVode call after a restart:
+  // Jacobian evaluations, their rhs calls and projections.
+  Statistics ReadLazilyResetCounters() const override;
+  double ReadCurrentTime() const override;
+  void SetStopTime(double t_stop) override;
+  int Evolve(double t_stop, bool one_step, double* t_reached) override;
+  EvolveReturn Classify(int flag) const override;
+  void ReadRootInfo(int* roots_found) const override;
+
   static int ProjectionTrampoline(double t, N_Vector x, N_Vector correction, double epsilon,
                                   N_Vector error, void* user_data);
 
-  Options options_;
-  Problem problem_;
-  CallbackGuard guard_;
   // Declaration order = reverse destruction order: CVODE memory is freed
-  // before the solvers, matrix and vectors it refers to, and those before the
-  // context.
-  ContextPtr context_;
-  VectorPtr x_;          // State at t_ (CVODE's y0 and yout).
+  // before the solvers, matrix and vectors it refers to (those of the base,
+  // x_ and the context, last).
   VectorPtr projected_;  // Scratch for the projection trampoline.
   MatrixPtr jacobian_;
   LinearSolverPtr linear_solver_;
   NonlinearSolverPtr nonlinear_solver_;
   CvodeMemoryPtr cvode_;
-
-  double t_ = 0.0;
-  std::vector<int> roots_found_;
-  ErrorInfo last_error_;
-  Statistics accumulated_;  // Counts from before CVODE's counter resets.
-  // Between CVodeReInit and the next CVode call the lazily reset counters
-  // still report counts already banked in accumulated_.
-  bool lazy_counters_stale_ = false;
-  long reinitializations_ = 0;
 };
 
 }  // namespace slung::sundials::internal
