@@ -25,6 +25,13 @@ void SundialsIntegratorBase::Reset(const Problem& problem, double t0, const doub
   const bool same_structure = has_memory() && problem.num_states == problem_.num_states &&
                               problem.num_roots == problem_.num_roots &&
                               HasSameStructure(problem);
+  if (!same_structure && has_memory()) {
+    // Banked while problem_ is still the one the memory was built for: its
+    // roots and projection decide which counters the memory can report.
+    accumulated_ = Sum(Sum(accumulated_, Counters()), LazilyResetCounters());
+    ++reinitializations_;
+    FreeMemory();
+  }
   problem_ = problem;
   if (same_structure) {
     // The trampolines call through problem_, so new callbacks of the same
@@ -50,12 +57,7 @@ void SundialsIntegratorBase::Reinitialize(double t0, const double* x0) {
 }
 
 void SundialsIntegratorBase::Build(double t0, const double* x0) {
-  if (has_memory()) {
-    accumulated_ = Sum(Sum(accumulated_, Counters()), LazilyResetCounters());
-    ++reinitializations_;
-  }
   lazy_counters_stale_ = false;
-  FreeMemory();
   x_.reset();
 
   const int n = problem_.num_states;

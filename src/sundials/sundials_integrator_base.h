@@ -99,7 +99,7 @@ class SundialsIntegratorBase : public OdeIntegrator {
   // true; false leaves x_ and *t as the call left them.
   virtual bool RestoreLastAcceptedStep(double* t);
 
-  // Frees and recreates every SUNDIALS object for problem_.
+  // Creates every SUNDIALS object for problem_; the memory is already freed.
   void Build(double t0, const double* x0);
   // Restarts the existing memory at (t0, x0), banking what it zeroes.
   void Restart(double t0, const double* x0);
