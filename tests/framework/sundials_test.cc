@@ -252,6 +252,48 @@ TEST_P(OdeIntegratorTest, RhsFailureReportsLastGoodState) {
 
 // An exception thrown by the right-hand side leaves Advance unchanged and the
 // integrator usable after Reset.
+// Statistics stay exact across Resets that change the number of roots and
+// whether a projection is installed (counters are banked before the switch).
+TEST_P(OdeIntegratorTest, StatisticsExactAcrossResetsThatChangeStructure) {
+  long rhs_calls = 0, root_calls = 0;
+  auto make = [&](int roots, bool projection) {
+    Problem p;
+    p.num_states = 2;
+    p.rhs = [&](double, const double* x, double* xd) {
+      ++rhs_calls;
+      xd[0] = x[1];
+      xd[1] = -x[0];
+      return 0;
+    };
+    p.num_roots = roots;
+    if (roots > 0) {
+      p.roots = [&](double, const double* x, double* g) {
+        ++root_calls;
+        g[0] = x[0] + 2.0;  // never zero: only the evaluations are counted
+        return 0;
+      };
+    }
+    if (projection) p.projection = [](double, double*, double*) { return 0; };
+    return p;
+  };
+  Options options;
+  options.method = GetParam();
+  auto integrator = OdeIntegrator::Create(options);
+  const double x0[2] = {1.0, 0.0};
+  double x[2], t = 0.0;
+  long resets = 0;
+  for (const auto& [roots, projection] :
+       {std::pair{1, true}, {0, false}, {0, true}, {1, false}, {1, true}}) {
+    integrator->Reset(make(roots, projection), 0.0, x0);
+    ASSERT_EQ(integrator->Advance(2.0, false, &t, x), StepOutcome::kReachedStopTime);
+    const Statistics s = integrator->statistics();
+    EXPECT_EQ(s.rhs_evaluations, rhs_calls) << "after reset " << resets;
+    EXPECT_EQ(s.root_evaluations, root_calls) << "after reset " << resets;
+    EXPECT_EQ(s.reinitializations, resets) << "after reset " << resets;
+    ++resets;
+  }
+}
+
 TEST_P(OdeIntegratorTest, RhsExceptionPropagatesThroughAdvance) {
   Problem problem = Oscillator();
   problem.rhs = [](double t, const double* x, double* xdot) {
