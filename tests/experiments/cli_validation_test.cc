@@ -203,6 +203,9 @@ const std::vector<Row>& Rows() {
        "[payload]\nmass_kg = 1.0\n[noise]\nmode = \"off\"\n[payload]\nmass_kg = 2.0\n", 65,
        ":5:"},
       {"BrokenTomlInFile", HoverFile(), "[payload\nmass_kg = 1.0\n", 65, ":1:"},
+      // Found by tests/fuzz/config_fuzzer: toml++ 3.3 asserts (SIGABRT, exit 134) on a
+      // NUL byte after '[' (parser.inl:3037); NDEBUG is never defined, so the assert is live.
+      {"NulByteInTableHeader", HoverFile(), std::string("[\0]\n", 4), 65, "config.toml:1:"},
       // Time, accuracy, scheme, seed, plant.
       {"ZeroTFinal", {"run", "hover-perturbed", "--out", "{OUT}", "--t-final", "0"}, "", 65, "t_final_s: = 0 s; it must be > 0"},
       {"NegativeTFinalSet", {"run", "hover-perturbed", "--out", "{OUT}", "--set", "t_final_s=-5"}, "",

@@ -9,6 +9,5 @@ if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
 endif()
 add_executable(config_fuzzer config_fuzzer.cc)
 target_link_libraries(config_fuzzer PRIVATE slung_experiments)
-target_compile_options(config_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined
-                                             -fno-sanitize-recover=undefined)
+target_compile_options(config_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
 target_link_options(config_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)

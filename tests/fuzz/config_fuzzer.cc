@@ -18,6 +18,7 @@
 #include <sstream>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include <toml++/toml.h>
@@ -54,17 +55,28 @@ void CheckAccepted(const Experiment& experiment, const ConfigBuilder& builder) {
   }
 }
 
+// Each experiment with its defaults, computed once (DefaultConfig is pure).
+const std::vector<std::pair<const Experiment*, toml::table>>& Experiments() {
+  static const auto* experiments = [] {
+    auto* list = new std::vector<std::pair<const Experiment*, toml::table>>;
+    for (const Experiment* e : ExperimentRegistry::Global().List()) {
+      list->emplace_back(e, e->DefaultConfig());
+    }
+    return list;
+  }();
+  return *experiments;
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
-  const auto experiments = ExperimentRegistry::Global().List();
 
   // The input as a --config file.
   try {
-    const toml::table overrides = toml::parse(text, "fuzz.toml");
-    for (const Experiment* experiment : experiments) {
-      ConfigBuilder builder(experiment->DefaultConfig());
+    const toml::table overrides = toml::parse(text, std::string_view("fuzz.toml"));
+    for (const auto& [experiment, defaults] : Experiments()) {
+      ConfigBuilder builder(defaults);
       builder.MergeTable(overrides, "fuzz.toml");
       CheckAccepted(*experiment, builder);
     }
@@ -77,8 +89,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::string line;
   std::vector<std::string> assignments;
   while (std::getline(lines, line) && assignments.size() < 16) assignments.push_back(line);
-  for (const Experiment* experiment : experiments) {
-    ConfigBuilder builder(experiment->DefaultConfig());
+  for (const auto& [experiment, defaults] : Experiments()) {
+    ConfigBuilder builder(defaults);
     bool usage_error = false;
     for (const std::string& assignment : assignments) {
       try {
