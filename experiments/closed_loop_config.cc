@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include "config_builder.h"
 #include "control_configuration.h"
 
 namespace slung::experiments {
@@ -68,7 +69,7 @@ ClosedLoopConfig ParseClosedLoop(const toml::table& table, const ScenarioConfig&
 
   const ConfigReader ctl = root.Table("controller");
   auto& cc = c.controller;
-  cc.period_s = ctl.Positive("period_s", cc.period_s, "s");
+  cc.period_s = ctl.Period("period_s", cc.period_s);
   auto& g = cc.gains;
   g.K0_Nspm = ctl.Vector3("K0_Nspm", g.K0_Nspm);
   g.k_L_per_s = ctl.Number("k_L_per_s", g.k_L_per_s);
@@ -89,8 +90,14 @@ ClosedLoopConfig ParseClosedLoop(const toml::table& table, const ScenarioConfig&
                                    std::to_string(n) + " quadrotors; give one a_j per quadrotor or []");
       } else {
         for (size_t j = 0; j < arr->size(); ++j) {
-          const double a = arr->get(j)->value<double>().value_or(std::nan(""));
-          cc.weights.push_back(a);
+          const toml::node& w_j = *arr->get(j);
+          if (!w_j.is_number()) {
+            ctl.Problem("weights[" + std::to_string(j) + "]", "expected a number (a_j), got " +
+                                                               TomlValueText(w_j));
+            cc.weights.clear();
+            break;
+          }
+          cc.weights.push_back(w_j.value<double>().value_or(0.0));
         }
       }
     }
@@ -101,14 +108,14 @@ ClosedLoopConfig ParseClosedLoop(const toml::table& table, const ScenarioConfig&
   c.path_options.include_arc_acceleration = ctl.Boolean("include_arc_acceleration", true);
 
   const ConfigReader est = root.Table("estimator");
-  c.estimator.period_s = est.Positive("period_s", c.estimator.period_s, "s");
+  c.estimator.period_s = est.Period("period_s", c.estimator.period_s);
   c.estimator.gains.lambda_T_per_s = est.Positive("lambda_T_per_s", c.estimator.gains.lambda_T_per_s, "1/s");
   c.estimator.gains.lambda_R_per_s = est.Positive("lambda_R_per_s", c.estimator.gains.lambda_R_per_s, "1/s");
   c.estimator.gains.kappa_per_s = est.Positive("kappa_per_s", c.estimator.gains.kappa_per_s, "1/s");
   c.estimator.use_imu = est.Boolean("use_imu", c.estimator.use_imu);
 
   const ConfigReader att = root.Table("attitude");
-  c.attitude.period_s = att.Positive("period_s", c.attitude.period_s, "s");
+  c.attitude.period_s = att.Period("period_s", c.attitude.period_s);
   c.attitude.b_r = att.Positive("b_r", c.attitude.b_r, "N*m");
   c.attitude.b_omega = att.Positive("b_omega", c.attitude.b_omega, "N*m*s/rad");
   const double tilt_deg = att.Positive("max_tilt_deg", 60.0, "deg");

@@ -1,7 +1,10 @@
 #include "config_builder.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <sstream>
 
 namespace slung::experiments {
@@ -29,7 +32,17 @@ std::string Article(const std::string& noun) {
 // Does `value` fit where the default is `like`? Integers fit floats.
 bool Compatible(const toml::node& like, const toml::node& value) {
   if (like.type() == value.type()) return true;
-  return like.is_floating_point() && value.is_integer();
+  if (like.is_floating_point() && value.is_integer()) return true;
+  // An element of a float array may be a row of numbers: matrix form (e.g. a
+  // full 3x3 inertia where the default gives its diagonal). The experiment's
+  // Validate checks the shape.
+  if (const auto* row = value.as_array(); row != nullptr && like.is_floating_point() && !row->empty()) {
+    for (const auto& x : *row) {
+      if (!x.is_number()) return false;
+    }
+    return true;
+  }
+  return false;
 }
 
 void CollectNonFinite(const toml::node& node, const std::string& path,
@@ -109,8 +122,24 @@ void ConfigBuilder::MergeFile(const std::string& path) {
   if (!std::filesystem::is_regular_file(path, ec)) {
     throw ConfigFileNotFound("config file '" + path + "' does not exist; check the --config path");
   }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    errors_.push_back(path + ": cannot be read (permissions?); check the --config path");
+    return;
+  }
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // toml++ 3.3 asserts (aborts) on some NUL bytes; TOML allows none outside
+  // strings' escapes, so refuse them before parsing.
+  if (const auto nul = text.find('\0'); nul != std::string::npos) {
+    const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<long>(nul), '\n');
+    const auto line_start = text.rfind('\n', nul);
+    const auto column = nul - (line_start == std::string::npos ? 0 : line_start + 1) + 1;
+    errors_.push_back(path + ":" + std::to_string(line) + ":" + std::to_string(column) +
+                      ": TOML syntax error: NUL byte; the file must be UTF-8 text");
+    return;
+  }
   try {
-    const toml::table overrides = toml::parse_file(path);
+    const toml::table overrides = toml::parse(text, path);
     MergeInto(config_, overrides, "", path, true);
   } catch (const toml::parse_error& e) {
     const auto& where = e.source().begin;

@@ -93,6 +93,15 @@ double ConfigReader::NonNegative(const std::string& key, double fallback,
   return v;
 }
 
+double ConfigReader::Period(const std::string& key, double fallback) const {
+  const double v = Number(key, fallback);
+  if (!(v >= 1e-6)) {
+    Problem(key, "= " + FormatNumber(v) + " s; a period must be >= 1e-6 s (e.g. 0.01 for 100 Hz)");
+    return fallback;
+  }
+  return v;
+}
+
 std::int64_t ConfigReader::Integer(const std::string& key, std::int64_t fallback) const {
   const toml::node* node = table_.get(key);
   if (!node) return fallback;

@@ -21,6 +21,9 @@ class ConfigReader {
   double Number(const std::string& key, double fallback) const;
   double Positive(const std::string& key, double fallback, const std::string& unit) const;
   double NonNegative(const std::string& key, double fallback, const std::string& unit) const;
+  /// A sampling period in s: finite, >= 1e-6 s (the Simulator resolves event
+  /// times to ~1e-12 relative; shorter periods are mistakes).
+  double Period(const std::string& key, double fallback) const;
   std::int64_t Integer(const std::string& key, std::int64_t fallback) const;
   bool Boolean(const std::string& key, bool fallback) const;
   std::string String(const std::string& key, const std::string& fallback,

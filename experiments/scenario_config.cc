@@ -108,7 +108,7 @@ ScenarioConfig ParseScenario(const toml::table& table, std::vector<std::string>*
   if (seed < 0) root.Problem("seed", "= " + std::to_string(seed) + "; give a seed >= 0");
   c.seed = static_cast<std::uint64_t>(seed < 0 ? 1 : seed);
   c.plant = root.String("plant", c.plant, {"simbody", "kane"});
-  c.log_period_s = root.Positive("log_period_s", c.log_period_s, "s");
+  c.log_period_s = root.Period("log_period_s", c.log_period_s);
 
   const ConfigReader sim = root.Table("simulator");
   c.simulator.integration_scheme = sim.String("integration_scheme", c.simulator.integration_scheme,
@@ -232,7 +232,7 @@ ScenarioConfig ParseScenario(const toml::table& table, std::vector<std::string>*
                  : mode == "simulink" ? NoiseMode::kSimulink : NoiseMode::kOff;
   c.noise_force_std_N = noise.NonNegative("force_std_N", c.noise_force_std_N, "N");
   c.noise_power_m2ps4_per_Hz = noise.NonNegative("power_m2ps4_per_Hz", c.noise_power_m2ps4_per_Hz, "(m/s^2)^2/Hz");
-  c.noise_sample_period_s = noise.Positive("sample_period_s", c.noise_sample_period_s, "s");
+  c.noise_sample_period_s = noise.Period("sample_period_s", c.noise_sample_period_s);
   return c;
 }
 

@@ -55,8 +55,10 @@ void LeafSystem::DeclareNumericParameters(const Eigen::VectorXd& default_value) 
 
 namespace {
 void CheckPeriod(const std::string& system, double period_s, double offset_s) {
-  if (!std::isfinite(period_s) || period_s <= 0.0) {
-    throw std::invalid_argument("system '" + system + "': event period_s must be finite and > 0, got " +
+  // Event times are offset + k·period with k a long and resolved to ~1e-12
+  // relative, so absurdly short periods are refused.
+  if (!std::isfinite(period_s) || !(period_s >= 1e-9)) {
+    throw std::invalid_argument("system '" + system + "': event period_s must be finite and >= 1e-9 s, got " +
                                 std::to_string(period_s));
   }
   if (!std::isfinite(offset_s) || offset_s < 0.0) {

@@ -317,7 +317,14 @@ SimulatorStatus Simulator::AdvanceTo(double boundary_time_s) {
       ++stats_.publishes;
     }
     for (auto& e : m.events) {
-      while (e.next_time() <= t + Slack(t)) ++e.next_k;
+      // Jump straight to the first event time after t (a loop would spin for
+      // absurdly short periods), then correct for rounding.
+      if (e.next_time() <= t + Slack(t)) {
+        e.next_k = std::max(e.next_k + 1,
+                            static_cast<long>(std::floor((t + Slack(t) - e.event->offset_s) /
+                                                         e.event->period_s)));
+        while (e.next_time() <= t + Slack(t)) ++e.next_k;
+      }
     }
     if (any_update) m.needs_reset = true;
   };
