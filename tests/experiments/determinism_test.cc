@@ -47,7 +47,9 @@ bool BitIdentical(const std::string& a, const std::string& b, const std::string&
   if (ra.TypeName(dataset) == "string") return ra.ReadText(dataset) == rb.ReadText(dataset);
   const std::vector<double> va = ra.ReadDoubles(dataset);
   const std::vector<double> vb = rb.ReadDoubles(dataset);
-  return va.size() == vb.size() && std::memcmp(va.data(), vb.data(), va.size() * sizeof(double)) == 0;
+  if (va.size() != vb.size()) return false;
+  // memcmp's pointers must be non-null even for zero bytes (empty datasets have none).
+  return va.empty() || std::memcmp(va.data(), vb.data(), va.size() * sizeof(double)) == 0;
 }
 
 // h5diff's verdict on one dataset: 0 identical, 1 different.
