@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include <toml++/toml.h>
+#include "toml_config.h"
 
 #include "attitude_tracker.h"
 #include "path.h"

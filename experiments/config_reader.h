@@ -5,7 +5,7 @@
 #include <vector>
 
 #include <Eigen/Core>
-#include <toml++/toml.h>
+#include "toml_config.h"
 
 namespace slung::experiments {
 

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include <toml++/toml.h>
+#include "toml_config.h"
 
 #include "config_reader.h"
 #include "disturbance_source.h"

@@ -204,6 +204,10 @@ const std::vector<Row>& Rows() {
       // Found by tests/fuzz/config_fuzzer: toml++ 3.3 asserts (SIGABRT, exit 134) on a
       // NUL byte after '[' (parser.inl:3037); NDEBUG is never defined, so the assert is live.
       {"NulByteInTableHeader", HoverFile(), std::string("[\0]\n", 4), 65, "config.toml:1:"},
+      // Found by the fuzzer too: "[[[" asserted in toml++ (SIGABRT) until its
+      // assertions were disabled (experiments/toml_config.h).
+      {"TripleBracketTableHeader", HoverFile(), "seed = 7\n[[[quadrotor]]\nmass_kg = 1.0\n", 65,
+       "config.toml:2:3: TOML syntax error"},
       // Time, accuracy, scheme, seed, plant.
       {"ZeroTFinal", {"run", "hover-perturbed", "--out", "{OUT}", "--t-final", "0"}, "", 65, "t_final_s: = 0 s; it must be > 0"},
       {"NegativeTFinalSet", {"run", "hover-perturbed", "--out", "{OUT}", "--set", "t_final_s=-5"}, "",

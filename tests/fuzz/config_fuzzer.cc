@@ -21,7 +21,7 @@
 #include <utility>
 #include <vector>
 
-#include <toml++/toml.h>
+#include "toml_config.h"
 
 #include "config_builder.h"
 #include "experiment.h"
