@@ -127,23 +127,28 @@ void ConfigBuilder::MergeFile(const std::string& path) {
     errors_.push_back(path + ": cannot be read (permissions?); check the --config path");
     return;
   }
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  // toml++ 3.3 asserts (aborts) on some NUL bytes; TOML allows none outside
-  // strings' escapes, so refuse them before parsing.
-  if (const auto nul = text.find('\0'); nul != std::string::npos) {
-    const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<long>(nul), '\n');
-    const auto line_start = text.rfind('\n', nul);
-    const auto column = nul - (line_start == std::string::npos ? 0 : line_start + 1) + 1;
-    errors_.push_back(path + ":" + std::to_string(line) + ":" + std::to_string(column) +
-                      ": TOML syntax error: NUL byte; the file must be UTF-8 text");
+  MergeText(std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>()), path);
+}
+
+void ConfigBuilder::MergeText(const std::string& text, const std::string& source) {
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const auto byte = static_cast<unsigned char>(text[i]);
+    if (byte != 0 && byte < 0x80) continue;
+    const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<long>(i), '\n');
+    const auto line_start = text.rfind('\n', i);
+    const auto column = i - (line_start == std::string::npos ? 0 : line_start + 1) + 1;
+    std::ostringstream hex;
+    hex << "0x" << std::hex << static_cast<int>(byte);
+    errors_.push_back(source + ":" + std::to_string(line) + ":" + std::to_string(column) +
+                      ": byte " + hex.str() + " is not allowed; Slung config files are ASCII text");
     return;
   }
   try {
-    const toml::table overrides = toml::parse(text, path);
-    MergeInto(config_, overrides, "", path, true);
+    const toml::table overrides = toml::parse(text, source);
+    MergeInto(config_, overrides, "", source, true);
   } catch (const toml::parse_error& e) {
     const auto& where = e.source().begin;
-    errors_.push_back(path + ":" + std::to_string(where.line) + ":" + std::to_string(where.column) +
+    errors_.push_back(source + ":" + std::to_string(where.line) + ":" + std::to_string(where.column) +
                       ": TOML syntax error: " + std::string(e.description()));
   }
 }
@@ -250,6 +255,13 @@ void ConfigBuilder::Set(const std::string& assignment, const std::string& source
     throw std::invalid_argument(source + " '" + assignment + "' has an empty key; write key.path=value");
   }
   const std::string where = source + " " + key;
+  for (const char c : assignment) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (byte == 0 || byte >= 0x80) {
+      errors_.push_back(where + ": non-ASCII text is not allowed in --set; use ASCII");
+      return;
+    }
+  }
   toml::table parsed;
   bool is_toml = true;
   try {

@@ -37,6 +37,11 @@ class ConfigBuilder {
   /// Merges the TOML file at `path`. Throws ConfigFileNotFound when it is
   /// missing; syntax and schema problems are collected in errors().
   void MergeFile(const std::string& path);
+  /// Parses `text` as TOML and merges it, naming `source` in messages. Text
+  /// with a NUL or a non-ASCII byte is refused before parsing (toml++ 3.3
+  /// aborts or reaches undefined behaviour on some such inputs; the fuzzer
+  /// found both), so config files are ASCII.
+  void MergeText(const std::string& text, const std::string& source);
   /// Merges `overrides`, naming `source` in messages.
   void MergeTable(const toml::table& overrides, const std::string& source);
   /// Applies "key.path=value". The value is parsed as a TOML value

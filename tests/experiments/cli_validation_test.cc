@@ -206,6 +206,9 @@ const std::vector<Row>& Rows() {
       {"NulByteInTableHeader", HoverFile(), std::string("[\0]\n", 4), 65, "config.toml:1:"},
       // Found by the fuzzer too: "[[[" asserted in toml++ (SIGABRT) until its
       // assertions were disabled (experiments/toml_config.h).
+      // toml++ 3.3 reaches undefined behaviour on some Unicode whitespace (fuzzer).
+      {"NonAsciiByteInFile", HoverFile(), "seed = 7\n# \xc2\xb5s\n", 65,
+       "config.toml:2:3: byte 0xc2 is not allowed; Slung config files are ASCII text"},
       {"TripleBracketTableHeader", HoverFile(), "seed = 7\n[[[quadrotor]]\nmass_kg = 1.0\n", 65,
        "config.toml:2:3: TOML syntax error"},
       // Time, accuracy, scheme, seed, plant.

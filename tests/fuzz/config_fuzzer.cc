@@ -72,16 +72,12 @@ const std::vector<std::pair<const Experiment*, toml::table>>& Experiments() {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
 
-  // The input as a --config file.
-  try {
-    const toml::table overrides = toml::parse(text, std::string_view("fuzz.toml"));
-    for (const auto& [experiment, defaults] : Experiments()) {
-      ConfigBuilder builder(defaults);
-      builder.MergeTable(overrides, "fuzz.toml");
-      CheckAccepted(*experiment, builder);
-    }
-  } catch (const toml::parse_error&) {
-    // Not TOML: `slung` reports FILE:LINE:COLUMN and exits 65.
+  // The input as a --config file, through the CLI's own path (ASCII check,
+  // then parse, then merge).
+  for (const auto& [experiment, defaults] : Experiments()) {
+    ConfigBuilder builder(defaults);
+    builder.MergeText(std::string(text), "fuzz.toml");
+    CheckAccepted(*experiment, builder);
   }
 
   // Each line as a --set assignment, applied in order on one builder per experiment.
