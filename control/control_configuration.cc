@@ -8,21 +8,11 @@
 #include <Eigen/SVD>
 
 #include "so3.h"
+#include "text_format.h"
 
 namespace slung::control {
 
 namespace {
-
-std::string Num(double v) {
-  std::ostringstream os;
-  os.precision(10);
-  os << v;
-  return os.str();
-}
-
-std::string Vec(const Eigen::Vector3d& v) {
-  return "[" + Num(v.x()) + ", " + Num(v.y()) + ", " + Num(v.z()) + "]";
-}
 
 std::vector<double> WeightsOrDefault(const std::vector<Eigen::Vector3d>& anchors,
                                      const std::vector<double>& weights) {
@@ -61,11 +51,11 @@ std::vector<std::string> ControlConfiguration::Check(const std::vector<Eigen::Ve
   for (int j = 0; j < n; ++j) {
     if (!anchors[j].allFinite()) {
       problems.push_back("configuration: anchor t_" + std::to_string(j + 1) + " = " +
-                         Vec(anchors[j]) + " m is not finite");
+                         FormatVector(anchors[j]) + " m is not finite");
       return problems;
     }
     if (!std::isfinite(a[j]) || a[j] <= 0.0) {
-      problems.push_back("configuration: a_" + std::to_string(j + 1) + " = " + Num(a[j]) +
+      problems.push_back("configuration: a_" + std::to_string(j + 1) + " = " + FormatNumber(a[j]) +
                          "; every weight must be finite and > 0 (Eq. 11)");
     }
     sum_a += a[j];
@@ -73,18 +63,18 @@ std::vector<std::string> ControlConfiguration::Check(const std::vector<Eigen::Ve
     t_scale = std::max(t_scale, anchors[j].norm());
   }
   if (!(std::abs(sum_a - 1.0) <= kTolerance)) {
-    problems.push_back("configuration: sum of a_j = " + Num(sum_a) +
+    problems.push_back("configuration: sum of a_j = " + FormatNumber(sum_a) +
                        "; it must be 1 (Eq. 11); normalize the weights");
   }
   if (!(sum_at.norm() <= kTolerance * std::max(t_scale, 1.0))) {
-    problems.push_back("configuration: sum of a_j t_j = " + Vec(sum_at) +
+    problems.push_back("configuration: sum of a_j t_j = " + FormatVector(sum_at) +
                        " m; it must be 0 (Eq. 11): the weighted anchor centroid must be the "
                        "payload CM; change a_j or the anchors");
   }
   const Eigen::Matrix3d D = CalcD(anchors, a);
   const Eigen::Vector3d sv = Eigen::JacobiSVD<Eigen::Matrix3d>(D).singularValues();
   if (!(sv(2) > kTolerance * sv(0))) {
-    problems.push_back("configuration: D = sum a_j t_j^x t_j^x has singular values " + Vec(sv) +
+    problems.push_back("configuration: D = sum a_j t_j^x t_j^x has singular values " + FormatVector(sv) +
                        " m^2, rank < 3 (Eq. 11): the anchors are collinear through the payload "
                        "CM (or all at it); spread the anchors");
   }

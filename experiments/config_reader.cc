@@ -36,13 +36,6 @@ bool ToDouble(const toml::node& node, double* out) {
 }
 }  // namespace
 
-std::string FormatNumber(double value) {
-  std::ostringstream os;
-  os.precision(12);
-  os << value;
-  return os.str();
-}
-
 void ConfigReader::Problem(const std::string& key, const std::string& message) const {
   problems_->push_back(Path(key) + ": " + message);
 }

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include "text_format.h"
 #include "toml_config.h"
 
 namespace slung::experiments {
@@ -57,7 +58,5 @@ class ConfigReader {
   std::vector<std::string>* problems_;
 };
 
-/// Shortest round-trip text of a double, for messages.
-std::string FormatNumber(double value);
 
 }  // namespace slung::experiments

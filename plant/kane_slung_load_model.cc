@@ -1,4 +1,5 @@
 #include "kane_slung_load_model.h"
+#include "text_format.h"
 
 #include <algorithm>
 #include <any>
@@ -12,13 +13,6 @@
 namespace slung::plant {
 
 namespace {
-
-std::string Num(double v) {
-  std::ostringstream os;
-  os.precision(10);
-  os << v;
-  return os.str();
-}
 
 Eigen::Matrix3d Hat(const Eigen::Vector3d& w) {
   Eigen::Matrix3d S;
@@ -50,8 +44,8 @@ SlungLoadDescription ReducedModelDescription(SlungLoadDescription d, bool ignore
     if (!a.allFinite() || a.isZero(0.0)) continue;  // Non-finite values: reported by Validate().
     if (!ignore_offsets) {
       throw std::invalid_argument(
-          "quadrotor[" + std::to_string(j + 1) + "].attachment_m = [" + Num(a.x()) + ", " +
-          Num(a.y()) + ", " + Num(a.z()) +
+          "quadrotor[" + std::to_string(j + 1) + "].attachment_m = [" + FormatNumber(a.x()) + ", " +
+          FormatNumber(a.y()) + ", " + FormatNumber(a.z()) +
           "] m: the Kane reduced model assumes the cable is attached at the quadrotor CM "
           "(d_j = 0). Set attachment_m = [0, 0, 0], use the Simbody plant, or pass "
           "ignore_attachment_offsets = true to model the offsets as 0");
@@ -142,7 +136,7 @@ Eigen::VectorXd KaneSlungLoadModel::StateToVector(const SlungLoadState& s) const
   auto check_quaternion = [](const std::string& field, const Eigen::Quaterniond& q) {
     const double norm = q.coeffs().norm();
     if (!q.coeffs().allFinite() || !(norm > 0.0)) {
-      throw std::invalid_argument("SlungLoadState." + field + " has norm " + Num(norm) +
+      throw std::invalid_argument("SlungLoadState." + field + " has norm " + FormatNumber(norm) +
                                   "; give a nonzero finite quaternion");
     }
   };
@@ -157,7 +151,7 @@ Eigen::VectorXd KaneSlungLoadModel::StateToVector(const SlungLoadState& s) const
     const double r = s.r_I_m[j].norm();
     if (!(r < l)) {
       throw std::invalid_argument(
-          "cable " + std::to_string(j + 1) + ": |r_j| = " + Num(r) + " m >= l_j = " + Num(l) +
+          "cable " + std::to_string(j + 1) + ": |r_j| = " + FormatNumber(r) + " m >= l_j = " + FormatNumber(l) +
           " m; the reduced model needs the cable above the horizontal, give |r_j| < l_j");
     }
     check_quaternion("q_Ij[" + std::to_string(j) + "]", s.q_Ij[j]);
@@ -232,8 +226,8 @@ void KaneSlungLoadModel::CalcKinematics(const Eigen::VectorXd& x, Workspace* ws)
     const Eigen::Vector2d v = x.segment<2>(cable_tip_velocity_index(j));
     const double s2 = l * l - r.squaredNorm();
     if (!(s2 > 0.0)) {
-      throw std::domain_error("cable " + std::to_string(j + 1) + ": |r_j| = " + Num(r.norm()) +
-                              " m >= l_j = " + Num(l) +
+      throw std::domain_error("cable " + std::to_string(j + 1) + ": |r_j| = " + FormatNumber(r.norm()) +
+                              " m >= l_j = " + FormatNumber(l) +
                               " m; the reduced model cannot represent a cable at or below the "
                               "horizontal");
     }

@@ -1,4 +1,5 @@
 #include "slung_load_description.h"
+#include "text_format.h"
 
 #include <cmath>
 #include <sstream>
@@ -8,17 +9,6 @@
 namespace slung::plant {
 
 namespace {
-std::string Num(double v) {
-  std::ostringstream os;
-  os.precision(10);
-  os << v;
-  return os.str();
-}
-
-std::string Vec(const Eigen::Vector3d& v) {
-  return "[" + Num(v.x()) + ", " + Num(v.y()) + ", " + Num(v.z()) + "]";
-}
-
 void CheckInertia(const std::string& field, const Eigen::Matrix3d& J,
                   std::vector<std::string>* problems) {
   if (!J.allFinite()) {
@@ -31,16 +21,16 @@ void CheckInertia(const std::string& field, const Eigen::Matrix3d& J,
   }
   const Eigen::Vector3d e = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(J).eigenvalues();
   if (e.minCoeff() <= 0.0) {
-    problems->push_back(field + " has principal moments " + Vec(e) +
+    problems->push_back(field + " has principal moments " + FormatVector(e) +
                         " kg*m^2; all must be > 0 (positive definite)");
     return;
   }
   // Rigid bodies satisfy I_a + I_b >= I_c for every permutation of the principal moments.
   const double slack = 1e-12 * e.maxCoeff();
   if (e(0) + e(1) < e(2) - slack) {
-    problems->push_back(field + " has principal moments " + Vec(e) +
-                        " kg*m^2 that violate the triangle inequality (" + Num(e(0)) + " + " +
-                        Num(e(1)) + " < " + Num(e(2)) +
+    problems->push_back(field + " has principal moments " + FormatVector(e) +
+                        " kg*m^2 that violate the triangle inequality (" + FormatNumber(e(0)) + " + " +
+                        FormatNumber(e(1)) + " < " + FormatNumber(e(2)) +
                         "); no rigid body has this inertia. Table 1's diag(0.1, 0.1, 0.3) is "
                         "such a case: use diag(0.1, 0.1, 0.2)");
   }
@@ -51,7 +41,7 @@ std::vector<std::string> SlungLoadDescription::Validate() const {
   std::vector<std::string> problems;
   auto positive = [&](const std::string& field, double v, const std::string& unit) {
     if (!std::isfinite(v) || v <= 0.0) {
-      problems.push_back(field + " = " + Num(v) + " " + unit + "; it must be finite and > 0");
+      problems.push_back(field + " = " + FormatNumber(v) + " " + unit + "; it must be finite and > 0");
     }
   };
   positive("payload.mass_kg", payload_mass_kg, "kg");
@@ -64,16 +54,16 @@ std::vector<std::string> SlungLoadDescription::Validate() const {
     CheckInertia(q + "inertia_kgm2", quads[j].inertia_B_kgm2, &problems);
     positive(q + "cable_length_m", quads[j].cable_length_m, "m");
     if (!quads[j].anchor_P_m.allFinite()) {
-      problems.push_back(q + "anchor_m = " + Vec(quads[j].anchor_P_m) + " is not finite");
+      problems.push_back(q + "anchor_m = " + FormatVector(quads[j].anchor_P_m) + " is not finite");
     }
     if (!quads[j].attachment_B_m.allFinite()) {
-      problems.push_back(q + "attachment_m = " + Vec(quads[j].attachment_B_m) + " is not finite");
+      problems.push_back(q + "attachment_m = " + FormatVector(quads[j].attachment_B_m) + " is not finite");
     }
   }
   if (cable_model == CableModel::kElastic) {
     positive("cable.stiffness_N_per_m", cable_stiffness_N_per_m, "N/m");
     if (!std::isfinite(cable_damping_Ns_per_m) || cable_damping_Ns_per_m < 0.0) {
-      problems.push_back("cable.damping_Ns_per_m = " + Num(cable_damping_Ns_per_m) +
+      problems.push_back("cable.damping_Ns_per_m = " + FormatNumber(cable_damping_Ns_per_m) +
                          " N*s/m; it must be finite and >= 0");
     }
   }

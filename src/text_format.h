@@ -1,0 +1,23 @@
+#pragma once
+
+#include <sstream>
+#include <string>
+
+#include <Eigen/Core>
+
+namespace slung {
+
+/// A number for error messages: up to 10 significant digits ("0.98", "1e-300").
+inline std::string FormatNumber(double value) {
+  std::ostringstream os;
+  os.precision(10);
+  os << value;
+  return os.str();
+}
+
+/// A 3-vector for error messages: "[x, y, z]".
+inline std::string FormatVector(const Eigen::Vector3d& v) {
+  return "[" + FormatNumber(v.x()) + ", " + FormatNumber(v.y()) + ", " + FormatNumber(v.z()) + "]";
+}
+
+}  // namespace slung
