@@ -5,6 +5,7 @@
 #include <string>
 
 #include <Eigen/Geometry>
+#include "text_format.h"
 
 namespace slung::control {
 
@@ -12,7 +13,7 @@ AttitudeReference CalcAttitudeReference(const Eigen::Vector3d& f_v, double yaw_r
                                         double max_tilt_rad) {
   if (!(max_tilt_rad > 0.0 && max_tilt_rad < 0.5 * M_PI)) {
     throw std::invalid_argument("CalcAttitudeReference: max_tilt_rad = " +
-                                std::to_string(max_tilt_rad) +
+                                FormatNumber(max_tilt_rad) +
                                 "; it must lie in (0, pi/2) because Eq. (19) is singular at "
                                 "90 deg tilt");
   }

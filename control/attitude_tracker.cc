@@ -4,7 +4,9 @@
 #include <stdexcept>
 
 #include "attitude_reference.h"
+#include "slung_load_signals.h"
 #include "so3.h"
+#include "text_format.h"
 
 namespace slung::control {
 
@@ -23,24 +25,24 @@ AttitudeTracker::AttitudeTracker(std::string name, plant::SlungLoadDescription m
   auto positive = [](const char* field, double v) {
     if (!std::isfinite(v) || v <= 0.0) {
       throw std::invalid_argument(std::string("AttitudeTracker: ") + field + " = " +
-                                  std::to_string(v) + "; it must be finite and > 0");
+                                  FormatNumber(v) + "; it must be finite and > 0");
     }
   };
   positive("b_r", config_.b_r);
   positive("b_omega", config_.b_omega);
   if (!(config_.max_tilt_rad > 0.0 && config_.max_tilt_rad < 0.5 * M_PI)) {
     throw std::invalid_argument("AttitudeTracker: max_tilt_rad = " +
-                                std::to_string(config_.max_tilt_rad) +
+                                FormatNumber(config_.max_tilt_rad) +
                                 "; give a tilt limit in (0, pi/2)");
   }
   if (!(config_.max_thrust_N > 0.0)) {
     throw std::invalid_argument("AttitudeTracker: max_thrust_N = " +
-                                std::to_string(config_.max_thrust_N) +
+                                FormatNumber(config_.max_thrust_N) +
                                 "; give a limit > 0 or +inf for none");
   }
   if (!(config_.max_desired_rate_radps > 0.0)) {
     throw std::invalid_argument("AttitudeTracker: max_desired_rate_radps = " +
-                                std::to_string(config_.max_desired_rate_radps) +
+                                FormatNumber(config_.max_desired_rate_radps) +
                                 "; give a limit > 0 or +inf for none");
   }
   if (!config_.initial_thrust_N.empty() && static_cast<int>(config_.initial_thrust_N.size()) != n) {
@@ -50,15 +52,13 @@ AttitudeTracker::AttitudeTracker(std::string name, plant::SlungLoadDescription m
                                 " quadrotors; give one per quadrotor or none");
   }
 
-  const std::string fI = "F_I (NED)";
+  const std::string fI = plant::signals::kInertialFrame;
   DeclareInputPort("virtual_force", SignalInfo{{n, 3}, "N", fI, "virtual control force f_v,j"});
   DeclareInputPort("quad_yaw_command", SignalInfo{{n}, "rad", "", "yaw command psi_j"});
   DeclareInputPort("reference_sample_time",
                    SignalInfo{{1}, "s", "", "time of the outer-loop update behind f_v (-1: none)"});
-  DeclareInputPort("quad_quaternion",
-                   SignalInfo{{n, 4}, "1", "F_j -> F_I", "unit quaternions (w, x, y, z) of R_Ij"});
-  DeclareInputPort("quad_angular_velocity",
-                   SignalInfo{{n, 3}, "rad/s", "F_j", "quadrotor body rates omega_j"});
+  DeclareInputPort("quad_quaternion", plant::signals::QuadQuaternion(n));
+  DeclareInputPort("quad_angular_velocity", plant::signals::QuadAngularVelocity(n));
 
   int offset = 0;
   auto out = [&](const std::string& name, SignalInfo info) {
@@ -72,10 +72,10 @@ AttitudeTracker::AttitudeTracker(std::string name, plant::SlungLoadDescription m
     offset += size;
     return at;
   };
-  thrust_ = out("thrust", SignalInfo{{n}, "N", "", "thrust magnitude f_j along body -z"});
-  torque_ = out("torque", SignalInfo{{n, 3}, "N*m", "F_j (quad body, FRD)", "body torque tau_j"});
+  thrust_ = out("thrust", plant::signals::Thrust(n));
+  torque_ = out("torque", plant::signals::Torque(n));
   error_ = out("attitude_error",
-               SignalInfo{{n, 3}, "1", "F_j", "attitude error e_r,j = vee(R~ - R~^T)"});
+               SignalInfo{{n, 3}, "1", plant::signals::kQuadFrame, "attitude error e_r,j = vee(R~ - R~^T)"});
   rate_ = out("desired_angular_velocity",
               SignalInfo{{n, 3}, "rad/s", "F_j,d", "numerically differentiated omega_d,j"});
   attitude_ = out("desired_attitude",

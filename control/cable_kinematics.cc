@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include "text_format.h"
 
 namespace slung::control {
 
@@ -11,8 +12,8 @@ CableKinematics::CableKinematics(const Eigen::Vector2d& r_I_m, const Eigen::Vect
     : r_(r_I_m), v_(v_I_mps) {
   const double s2 = length_m * length_m - r_.squaredNorm();
   if (!(s2 > 0.0)) {
-    throw std::domain_error("CableKinematics: |r_j| = " + std::to_string(r_.norm()) +
-                            " m reaches the cable length " + std::to_string(length_m) +
+    throw std::domain_error("CableKinematics: |r_j| = " + FormatNumber(r_.norm()) +
+                            " m reaches the cable length " + FormatNumber(length_m) +
                             " m (cable horizontal); the reduced model is invalid there");
   }
   s_ = std::sqrt(s2);

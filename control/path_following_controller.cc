@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "slung_load_signals.h"
 #include "so3.h"
 
 namespace slung::control {
@@ -36,19 +37,17 @@ PathFollowingController::PathFollowingController(std::string name,
       config_(std::move(config)),
       law_(model, ControlConfiguration(Anchors(model), config_.weights), config_.gains) {
   const int n = n_;
-  const std::string fI = "F_I (NED)";
-  DeclareInputPort("payload_position", SignalInfo{{3}, "m", fI, "payload CM position x_p"});
-  DeclareInputPort("payload_velocity", SignalInfo{{3}, "m/s", fI, "payload CM velocity v_p"});
-  DeclareInputPort("payload_rotation",
-                   SignalInfo{{3, 3}, "1", "F_P -> F_I", "rotation matrix R_IP, row-major"});
-  DeclareInputPort("payload_angular_velocity",
-                   SignalInfo{{3}, "rad/s", "F_P", "payload body rate omega_p"});
-  DeclareInputPort("cable_tip", SignalInfo{{n, 2}, "m", "F_I (x, y)", "cable tip r_j"});
-  DeclareInputPort("cable_tip_velocity",
-                   SignalInfo{{n, 2}, "m/s", "F_I (x, y)", "cable tip rate v_j"});
-  DeclareInputPort("delta_T_hat", SignalInfo{{3}, "N", fI, "estimate of Delta_T"});
-  DeclareInputPort("delta_R_hat", SignalInfo{{3}, "N*m", "F_P", "estimate of Delta_R"});
-  DeclareInputPort("delta_perp_hat", SignalInfo{{n, 3}, "N", fI, "estimates of Delta_perp_j"});
+  const std::string fI = plant::signals::kInertialFrame;
+  namespace sig = plant::signals;
+  DeclareInputPort("payload_position", sig::PayloadPosition());
+  DeclareInputPort("payload_velocity", sig::PayloadVelocity());
+  DeclareInputPort("payload_rotation", sig::PayloadRotation());
+  DeclareInputPort("payload_angular_velocity", sig::PayloadAngularVelocity());
+  DeclareInputPort("cable_tip", sig::CableTip(n));
+  DeclareInputPort("cable_tip_velocity", sig::CableTipVelocity(n));
+  DeclareInputPort("delta_T_hat", sig::EffectiveForceDisturbance());
+  DeclareInputPort("delta_R_hat", sig::EffectiveTorqueDisturbance());
+  DeclareInputPort("delta_perp_hat", sig::PerpendicularQuadDisturbance(n));
 
   struct Out {
     std::string name;

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include <Eigen/Geometry>
+#include "text_format.h"
 
 namespace slung::control {
 
@@ -19,7 +20,7 @@ std::string Vec(const Eigen::Vector3d& v) {
 
 void CheckSpeed(const std::string& what, double speed_mps) {
   if (!std::isfinite(speed_mps) || speed_mps < 0.0) {
-    throw std::invalid_argument(what + ": speed_mps = " + std::to_string(speed_mps) +
+    throw std::invalid_argument(what + ": speed_mps = " + FormatNumber(speed_mps) +
                                 "; give a finite speed >= 0 (the direction sets the sense)");
   }
 }
@@ -63,7 +64,7 @@ PathSegment PathSegment::Arc(const Eigen::Vector3d& centre_I_m, double radius_m,
                              double payload_yaw_rad) {
   CheckPoint("path arc", centre_I_m);
   if (!std::isfinite(radius_m) || radius_m <= 0.0) {
-    throw std::invalid_argument("path arc: radius_m = " + std::to_string(radius_m) +
+    throw std::invalid_argument("path arc: radius_m = " + FormatNumber(radius_m) +
                                 "; give a finite radius > 0");
   }
   CheckSpeed("path arc", speed_mps);

@@ -1,6 +1,7 @@
 #include "disturbance_truth.h"
 
 #include "cable_kinematics.h"
+#include "slung_load_signals.h"
 #include "so3.h"
 
 namespace slung::estimation {
@@ -12,28 +13,23 @@ enum Input { kForce, kTorque, kQuadForce, kPayloadRotation, kCableTip };
 DisturbanceTruth::DisturbanceTruth(std::string name, plant::SlungLoadDescription description)
     : LeafSystem(std::move(name)), description_(std::move(description)) {
   const int n = description_.num_quads();
-  const std::string fI = "F_I (NED)";
-  DeclareInputPort("disturbance_payload_force",
-                   SignalInfo{{3}, "N", fI, "disturbance force Delta_t at the payload CM"});
-  DeclareInputPort("disturbance_payload_torque",
-                   SignalInfo{{3}, "N*m", "F_P", "disturbance torque Delta_r on the payload"});
-  DeclareInputPort("disturbance_quad_force",
-                   SignalInfo{{n, 3}, "N", fI, "disturbance force Delta_j at each quad CM"});
-  DeclareInputPort("payload_rotation",
-                   SignalInfo{{3, 3}, "1", "F_P -> F_I", "rotation matrix R_IP, row-major"});
-  DeclareInputPort("cable_tip", SignalInfo{{n, 2}, "m", "F_I (x, y)", "cable tip r_j"});
-  DeclareOutputPort("delta_T_true", SignalInfo{{3}, "N", fI, "effective force disturbance Delta_T"},
+  namespace sig = plant::signals;
+  DeclareInputPort("disturbance_payload_force", sig::PayloadDisturbanceForce());
+  DeclareInputPort("disturbance_payload_torque", sig::PayloadDisturbanceTorque());
+  DeclareInputPort("disturbance_quad_force", sig::QuadDisturbanceForce(n));
+  DeclareInputPort("payload_rotation", sig::PayloadRotation());
+  DeclareInputPort("cable_tip", sig::CableTip(n));
+  DeclareOutputPort("delta_T_true", sig::EffectiveForceDisturbance(),
                     [this](const Context& c, Eigen::VectorXd* y) {
                       *y = CalcFromInputs(c).delta_T_I_N;
                     });
-  DeclareOutputPort("delta_R_true",
-                    SignalInfo{{3}, "N*m", "F_P", "effective torque disturbance Delta_R"},
+  DeclareOutputPort("delta_R_true", sig::EffectiveTorqueDisturbance(),
                     [this](const Context& c, Eigen::VectorXd* y) {
                       *y = CalcFromInputs(c).delta_R_P_Nm;
                     });
   DeclareOutputPort(
       "delta_perp_true",
-      SignalInfo{{n, 3}, "N", fI, "cable-perpendicular quad disturbances Delta_perp_j"},
+      sig::PerpendicularQuadDisturbance(n),
       [this, n](const Context& c, Eigen::VectorXd* y) {
         const EffectiveDisturbances d = CalcFromInputs(c);
         for (int j = 0; j < n; ++j) y->segment<3>(3 * j) = d.delta_perp_I_N[j];

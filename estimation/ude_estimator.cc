@@ -1,5 +1,6 @@
 #include "ude_estimator.h"
 
+#include "slung_load_signals.h"
 #include "so3.h"
 
 namespace slung::estimation {
@@ -24,36 +25,29 @@ UdeEstimator::UdeEstimator(std::string name, plant::SlungLoadDescription model,
       config_(config),
       law_(std::move(model), config.gains, config.period_s, config.use_imu) {
   const int n = n_;
-  const std::string fI = "F_I (NED)";
-  DeclareInputPort("payload_velocity", SignalInfo{{3}, "m/s", fI, "payload CM velocity v_p"});
-  DeclareInputPort("payload_rotation",
-                   SignalInfo{{3, 3}, "1", "F_P -> F_I", "rotation matrix R_IP, row-major"});
-  DeclareInputPort("payload_angular_velocity",
-                   SignalInfo{{3}, "rad/s", "F_P", "payload body rate omega_p"});
-  DeclareInputPort("cable_tip", SignalInfo{{n, 2}, "m", "F_I (x, y)", "cable tip r_j"});
-  DeclareInputPort("cable_tip_velocity",
-                   SignalInfo{{n, 2}, "m/s", "F_I (x, y)", "cable tip rate v_j"});
-  DeclareInputPort("quad_quaternion",
-                   SignalInfo{{n, 4}, "1", "F_j -> F_I", "unit quaternions (w, x, y, z) of R_Ij"});
-  DeclareInputPort("thrust", SignalInfo{{n}, "N", "", "applied thrust magnitude f_j"});
-  if (config_.use_imu) {
-    DeclareInputPort("quad_specific_force",
-                     SignalInfo{{n, 3}, "m/s^2", "F_j", "accelerometer specific force a_s,j"});
-  }
+  namespace sig = plant::signals;
+  DeclareInputPort("payload_velocity", sig::PayloadVelocity());
+  DeclareInputPort("payload_rotation", sig::PayloadRotation());
+  DeclareInputPort("payload_angular_velocity", sig::PayloadAngularVelocity());
+  DeclareInputPort("cable_tip", sig::CableTip(n));
+  DeclareInputPort("cable_tip_velocity", sig::CableTipVelocity(n));
+  DeclareInputPort("quad_quaternion", sig::QuadQuaternion(n));
+  DeclareInputPort("thrust", sig::Thrust(n));
+  if (config_.use_imu) DeclareInputPort("quad_specific_force", sig::QuadSpecificForce(n));
 
   DeclareOutputPort(
-      "delta_T_hat", SignalInfo{{3}, "N", fI, "estimated effective force disturbance Delta_T"},
+      "delta_T_hat", sig::EffectiveForceDisturbance(),
       [](const Context& c, Eigen::VectorXd* y) { *y = c.get_discrete_state(kOutputGroup).head<3>(); },
       Feedthrough::kStateOnly);
   DeclareOutputPort(
-      "delta_R_hat", SignalInfo{{3}, "N*m", "F_P", "estimated effective torque disturbance Delta_R"},
+      "delta_R_hat", sig::EffectiveTorqueDisturbance(),
       [](const Context& c, Eigen::VectorXd* y) {
         *y = c.get_discrete_state(kOutputGroup).segment<3>(3);
       },
       Feedthrough::kStateOnly);
   DeclareOutputPort(
       "delta_perp_hat",
-      SignalInfo{{n, 3}, "N", fI, "estimated cable-perpendicular quad disturbances Delta_perp_j"},
+      sig::PerpendicularQuadDisturbance(n),
       [n](const Context& c, Eigen::VectorXd* y) {
         *y = c.get_discrete_state(kOutputGroup).segment(6, 3 * n);
       },

@@ -6,6 +6,7 @@
 
 #include "cable_kinematics.h"
 #include "so3.h"
+#include "text_format.h"
 
 namespace slung::estimation {
 
@@ -18,7 +19,7 @@ UdeEstimatorLaw::UdeEstimatorLaw(plant::SlungLoadDescription model, UdeGains gai
   auto positive = [](const char* field, double v) {
     if (!std::isfinite(v) || v <= 0.0) {
       throw std::invalid_argument(std::string("UdeEstimator: ") + field + " = " +
-                                  std::to_string(v) + "; it must be finite and > 0");
+                                  FormatNumber(v) + "; it must be finite and > 0");
     }
   };
   positive("lambda_T", gains_.lambda_T_per_s);

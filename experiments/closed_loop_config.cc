@@ -92,7 +92,7 @@ ClosedLoopConfig ParseClosedLoop(const toml::table& table, const ScenarioConfig&
         for (size_t j = 0; j < arr->size(); ++j) {
           const toml::node& w_j = *arr->get(j);
           if (!w_j.is_number()) {
-            ctl.Problem("weights[" + std::to_string(j) + "]", "expected a number (a_j), got " +
+            ctl.Problem("weights[" + std::to_string(j + 1) + "]", "expected a number (a_j), got " +
                                                                TomlValueText(w_j));
             cc.weights.clear();
             break;
@@ -188,10 +188,6 @@ ClosedLoopConfig ParseClosedLoop(const toml::table& table, const ScenarioConfig&
     } catch (const std::invalid_argument& e) {
       path.Problem("segment", e.what());
     }
-  }
-  if (n < 3) {
-    problems->push_back("quadrotor: " + std::to_string(n) +
-                        " given; the payload attitude controller needs N >= 3 (Eq. 11-13)");
   }
   return c;
 }

@@ -54,7 +54,7 @@ void CollectNonFinite(const toml::node& node, const std::string& path,
     }
   } else if (const auto* a = node.as_array()) {
     for (size_t i = 0; i < a->size(); ++i) {
-      CollectNonFinite(*a->get(i), path + "[" + std::to_string(i) + "]", errors);
+      CollectNonFinite(*a->get(i), path + "[" + std::to_string(i + 1) + "]", errors);
     }
   } else if (const auto* f = node.as_floating_point()) {
     if (!std::isfinite(f->get())) {
@@ -187,7 +187,7 @@ void ConfigBuilder::MergeInto(toml::table& target, const toml::table& overrides,
         for (size_t i = 0; i < array->size(); ++i) {
           if (!Compatible(*like->get(0), *array->get(i))) {
             errors_.push_back(Where(source, value, lines) + ": key '" + path + "[" +
-                              std::to_string(i) + "]' = " + TomlValueText(*array->get(i)) +
+                              std::to_string(i + 1) + "]' = " + TomlValueText(*array->get(i)) +
                               " is " + Article(TomlTypeName(array->get(i)->type())) +
                               "; expected " + Article(TomlTypeName(like->get(0)->type())));
             ok = false;

@@ -142,11 +142,11 @@ Eigen::VectorXd ConfigReader::Vector(const std::string& key, const Eigen::Vector
   for (size_t i = 0; i < arr->size(); ++i) {
     double x = 0.0;
     if (!ToDouble(*arr->get(i), &x)) {
-      Problem(key, "element " + std::to_string(i) + " is not a number");
+      Problem(key, "element " + std::to_string(i + 1) + " is not a number");
       return fallback;
     }
     if (!std::isfinite(x)) {
-      Problem(key, "element " + std::to_string(i) + " = " + FormatNumber(x) +
+      Problem(key, "element " + std::to_string(i + 1) + " = " + FormatNumber(x) +
                        " is not finite; give finite numbers");
       return fallback;
     }

@@ -3,6 +3,9 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "slung_load_signals.h"
+#include "text_format.h"
+
 namespace slung::experiments {
 
 DisturbanceProfile DisturbanceProfile::Table4(int num_quads) {
@@ -38,10 +41,10 @@ DisturbanceSource::DisturbanceSource(std::string name, DisturbanceProfile profil
       profile_(std::move(profile)),
       num_quads_(static_cast<int>(profile_.quad_force_I_N.size())) {
   const int n = num_quads_;
-  DeclareInputPort("noise", SignalInfo{{3 + 3 * n}, "N", "F_I (NED)",
+  DeclareInputPort("noise", SignalInfo{{3 + 3 * n}, "N", plant::signals::kInertialFrame,
                                        "payload force noise, then per-quad force noise"});
   DeclareOutputPort(
-      "payload_force", SignalInfo{{3}, "N", "F_I (NED)", "disturbance force Delta_t on the payload"},
+      "payload_force", plant::signals::PayloadDisturbanceForce(),
       [this](const Context& c, Eigen::VectorXd* y) {
         Eigen::Vector3d f, tau;
         std::vector<Eigen::Vector3d> q;
@@ -49,7 +52,7 @@ DisturbanceSource::DisturbanceSource(std::string name, DisturbanceProfile profil
         *y = f + EvalInput(c, 0).head<3>();
       });
   DeclareOutputPort(
-      "payload_torque", SignalInfo{{3}, "N*m", "F_P", "disturbance torque Delta_r on the payload"},
+      "payload_torque", plant::signals::PayloadDisturbanceTorque(),
       [this](const Context& c, Eigen::VectorXd* y) {
         Eigen::Vector3d f, tau;
         std::vector<Eigen::Vector3d> q;
@@ -58,7 +61,7 @@ DisturbanceSource::DisturbanceSource(std::string name, DisturbanceProfile profil
       },
       Feedthrough::kStateOnly);
   DeclareOutputPort(
-      "quad_force", SignalInfo{{n, 3}, "N", "F_I (NED)", "disturbance forces Delta_j on the quads"},
+      "quad_force", plant::signals::QuadDisturbanceForce(n),
       [this, n](const Context& c, Eigen::VectorXd* y) {
         Eigen::Vector3d f, tau;
         std::vector<Eigen::Vector3d> q;
@@ -80,7 +83,7 @@ DisturbanceSource::DisturbanceSource(std::string name, DisturbanceProfile profil
       if (!(edge > 0.0)) continue;
       const double value = edge == edges.first ? 1.0 : 0.0;
       DeclareWitnessFunction(WitnessFunction{
-          "disturbance window edge at t = " + std::to_string(edge) + " s",
+          "disturbance window edge at t = " + FormatNumber(edge) + " s",
           WitnessDirection::kNegativeThenNonNegative,
           [edge](const Context& c) { return c.get_time() - edge; },
           [i = index, value](Context* c) { c->get_mutable_discrete_state(0)(i) = value; }});

@@ -6,6 +6,7 @@
 #include "run_diagnostics.h"
 #include "simulator.h"
 #include "slung_load_diagram.h"
+#include "slung_load_signals.h"
 
 namespace slung::experiments {
 
@@ -51,9 +52,9 @@ int HoverPerturbedExperiment::Run(const toml::table& config, RunContext& context
     thrust_N(j) = (d.quads[j].mass_kg + d.payload_mass_kg / n) * d.gravity_mps2 * factor;
   }
   auto& thrust = builder.AddSystem<ConstantVectorSource>(
-      "thrust", thrust_N, SignalInfo{{n}, "N", "", "open-loop thrust magnitudes"});
+      "thrust", thrust_N, plant::signals::Thrust(n));
   auto& torque = builder.AddSystem<ConstantVectorSource>(
-      "torque", Eigen::VectorXd::Zero(3 * n), SignalInfo{{n, 3}, "N*m", "F_j", "zero torques"});
+      "torque", Eigen::VectorXd::Zero(3 * n), plant::signals::Torque(n));
   builder.Connect(thrust.get_output_port(0), parts.plant->GetInputPort("thrust"));
   builder.Connect(torque.get_output_port(0), parts.plant->GetInputPort("torque"));
   logs.AddTo(&builder);

@@ -23,7 +23,7 @@ PdController::PdController(std::string name, double kp_Nm_per_rad, double kd_Nms
   const InputPort& rate = DeclareInputPort("rate", SignalInfo{{1}, "rad/s", "", "measured rate"});
   const int angle_index = angle.index();
   const int rate_index = rate.index();
-  DeclareOutputPort("torque", SignalInfo{{1}, "N*m", "about the pin axis", "PD torque command"},
+  DeclareOutputPort("torque", SignalInfo{{1}, "N*m", "about +z_W (pin axis)", "PD torque command"},
                     [this, angle_index, rate_index](const Context& context, Eigen::VectorXd* y) {
                       const double theta = EvalInput(context, angle_index)[0];
                       const double rate_value = EvalInput(context, rate_index)[0];

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include <Simbody.h>
+#include "text_format.h"
 
 namespace slung::experiments {
 
@@ -36,7 +37,7 @@ SimbodyPendulum::SimbodyPendulum(std::string name, Parameters parameters)
   auto check = [](double value, const char* field) {
     if (!std::isfinite(value) || value <= 0.0) {
       throw std::invalid_argument(std::string("SimbodyPendulum: ") + field + " = " +
-                                  std::to_string(value) + " is invalid; use a finite value > 0");
+                                  FormatNumber(value) + " is invalid; use a finite value > 0");
     }
   };
   check(parameters_.length_m, "length_m");

@@ -1,6 +1,7 @@
 # slung_plant: the plant description, the Simbody plant and the Kane reduced model.
 add_library(slung_plant
   slung_load_description.cc
+  slung_load_signals.cc
   slung_load_plant_base.cc
   kane_slung_load_model.cc
   simbody_slung_load_plant.cc

@@ -5,6 +5,9 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "slung_load_signals.h"
+#include "text_format.h"
+
 namespace slung::plant {
 
 namespace {
@@ -24,32 +27,29 @@ SlungLoadPlantBase::SlungLoadPlantBase(std::string name, SlungLoadDescription de
     throw std::invalid_argument(msg);
   }
   const int n = num_quads();
-  const std::string fI = "F_I (NED)";
-  DeclareInputPort("thrust", SignalInfo{{n}, "N", "", "thrust magnitude f_j along body -z"});
-  DeclareInputPort("torque", SignalInfo{{n, 3}, "N*m", "F_j (quad body, FRD)", "body torque tau_j"});
-  DeclareInputPort("disturbance_payload_force",
-                   SignalInfo{{3}, "N", fI, "disturbance force Delta_t at the payload CM"});
-  DeclareInputPort("disturbance_payload_torque",
-                   SignalInfo{{3}, "N*m", "F_P", "disturbance torque Delta_r on the payload"});
-  DeclareInputPort("disturbance_quad_force",
-                   SignalInfo{{n, 3}, "N", fI, "disturbance force Delta_j at each quad CM"});
+  const std::string fI = signals::kInertialFrame;
+  DeclareInputPort("thrust", signals::Thrust(n));
+  DeclareInputPort("torque", signals::Torque(n));
+  DeclareInputPort("disturbance_payload_force", signals::PayloadDisturbanceForce());
+  DeclareInputPort("disturbance_payload_torque", signals::PayloadDisturbanceTorque());
+  DeclareInputPort("disturbance_quad_force", signals::QuadDisturbanceForce(n));
 
   using F = Feedthrough;
-  DeclareOutputPort("payload_position", SignalInfo{{3}, "m", fI, "payload CM position x_p"},
+  DeclareOutputPort("payload_position", signals::PayloadPosition(),
                     [this](const Context& c, Eigen::VectorXd* y) { *y = GetState(c).p_IP_I_m; },
                     F::kStateOnly);
-  DeclareOutputPort("payload_velocity", SignalInfo{{3}, "m/s", fI, "payload CM velocity v_p"},
+  DeclareOutputPort("payload_velocity", signals::PayloadVelocity(),
                     [this](const Context& c, Eigen::VectorXd* y) { *y = GetState(c).v_IP_I_mps; },
                     F::kStateOnly);
   DeclareOutputPort(
-      "payload_quaternion", SignalInfo{{4}, "1", "F_P -> F_I", "unit quaternion (w, x, y, z) of R_IP"},
+      "payload_quaternion", signals::PayloadQuaternion(),
       [this](const Context& c, Eigen::VectorXd* y) {
         const Eigen::Quaterniond q = GetState(c).q_IP.normalized();
         *y << q.w(), q.x(), q.y(), q.z();
       },
       F::kStateOnly);
   DeclareOutputPort(
-      "payload_rotation", SignalInfo{{3, 3}, "1", "F_P -> F_I", "rotation matrix R_IP, row-major"},
+      "payload_rotation", signals::PayloadRotation(),
       [this](const Context& c, Eigen::VectorXd* y) {
         const Eigen::Matrix3d R = GetState(c).q_IP.normalized().toRotationMatrix();
         for (int r = 0; r < 3; ++r) {
@@ -69,10 +69,10 @@ SlungLoadPlantBase::SlungLoadPlantBase(std::string name, SlungLoadDescription de
       },
       F::kStateOnly);
   DeclareOutputPort(
-      "payload_angular_velocity", SignalInfo{{3}, "rad/s", "F_P", "payload body rate omega_p"},
+      "payload_angular_velocity", signals::PayloadAngularVelocity(),
       [this](const Context& c, Eigen::VectorXd* y) { *y = GetState(c).w_IP_P_radps; }, F::kStateOnly);
   DeclareOutputPort(
-      "quad_position", SignalInfo{{n, 3}, "m", fI, "quadrotor CM positions x_qj"},
+      "quad_position", signals::QuadPosition(n),
       [this, n](const Context& c, Eigen::VectorXd* y) {
         std::vector<Eigen::Vector3d> p, v;
         CalcQuadKinematics(c, &p, &v);
@@ -80,7 +80,7 @@ SlungLoadPlantBase::SlungLoadPlantBase(std::string name, SlungLoadDescription de
       },
       F::kStateOnly);
   DeclareOutputPort(
-      "quad_velocity", SignalInfo{{n, 3}, "m/s", fI, "quadrotor CM velocities v_qj"},
+      "quad_velocity", signals::QuadVelocity(n),
       [this, n](const Context& c, Eigen::VectorXd* y) {
         std::vector<Eigen::Vector3d> p, v;
         CalcQuadKinematics(c, &p, &v);
@@ -88,7 +88,7 @@ SlungLoadPlantBase::SlungLoadPlantBase(std::string name, SlungLoadDescription de
       },
       F::kStateOnly);
   DeclareOutputPort(
-      "quad_quaternion", SignalInfo{{n, 4}, "1", "F_j -> F_I", "unit quaternions (w, x, y, z) of R_Ij"},
+      "quad_quaternion", signals::QuadQuaternion(n),
       [this, n](const Context& c, Eigen::VectorXd* y) {
         const SlungLoadState s = GetState(c);
         for (int j = 0; j < n; ++j) {
@@ -98,21 +98,21 @@ SlungLoadPlantBase::SlungLoadPlantBase(std::string name, SlungLoadDescription de
       },
       F::kStateOnly);
   DeclareOutputPort(
-      "quad_angular_velocity", SignalInfo{{n, 3}, "rad/s", "F_j", "quadrotor body rates omega_j"},
+      "quad_angular_velocity", signals::QuadAngularVelocity(n),
       [this, n](const Context& c, Eigen::VectorXd* y) {
         const SlungLoadState s = GetState(c);
         for (int j = 0; j < n; ++j) y->segment<3>(3 * j) = s.w_Ij_B_radps[j];
       },
       F::kStateOnly);
   DeclareOutputPort(
-      "cable_tip", SignalInfo{{n, 2}, "m", "F_I (x, y)", "cable tip coordinates r_j (x, y of L_j)"},
+      "cable_tip", signals::CableTip(n),
       [this, n](const Context& c, Eigen::VectorXd* y) {
         const SlungLoadState s = GetState(c);
         for (int j = 0; j < n; ++j) y->segment<2>(2 * j) = s.r_I_m[j];
       },
       F::kStateOnly);
   DeclareOutputPort(
-      "cable_tip_velocity", SignalInfo{{n, 2}, "m/s", "F_I (x, y)", "cable tip rates v_j"},
+      "cable_tip_velocity", signals::CableTipVelocity(n),
       [this, n](const Context& c, Eigen::VectorXd* y) {
         const SlungLoadState s = GetState(c);
         for (int j = 0; j < n; ++j) y->segment<2>(2 * j) = s.v_I_mps[j];
@@ -165,7 +165,7 @@ SlungLoadPlantBase::SlungLoadPlantBase(std::string name, SlungLoadDescription de
       });
   DeclareOutputPort(
       "quad_specific_force",
-      SignalInfo{{n, 3}, "m/s^2", "F_j", "accelerometer reading R_Ij^T (a_qj - g_I) at the quad CM"},
+      signals::QuadSpecificForce(n),
       [this, n](const Context& c, Eigen::VectorXd* y) {
         const SlungLoadAcceleration& a = EvalAcceleration(c);
         const SlungLoadState s = GetState(c);
@@ -222,8 +222,8 @@ Eigen::Vector3d SlungLoadPlantBase::CableVector(const SlungLoadState& s, int j) 
   const double s2 = l * l - r.squaredNorm();
   if (!(s2 > 0.0)) {
     throw std::domain_error("cable " + std::to_string(j + 1) + ": |r_j| = " +
-                            std::to_string(r.norm()) + " m reaches the cable length l_j = " +
-                            std::to_string(l) + " m (cable horizontal); the state is invalid");
+                            FormatNumber(r.norm()) + " m reaches the cable length l_j = " +
+                            FormatNumber(l) + " m (cable horizontal); the state is invalid");
   }
   return Eigen::Vector3d(r.x(), r.y(), -std::sqrt(s2));
 }

@@ -1,5 +1,6 @@
 # slung_systems: the Drake-style systems framework and the Simulator.
 add_library(slung_systems
+  signal_info.cc
   context.cc
   system.cc
   leaf_system.cc

@@ -28,10 +28,11 @@ int DiagramBuilder::IndexOf(const System& system, const std::string& what) const
 void DiagramBuilder::Connect(const OutputPort& output, const InputPort& input) {
   IndexOf(output.system(), output.Describe());
   IndexOf(input.system(), input.Describe());
-  if (output.size() != input.size()) {
-    throw std::logic_error("DiagramBuilder: cannot connect " + output.Describe() + " (size " +
-                           std::to_string(output.size()) + ") to " + input.Describe() + " (size " +
-                           std::to_string(input.size()) + "): sizes differ");
+  const std::string mismatch = SignalMismatch(output.info(), input.info());
+  if (!mismatch.empty()) {
+    throw std::logic_error("DiagramBuilder: cannot connect " + output.Describe() + " to " +
+                           input.Describe() + ": " + mismatch +
+                           "; declare both ports with the same SignalInfo");
   }
   connections_.push_back({&output, &input});
 }
@@ -80,9 +81,12 @@ std::unique_ptr<Diagram> DiagramBuilder::Build(const std::string& name) {
     auto [it, inserted] = exported_index.emplace(e.name, diagram->num_input_ports());
     if (inserted) {
       diagram->AddInputPort(e.name, e.input->info());
-    } else if (diagram->get_input_port(it->second).size() != e.input->size()) {
+    } else if (const std::string mismatch =
+                   SignalMismatch(diagram->get_input_port(it->second).info(), e.input->info());
+               !mismatch.empty()) {
       throw std::logic_error("DiagramBuilder: diagram input '" + e.name + "' is exported from " +
-                             e.input->Describe() + " with a different size");
+                             e.input->Describe() + " too, but " + mismatch +
+                             "; export ports that carry the same signal");
     }
     diagram->input_exports_[in] = it->second;
   }

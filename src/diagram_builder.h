@@ -30,6 +30,9 @@ class DiagramBuilder {
     return AddSystem(std::make_unique<S>(std::forward<Args>(args)...));
   }
 
+  /// Feeds `input` from `output`. Throws std::logic_error naming both ports
+  /// unless the signals are compatible (SignalMismatch): same size, and the
+  /// same units, frame and shape where both ports declare them.
   void Connect(const OutputPort& output, const InputPort& input);
   /// Makes `input` (of a subsystem) an input of the diagram, named `name`
   /// (default: the subsystem port's name). Several subsystem inputs may share

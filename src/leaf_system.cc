@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include "text_format.h"
 
 namespace slung {
 
@@ -59,11 +60,11 @@ void CheckPeriod(const std::string& system, double period_s, double offset_s) {
   // relative, so absurdly short periods are refused.
   if (!std::isfinite(period_s) || !(period_s >= 1e-9)) {
     throw std::invalid_argument("system '" + system + "': event period_s must be finite and >= 1e-9 s, got " +
-                                std::to_string(period_s));
+                                FormatNumber(period_s));
   }
   if (!std::isfinite(offset_s) || offset_s < 0.0) {
     throw std::invalid_argument("system '" + system + "': event offset_s must be finite and >= 0, got " +
-                                std::to_string(offset_s));
+                                FormatNumber(offset_s));
   }
 }
 }  // namespace

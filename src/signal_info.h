@@ -16,6 +16,11 @@ struct SignalInfo {
   std::string frame;        ///< e.g. "F_I (NED)", "F_P", "" when not a vector.
   std::string description;  ///< One sentence for readers of the HDF5 file.
 
+  /// True when the signal declares neither units nor a frame: a generic port
+  /// (a gain, an adder, a noise source) that takes its meaning from what it
+  /// is wired to.
+  bool is_generic() const { return units.empty() && frame.empty(); }
+
   /// Number of scalars in one sample.
   int size() const {
     int n = 1;
@@ -29,5 +34,11 @@ inline SignalInfo VectorSignal(int n, std::string units = "", std::string frame 
                                std::string description = "") {
   return SignalInfo{{n}, std::move(units), std::move(frame), std::move(description)};
 }
+
+/// Why a signal `from` may not drive a port that expects `to`, or "" when it
+/// may. Sizes must agree. Units must agree when both declare them, frames when
+/// both declare them, and shapes when both declare units (a {N, 3} signal may
+/// feed a generic flat port of 3N, but not a typed {3, N} one).
+std::string SignalMismatch(const SignalInfo& from, const SignalInfo& to);
 
 }  // namespace slung

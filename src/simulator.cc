@@ -9,6 +9,7 @@
 
 #include "leaf_system.h"
 #include "ode_integrator.h"
+#include "text_format.h"
 
 namespace slung {
 
@@ -78,12 +79,12 @@ Simulator::Simulator(const System& system, std::unique_ptr<Context> context,
                                 context_->system().name() + "', not '" + system_.name() + "'");
   }
   if (!(config_.accuracy > 0.0) || !std::isfinite(config_.accuracy)) {
-    throw std::invalid_argument("simulator.accuracy = " + std::to_string(config_.accuracy) +
+    throw std::invalid_argument("simulator.accuracy = " + FormatNumber(config_.accuracy) +
                                 "; it must be finite and > 0 (e.g. 1e-8)");
   }
   if (!(config_.max_step_size >= 0.0) || !std::isfinite(config_.max_step_size)) {
     throw std::invalid_argument("simulator.max_step_size = " +
-                                std::to_string(config_.max_step_size) +
+                                FormatNumber(config_.max_step_size) +
                                 " s; it must be finite and >= 0 (0 = unlimited)");
   }
   if (!config_.use_error_control && !(config_.max_step_size > 0.0)) {
@@ -130,9 +131,9 @@ SimulatorStatus Simulator::AdvanceTo(double boundary_time_s) {
     return status;
   };
   if (!std::isfinite(boundary_time_s) || boundary_time_s < context_->get_time()) {
-    throw std::invalid_argument("Simulator::AdvanceTo(" + std::to_string(boundary_time_s) +
+    throw std::invalid_argument("Simulator::AdvanceTo(" + FormatNumber(boundary_time_s) +
                                 "): the time must be finite and >= the current time " +
-                                std::to_string(context_->get_time()) + " s");
+                                FormatNumber(context_->get_time()) + " s");
   }
 
   if (m.leaves.empty()) {

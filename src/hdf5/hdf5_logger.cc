@@ -3,6 +3,7 @@
 #include <cmath>
 #include <set>
 #include <stdexcept>
+#include "text_format.h"
 
 namespace slung {
 
@@ -31,7 +32,7 @@ Hdf5Logger::Hdf5Logger(std::shared_ptr<Hdf5File> file, std::vector<Hdf5LogGroup>
     }
     if (!std::isfinite(group.period_s) || group.period_s <= 0.0) {
       throw std::invalid_argument("Hdf5Logger: group '" + group.name + "' period_s = " +
-                                  std::to_string(group.period_s) +
+                                  FormatNumber(group.period_s) +
                                   " is invalid; use a finite period > 0");
     }
     std::set<std::string> signal_names;

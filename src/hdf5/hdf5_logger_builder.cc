@@ -1,6 +1,7 @@
 #include "hdf5_logger_builder.h"
 
 #include <stdexcept>
+#include "text_format.h"
 
 namespace slung {
 
@@ -21,8 +22,8 @@ void Hdf5LoggerBuilder::Log(const OutputPort& port, double period_s, const std::
     target = &groups_.back();
   } else if (target->period_s != period_s) {
     throw std::invalid_argument("Hdf5LoggerBuilder: group '" + g + "' is logged every " +
-                                std::to_string(target->period_s) + " s; cannot also log '" + s +
-                                "' every " + std::to_string(period_s) +
+                                FormatNumber(target->period_s) + " s; cannot also log '" + s +
+                                "' every " + FormatNumber(period_s) +
                                 " s there; use another group name");
   }
   for (const auto& existing : target->signals) {

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include "text_format.h"
 
 namespace slung {
 
@@ -15,7 +16,7 @@ BandLimitedWhiteNoise::BandLimitedWhiteNoise(std::string name, int size, double 
   if (!std::isfinite(sample_period_s) || sample_period_s <= 0.0) {
     throw std::invalid_argument("BandLimitedWhiteNoise '" + this->name() +
                                 "': sample_period_s must be finite and > 0, got " +
-                                std::to_string(sample_period_s));
+                                FormatNumber(sample_period_s));
   }
   if (std_dev.size() == 1) {
     std_dev_ = Eigen::VectorXd::Constant(size, std_dev[0]);
@@ -56,11 +57,11 @@ double BandLimitedWhiteNoise::StdDevFromSimulinkNoisePower(double noise_power,
                                                            double sample_period_s) {
   if (!(noise_power >= 0.0) || !std::isfinite(noise_power)) {
     throw std::invalid_argument("noise_power must be finite and >= 0, got " +
-                                std::to_string(noise_power));
+                                FormatNumber(noise_power));
   }
   if (!(sample_period_s > 0.0) || !std::isfinite(sample_period_s)) {
     throw std::invalid_argument("sample_period_s must be finite and > 0, got " +
-                                std::to_string(sample_period_s));
+                                FormatNumber(sample_period_s));
   }
   return std::sqrt(noise_power / sample_period_s);
 }

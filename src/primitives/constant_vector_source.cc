@@ -8,7 +8,7 @@ ConstantVectorSource::ConstantVectorSource(std::string name, const Eigen::Vector
                                            std::optional<SignalInfo> info)
     : LeafSystem(std::move(name)) {
   const int n = static_cast<int>(value.size());
-  SignalInfo port_info = info ? *info : VectorSignal(n, "1");
+  SignalInfo port_info = info ? *info : VectorSignal(n);
   if (port_info.size() != n) {
     throw std::invalid_argument("ConstantVectorSource '" + this->name() + "': value has size " +
                                 std::to_string(n) + " but info.shape describes " +

@@ -16,7 +16,8 @@ namespace slung {
 /// override it (get_mutable_numeric_parameters) without rebuilding the diagram.
 ///
 /// Ports: output "y" (n = value.size(); units and frame from `info`, default a
-/// dimensionless flat vector). No inputs, no state.
+/// flat vector with no units or frame, which connects to any input of size n).
+/// No inputs, no state.
 class ConstantVectorSource final : public LeafSystem {
  public:
   ConstantVectorSource(std::string name, const Eigen::VectorXd& value,

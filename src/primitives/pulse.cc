@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include "text_format.h"
 
 namespace slung {
 
@@ -13,12 +14,12 @@ Pulse::Pulse(std::string name, const Eigen::VectorXd& value, double t_on_s, doub
   }
   if (!std::isfinite(t_on_s)) {
     throw std::invalid_argument("Pulse '" + this->name() + "': t_on_s must be finite, got " +
-                                std::to_string(t_on_s));
+                                FormatNumber(t_on_s));
   }
   if (!(t_off_s > t_on_s)) {
     throw std::invalid_argument("Pulse '" + this->name() + "': t_off_s = " +
-                                std::to_string(t_off_s) + " must be > t_on_s = " +
-                                std::to_string(t_on_s) + " (use +inf for a step)");
+                                FormatNumber(t_off_s) + " must be > t_on_s = " +
+                                FormatNumber(t_on_s) + " (use +inf for a step)");
   }
   // Discrete state [on]: the output switches in the witness handlers, so the
   // jump happens at one instant the Simulator knows (other guards that depend

@@ -5,6 +5,7 @@
 
 #include "arkode_erk_integrator.h"
 #include "cvode_integrator.h"
+#include "text_format.h"
 
 namespace slung::sundials {
 namespace {
@@ -12,12 +13,12 @@ namespace {
 void ValidateOptions(const Options& options) {
   if (!(options.relative_tolerance >= 0.0)) {
     throw std::invalid_argument("Options.relative_tolerance = " +
-                                std::to_string(options.relative_tolerance) +
+                                FormatNumber(options.relative_tolerance) +
                                 " must be >= 0; use e.g. 1e-8");
   }
   if (!(options.absolute_tolerance >= 0.0)) {
     throw std::invalid_argument("Options.absolute_tolerance = " +
-                                std::to_string(options.absolute_tolerance) +
+                                FormatNumber(options.absolute_tolerance) +
                                 " must be >= 0; use e.g. 1e-10");
   }
   if (options.use_error_control && options.relative_tolerance == 0.0 &&
@@ -28,7 +29,7 @@ void ValidateOptions(const Options& options) {
   }
   if (!(options.max_step_size_s >= 0.0)) {
     throw std::invalid_argument("Options.max_step_size_s = " +
-                                std::to_string(options.max_step_size_s) +
+                                FormatNumber(options.max_step_size_s) +
                                 " must be >= 0 (0 = unlimited)");
   }
   if (options.max_num_steps <= 0) {
@@ -39,7 +40,7 @@ void ValidateOptions(const Options& options) {
       options.max_step_size_s <= 0.0) {
     throw std::invalid_argument(
         "Options.use_error_control = false needs the fixed step in Options.max_step_size_s, which "
-        "is " + std::to_string(options.max_step_size_s) + "; set it > 0");
+        "is " + FormatNumber(options.max_step_size_s) + "; set it > 0");
   }
 }
 

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "integrator_support.h"
+#include "text_format.h"
 
 namespace slung::sundials::internal {
 
@@ -103,8 +104,8 @@ StepOutcome SundialsIntegratorBase::Advance(double t_stop, bool one_step, double
                            "::Advance called before Reset; call Reset first");
   }
   if (!(t_stop >= t_)) {
-    throw std::invalid_argument("OdeIntegrator::Advance: t_stop = " + std::to_string(t_stop) +
-                                " s is before the current time " + std::to_string(t_) +
+    throw std::invalid_argument("OdeIntegrator::Advance: t_stop = " + FormatNumber(t_stop) +
+                                " s is before the current time " + FormatNumber(t_) +
                                 " s; pass t_stop >= the current time");
   }
   const int n = problem_.num_states;

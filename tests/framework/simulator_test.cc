@@ -276,6 +276,53 @@ TEST(DiagramBuilderTest, SizeMismatch) {
   EXPECT_NE(message.find("input port 'u' of system 'gain'"), std::string::npos) << message;
 }
 
+// Ports of equal size but different units are refused, naming both units.
+TEST(DiagramBuilderTest, UnitsMismatch) {
+  const std::string message = WiringError([](DiagramBuilder* builder) {
+    auto& source = builder->AddSystem<ConstantVectorSource>("source", Eigen::Vector3d(1, 2, 3),
+                                                            VectorSignal(3, "m/s", "F_I (NED)"));
+    auto& zoh = builder->AddSystem<ZeroOrderHold>("zoh", VectorSignal(3, "m", "F_I (NED)"), 0.1);
+    builder->Connect(source.GetOutputPort("y"), zoh.GetInputPort("u"));
+  });
+  EXPECT_NE(message.find("units differ ('m/s' vs 'm')"), std::string::npos) << message;
+}
+
+// Same units in different frames are refused.
+TEST(DiagramBuilderTest, FrameMismatch) {
+  const std::string message = WiringError([](DiagramBuilder* builder) {
+    auto& source = builder->AddSystem<ConstantVectorSource>("source", Eigen::Vector3d(1, 2, 3),
+                                                            VectorSignal(3, "N", "F_P"));
+    auto& zoh = builder->AddSystem<ZeroOrderHold>("zoh", VectorSignal(3, "N", "F_I (NED)"), 0.1);
+    builder->Connect(source.GetOutputPort("y"), zoh.GetInputPort("u"));
+  });
+  EXPECT_NE(message.find("frames differ ('F_P' vs 'F_I (NED)')"), std::string::npos) << message;
+}
+
+// A typed {2, 3} signal may not feed a typed {3, 2} port of the same size.
+TEST(DiagramBuilderTest, ShapeMismatch) {
+  const std::string message = WiringError([](DiagramBuilder* builder) {
+    auto& source = builder->AddSystem<ConstantVectorSource>(
+        "source", Eigen::VectorXd::Zero(6), SignalInfo{{2, 3}, "N", "F_I (NED)", ""});
+    auto& zoh =
+        builder->AddSystem<ZeroOrderHold>("zoh", SignalInfo{{3, 2}, "N", "F_I (NED)", ""}, 0.1);
+    builder->Connect(source.GetOutputPort("y"), zoh.GetInputPort("u"));
+  });
+  EXPECT_NE(message.find("shapes differ ({2, 3} vs {3, 2})"), std::string::npos) << message;
+}
+
+// A generic port (no units, no frame) connects to a typed one of the same size.
+TEST(DiagramBuilderTest, GenericPortConnectsToTypedPort) {
+  const std::string message = WiringError([](DiagramBuilder* builder) {
+    auto& source = builder->AddSystem<ConstantVectorSource>("source", Eigen::VectorXd::Zero(6));
+    auto& zoh =
+        builder->AddSystem<ZeroOrderHold>("zoh", SignalInfo{{2, 3}, "N", "F_I (NED)", ""}, 0.1);
+    auto& gain = builder->AddSystem<Gain>("gain", 2.0, 6);
+    builder->Connect(source.GetOutputPort("y"), zoh.GetInputPort("u"));
+    builder->Connect(zoh.GetOutputPort("y"), gain.GetInputPort("u"));
+  });
+  EXPECT_EQ(message, "");
+}
+
 // An unconnected input is reported with its system and port name.
 TEST(DiagramBuilderTest, UnconnectedInput) {
   const std::string message = WiringError([](DiagramBuilder* builder) {
