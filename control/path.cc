@@ -41,7 +41,8 @@ Path::Path(std::vector<PathSegment> segments, PathOptions options)
     if (s.kind() == PathSegment::Kind::kPoint && i + 1 < n && !has_time) {
       throw std::invalid_argument("Path: segment " + std::to_string(i + 1) +
                                   " is a point that is not last but has no finite leave time; "
-                                  "set leave_time_s[" + std::to_string(i) + "]");
+                                  "give it one (PathOptions::leave_time_s, or leave_time_s in "
+                                  "its [[path.segment]] table)");
     }
   }
 }

@@ -20,7 +20,9 @@ add_library(slung_experiments OBJECT
   plant_comparison.cc
   closed_loop_config.cc
   closed_loop_diagram.cc
+  closed_loop_experiment.cc
   sec5_experiment.cc
+  sec6_experiment.cc
   run_diagnostics.cc
 )
 target_include_directories(slung_experiments PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,5 +1,6 @@
 #include "closed_loop_config.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -163,8 +164,25 @@ ClosedLoopConfig ParseClosedLoop(const toml::table& table, const ScenarioConfig&
   const ConfigReader path = root.Table("path");
   const std::vector<ConfigReader> segs = path.TableArray("segment");
   if (segs.empty()) path.Problem("segment", "no [[path.segment]] tables; give at least one");
+  std::vector<double> leave_times_s;
+  double previous_leave_s = 0.0;
   for (const ConfigReader& s : segs) {
-    s.CheckKnownKeys({"type", "point_m", "direction", "radius_m", "speed_mps", "payload_yaw_deg"});
+    s.CheckKnownKeys({"type", "point_m", "direction", "radius_m", "speed_mps", "payload_yaw_deg",
+                      "leave_time_s"});
+    // Absent: the plane-crossing rule. Given: leave at that time (needed by
+    // point segments that are not last, NOTES §12).
+    double leave_s = std::numeric_limits<double>::infinity();
+    if (s.Has("leave_time_s")) {
+      leave_s = s.Positive("leave_time_s", leave_s, "s");
+      if (std::isfinite(leave_s) && leave_s <= previous_leave_s) {
+        s.Problem("leave_time_s", "= " + FormatNumber(leave_s) +
+                                      " s is not after the previous segment's leave time " +
+                                      FormatNumber(previous_leave_s) +
+                                      " s; leave times must increase along the path");
+      }
+      if (std::isfinite(leave_s)) previous_leave_s = leave_s;
+    }
+    leave_times_s.push_back(leave_s);
     const std::string type = s.String("type", "line", {"line", "arc", "point"});
     const Eigen::Vector3d point = s.Vector3("point_m", Eigen::Vector3d::Zero());
     const double speed = s.Number("speed_mps", 3.0);
@@ -181,6 +199,10 @@ ClosedLoopConfig ParseClosedLoop(const toml::table& table, const ScenarioConfig&
     } catch (const std::invalid_argument& e) {
       s.Problem("", e.what());
     }
+  }
+  if (std::any_of(leave_times_s.begin(), leave_times_s.end(),
+                  [](double t) { return std::isfinite(t); })) {
+    c.path_options.leave_time_s = leave_times_s;
   }
   if (!segs.empty() && static_cast<int>(c.segments.size()) == static_cast<int>(segs.size())) {
     try {

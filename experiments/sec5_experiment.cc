@@ -1,10 +1,8 @@
 #include "sec5_experiment.h"
 
-#include "closed_loop_diagram.h"
+#include "closed_loop_config.h"
 #include "experiment_registry.h"
-#include "run_context.h"
-#include "run_diagnostics.h"
-#include "simulator.h"
+#include "scenario_config.h"
 
 namespace slung::experiments {
 
@@ -30,25 +28,6 @@ toml::table Sec5Experiment::DefaultConfig() const {
   (*t["simulator"].as_table()).insert_or_assign("max_step_size", 0.001);
   (*t["simulator"].as_table()).insert_or_assign("accuracy", 1e-6);
   return t;
-}
-
-std::vector<std::string> Sec5Experiment::Validate(const toml::table& config) const {
-  std::vector<std::string> problems;
-  const ScenarioConfig scenario = ParseScenario(config, &problems);
-  ParseClosedLoop(config, scenario, &problems);
-  return problems;
-}
-
-int Sec5Experiment::Run(const toml::table& config, RunContext& context) const {
-  std::vector<std::string> problems;
-  const ScenarioConfig scenario = ParseScenario(config, &problems);
-  const ClosedLoopConfig closed_loop = ParseClosedLoop(config, scenario, &problems);
-  ClosedLoopDiagram loop = BuildClosedLoopDiagram(scenario, closed_loop, context.file());
-  Simulator simulator(*loop.diagram, scenario.simulator);
-  SetInitialState(scenario, *loop.diagram, *loop.plant, &simulator.get_mutable_context());
-  RunDiagnostics diagnostics(*loop.diagram, *loop.plant, loop.tracker, context.file());
-  context.AddMonitor([&](const Context& c, std::string* reason) { return diagnostics.Check(c, reason); });
-  return context.Simulate(&simulator, scenario.t_final_s);
 }
 
 SLUNG_REGISTER_EXPERIMENT(Sec5Experiment);

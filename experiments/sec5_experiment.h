@@ -1,6 +1,6 @@
 #pragma once
 
-#include "experiment.h"
+#include "closed_loop_experiment.h"
 
 namespace slung::experiments {
 
@@ -10,13 +10,11 @@ namespace slung::experiments {
 /// 68-73 s, band-limited white noise), payload starting at [5, 5, −3] m with
 /// 10° roll. 100 Hz outer loop and estimator, 500 Hz attitude loop, Simbody
 /// plant by default. Every interpretation of NOTES.md is a config key.
-class Sec5Experiment final : public Experiment {
+class Sec5Experiment final : public ClosedLoopExperiment {
  public:
   std::string name() const override { return "sec5"; }
   std::string description() const override;
   toml::table DefaultConfig() const override;
-  std::vector<std::string> Validate(const toml::table& config) const override;
-  int Run(const toml::table& config, RunContext& context) const override;
 };
 
 }  // namespace slung::experiments

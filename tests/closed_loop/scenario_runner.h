@@ -38,6 +38,8 @@ struct ClosedLoopRun {
   std::vector<Eigen::Vector3d> e_r;          ///< controller attitude_error.
   std::vector<int> segment;
   std::vector<double> min_tension_N;
+  std::vector<Eigen::Vector3d> delta_T_hat_N;    ///< UDE estimate Δ̂_T.
+  std::vector<Eigen::Vector3d> delta_R_hat_Nm;   ///< UDE estimate Δ̂_R.
   std::vector<Eigen::Vector3d> delta_T_error_N;  ///< Δ̂_T − Δ_T.
   std::vector<Eigen::Vector3d> delta_R_error_Nm;
   /// RunDiagnostics onsets per condition name.
@@ -71,6 +73,8 @@ inline ClosedLoopRun RunClosedLoop(const toml::table& config, double sample_peri
     run.e_r.push_back(loop.controller->GetOutputPort("attitude_error").Eval(cc));
     run.segment.push_back(static_cast<int>(loop.controller->GetOutputPort("segment_index").Eval(cc)(0)));
     run.min_tension_N.push_back(loop.plant->GetOutputPort("cable_tension").Eval(pc).minCoeff());
+    run.delta_T_hat_N.push_back(loop.estimator->GetOutputPort("delta_T_hat").Eval(ec));
+    run.delta_R_hat_Nm.push_back(loop.estimator->GetOutputPort("delta_R_hat").Eval(ec));
     run.delta_T_error_N.push_back(loop.estimator->GetOutputPort("delta_T_hat").Eval(ec) -
                                   loop.truth->GetOutputPort("delta_T_true").Eval(tc));
     run.delta_R_error_Nm.push_back(loop.estimator->GetOutputPort("delta_R_hat").Eval(ec) -

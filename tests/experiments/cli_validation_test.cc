@@ -99,6 +99,16 @@ std::vector<std::string> Sec5(std::vector<std::string> more) {
 
 std::vector<std::string> Sec5File() { return Sec5({"--config", "{CONFIG}"}); }
 
+// `slung run sec6-position --config {CONFIG} --out {OUT}`.
+std::vector<std::string> Sec6File() {
+  return {"run", "sec6-position", "--out", "{OUT}", "--t-final", "0.01", "--config", "{CONFIG}"};
+}
+
+// A [[path.segment]] point at x (m) with the given leave_time_s line (may be empty).
+std::string PointSegment(const std::string& x, const std::string& leave) {
+  return "[[path.segment]]\ntype = \"point\"\npoint_m = [" + x + ", 0.0, -1.0]\n" + leave + "\n";
+}
+
 // One [[path.segment]] table.
 std::string Segment(const std::string& type, const std::string& direction, const std::string& radius,
                     const std::string& speed) {
@@ -279,6 +289,15 @@ const std::vector<Row>& Rows() {
        "path.segment[1].type: = \"spiral\" is not one of \"line\", \"arc\", \"point\""},
       {"Sec5UnknownSegmentKey", Sec5File(), "[[path.segment]]\ntype = \"line\"\nbogus = 1\n", 65,
        "path.segment[1].bogus: unknown key; valid keys here: type, "},
+      {"Sec6NegativeLeaveTime", Sec6File(),
+       PointSegment("-0.3", "leave_time_s = -1.0") + PointSegment("0.6", ""), 65,
+       "path.segment[1].leave_time_s: = -1 s; it must be > 0"},
+      {"Sec6LeaveTimesNotIncreasing", Sec6File(),
+       PointSegment("-0.3", "leave_time_s = 10.0") + PointSegment("0.0", "leave_time_s = 5.0") +
+           PointSegment("0.6", ""),
+       65, "path.segment[2].leave_time_s: = 5 s is not after the previous segment's leave time 10 s"},
+      {"Sec6PointWithoutLeaveTime", Sec6File(), PointSegment("-0.3", "") + PointSegment("0.6", ""),
+       65, "segment 1 is a point that is not last but has no finite leave time"},
       {"Sec5NoSegments", Sec5File(), "[path]\nsegment = []\n", 65,
        "path.segment: no [[path.segment]] tables; give at least one"},
       {"Sec5ZeroControllerPeriod", Sec5({"--set", "controller.period_s=0"}), "", 65,

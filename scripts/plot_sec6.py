@@ -1,0 +1,134 @@
+#!/usr/bin/python3
+"""Draws the Sec. VI flight-test figures from `slung run sec6-*` HDF5 files.
+
+usage: /usr/bin/python3 scripts/plot_sec6.py OUTDIR RUN.h5 [RUN.h5 ...]
+
+For each run NAME (the file's `experiment` attribute) it writes
+OUTDIR/NAME.png with four panels, as the paper's Figs. 6 and 8-11:
+  (a) payload position x_p and the command x_t = x_p - e_p (F_I, NED);
+  (b) payload roll, pitch, yaw and the yaw command psi_d;
+  (c) estimated effective disturbances Delta_T_hat (F_I) and Delta_R_hat (F_P);
+  (d) cable tip coordinates r_j (F_I x, y) and |Delta_perp_j_hat|.
+It prints, per run, the figures the README quotes: the step's peak and
+overshoot, the 2 % settling time after the step, the mean errors over the
+last 5 s and the mean Delta_T_hat over the last 5 s.
+"""
+import os
+import sys
+
+import h5py
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+STEP_S = 10.0
+
+
+def text(value):
+    return value.decode() if isinstance(value, bytes) else str(value)
+
+
+def settling_time(t, err, band, t_from):
+    """First time after t_from from which |err| stays inside band."""
+    after = t >= t_from
+    outside = np.where(after & (np.abs(err) > band))[0]
+    if outside.size == 0:
+        return 0.0
+    if outside[-1] + 1 >= t.size:
+        return float("nan")
+    return float(t[outside[-1] + 1] - t_from)
+
+
+def summarize(name, tc, ep, er, yaw_cmd_deg, te, dT, dR, yaw_deg, tp):
+    last = tc >= tc[-1] - 5.0
+    last_e = te >= te[-1] - 5.0
+    row = {"run": name,
+           "mean |e_p| last 5 s (m)": float(np.mean(np.linalg.norm(ep[last], axis=1))),
+           "mean |e_r| last 5 s": float(np.mean(np.linalg.norm(er[last], axis=1))),
+           "mean Delta_T_hat last 5 s (N)": np.round(np.mean(dT[last_e], axis=0), 4).tolist(),
+           "mean |Delta_R_hat| last 5 s (N m)": float(np.mean(np.linalg.norm(dR[last_e], axis=1)))}
+    if "attitude" in name:
+        step = yaw_cmd_deg[-1] - yaw_cmd_deg[0]
+        after = tp >= STEP_S
+        yaw_err = yaw_deg - yaw_cmd_deg[-1]
+        row["yaw overshoot (%)"] = float(100.0 * max(0.0, np.max(yaw_deg[after] - yaw_cmd_deg[-1]))
+                                         / abs(step))
+        row["yaw 2% settling after step (s)"] = settling_time(tp, yaw_err, 0.02 * abs(step), STEP_S)
+    else:
+        x_err = ep[:, 0]
+        after = tc >= STEP_S
+        step = 0.9
+        row["x overshoot (%)"] = float(100.0 * max(0.0, np.max(x_err[after])) / step)
+        row["x 2% settling after step (s)"] = settling_time(tc, x_err, 0.02 * step, STEP_S)
+    return row
+
+
+def plot(path, outdir):
+    f = h5py.File(path, "r")
+    name = text(f.attrs["experiment"])
+    status = text(f.attrs["status"])
+    if status != "ok":
+        print(f"warning: {path} has status '{status}'", file=sys.stderr)
+    tp = f["/plant/t"][()]
+    xp = f["/plant/payload_position"][()]
+    euler = f["/plant/payload_euler_deg"][()]
+    tip = f["/plant/cable_tip"][()]
+    tc = f["/controller/t"][()]
+    ep = f["/controller/path_error"][()]
+    er = f["/controller/attitude_error"][()]
+    yaw_cmd_deg = np.degrees(f["/controller/payload_yaw_command"][()].reshape(-1))
+    te = f["/estimator/t"][()]
+    dT = f["/estimator/delta_T_hat"][()]
+    dR = f["/estimator/delta_R_hat"][()]
+    dP = f["/estimator/delta_perp_hat"][()]
+    # x_t from the controller's own e_p = x_p - x_t, sampled where it was computed.
+    xp_at_c = np.column_stack([np.interp(tc, tp, xp[:, i]) for i in range(3)])
+    xt = xp_at_c - ep
+    yaw_cmd_at_p = np.interp(tp, tc, yaw_cmd_deg)
+
+    fig, ax = plt.subplots(2, 2, figsize=(12, 8))
+    for i, (axis, color) in enumerate(zip("xyz", "rgb")):
+        ax[0, 0].plot(tp, xp[:, i], color, label=f"{axis}_p")
+        ax[0, 0].plot(tc, xt[:, i], color + "--", label=f"{axis}_t")
+    ax[0, 0].set(xlabel="t (s)", ylabel="m (F_I, NED)", title="(a) payload position and command")
+    ax[0, 0].legend(ncol=3, fontsize=8)
+    for i, (label, color) in enumerate(zip(("roll", "pitch", "yaw"), "rgb")):
+        ax[0, 1].plot(tp, euler[:, i], color, label=label)
+    ax[0, 1].plot(tp, yaw_cmd_at_p, "b--", label="yaw command")
+    ax[0, 1].set(xlabel="t (s)", ylabel="deg", title="(b) payload attitude (ZYX)")
+    ax[0, 1].legend(fontsize=8)
+    for i, axis in enumerate("xyz"):
+        ax[1, 0].plot(te, dT[:, i], label=f"Delta_T,{axis} (N, F_I)")
+        ax[1, 0].plot(te, dR[:, i], "--", label=f"Delta_R,{axis} (N m, F_P)")
+    ax[1, 0].set(xlabel="t (s)", title="(c) estimated effective disturbances")
+    ax[1, 0].legend(ncol=2, fontsize=8)
+    for j in range(tip.shape[1]):
+        ax[1, 1].plot(tp, tip[:, j, 0], label=f"r_{j + 1},x")
+        ax[1, 1].plot(tp, tip[:, j, 1], "--", label=f"r_{j + 1},y")
+        ax[1, 1].plot(te, np.linalg.norm(dP[:, j, :], axis=1), ":", label=f"|Delta_perp,{j + 1}| (N)")
+    ax[1, 1].set(xlabel="t (s)", ylabel="m / N", title="(d) cable tips and quad disturbances")
+    ax[1, 1].legend(ncol=3, fontsize=7)
+    fig.suptitle(f"{name} ({text(f.attrs['status'])})")
+    fig.tight_layout()
+    out = os.path.join(outdir, f"{name}.png")
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+    return summarize(name, tc, ep, er, yaw_cmd_deg, te, dT, dR, euler[:, 2], tp), out
+
+
+def main():
+    if len(sys.argv) < 3:
+        sys.exit(__doc__)
+    outdir = sys.argv[1]
+    os.makedirs(outdir, exist_ok=True)
+    for path in sys.argv[2:]:
+        row, out = plot(path, outdir)
+        print(out)
+        for key, value in row.items():
+            print(f"  {key}: {value}")
+
+
+if __name__ == "__main__":
+    main()
