@@ -1,7 +1,7 @@
 // libFuzzer harness of the configuration pipeline: the input is TOML text
 // that `slung run EXPERIMENT --config FILE` would read.
 //
-// For every registered experiment: toml::parse → ConfigBuilder(defaults)
+// For every registered experiment class: toml::parse → ConfigBuilder(defaults)
 // .MergeTable → Errors() → Experiment::Validate (only on a config without
 // errors, as `slung` does). Each input line is also tried as a --set
 // assignment. Properties checked (a violation aborts, which libFuzzer reports):
@@ -15,9 +15,12 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <set>
 #include <sstream>
 #include <string>
 #include <string_view>
+#include <typeindex>
+#include <typeinfo>
 #include <utility>
 #include <vector>
 
@@ -55,12 +58,18 @@ void CheckAccepted(const Experiment& experiment, const ConfigBuilder& builder) {
   }
 }
 
-// Each experiment with its defaults, computed once (DefaultConfig is pure).
+// One experiment per class with its defaults, computed once (DefaultConfig is
+// pure). Experiments of one class (the four sec6-* scenarios) share their
+// keys, types and validation code, so the first by name stands for them all
+// and the fuzzer spends its time on distinct code.
 const std::vector<std::pair<const Experiment*, toml::table>>& Experiments() {
   static const auto* experiments = [] {
     auto* list = new std::vector<std::pair<const Experiment*, toml::table>>;
+    std::set<std::type_index> classes;
     for (const Experiment* e : ExperimentRegistry::Global().List()) {
-      list->emplace_back(e, e->DefaultConfig());
+      if (classes.insert(std::type_index(typeid(*e))).second) {
+        list->emplace_back(e, e->DefaultConfig());
+      }
     }
     return list;
   }();
