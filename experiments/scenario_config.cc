@@ -6,12 +6,13 @@
 
 namespace slung::experiments {
 
-namespace {
-toml::array Array(const Eigen::VectorXd& v) {
+toml::array TomlArray(const Eigen::VectorXd& v) {
   toml::array a;
   for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(v(i));
   return a;
 }
+
+namespace {
 
 Eigen::Quaterniond FromEulerZyxDeg(const Eigen::Vector3d& rpy_deg) {
   const Eigen::Vector3d r = rpy_deg * M_PI / 180.0;
@@ -55,32 +56,32 @@ toml::table DefaultScenarioTable(bool with_disturbances) {
   t.insert("gravity_mps2", d.gravity_mps2);
   t.insert("payload",
            toml::table{{"mass_kg", d.payload_mass_kg},
-                       {"inertia_kgm2", Array(d.payload_inertia_P_kgm2.diagonal())},
-                       {"initial_position_m", Array(Eigen::Vector3d(5.0, 5.0, -3.0))},
-                       {"initial_euler_deg", Array(Eigen::Vector3d(10.0, 0.0, 0.0))},
-                       {"initial_velocity_mps", Array(Eigen::Vector3d::Zero())},
-                       {"initial_angular_velocity_radps", Array(Eigen::Vector3d::Zero())}});
+                       {"inertia_kgm2", TomlArray(d.payload_inertia_P_kgm2.diagonal())},
+                       {"initial_position_m", TomlArray(Eigen::Vector3d(5.0, 5.0, -3.0))},
+                       {"initial_euler_deg", TomlArray(Eigen::Vector3d(10.0, 0.0, 0.0))},
+                       {"initial_velocity_mps", TomlArray(Eigen::Vector3d::Zero())},
+                       {"initial_angular_velocity_radps", TomlArray(Eigen::Vector3d::Zero())}});
   t.insert("cable", toml::table{{"model", "inextensible"},
                                 {"stiffness_N_per_m", d.cable_stiffness_N_per_m},
                                 {"damping_Ns_per_m", d.cable_damping_Ns_per_m}});
   toml::array quads;
   for (const auto& q : d.quads) {
     quads.push_back(toml::table{{"mass_kg", q.mass_kg},
-                                {"inertia_kgm2", Array(q.inertia_B_kgm2.diagonal())},
-                                {"anchor_m", Array(q.anchor_P_m)},
-                                {"attachment_m", Array(q.attachment_B_m)},
+                                {"inertia_kgm2", TomlArray(q.inertia_B_kgm2.diagonal())},
+                                {"anchor_m", TomlArray(q.anchor_P_m)},
+                                {"attachment_m", TomlArray(q.attachment_B_m)},
                                 {"cable_length_m", q.cable_length_m},
-                                {"initial_cable_tip_m", Array(Eigen::Vector2d::Zero())},
-                                {"initial_cable_tip_velocity_mps", Array(Eigen::Vector2d::Zero())},
-                                {"initial_euler_deg", Array(Eigen::Vector3d::Zero())},
-                                {"initial_angular_velocity_radps", Array(Eigen::Vector3d::Zero())}});
+                                {"initial_cable_tip_m", TomlArray(Eigen::Vector2d::Zero())},
+                                {"initial_cable_tip_velocity_mps", TomlArray(Eigen::Vector2d::Zero())},
+                                {"initial_euler_deg", TomlArray(Eigen::Vector3d::Zero())},
+                                {"initial_angular_velocity_radps", TomlArray(Eigen::Vector3d::Zero())}});
   }
   t.insert("quadrotor", quads);
   toml::array quad_forces;
-  for (const auto& f : p.quad_force_I_N) quad_forces.push_back(Array(f));
+  for (const auto& f : p.quad_force_I_N) quad_forces.push_back(TomlArray(f));
   t.insert("disturbance",
-           toml::table{{"payload_force_N", Array(p.payload_force_I_N)},
-                       {"payload_torque_Nm", Array(p.payload_torque_P_Nm)},
+           toml::table{{"payload_force_N", TomlArray(p.payload_force_I_N)},
+                       {"payload_torque_Nm", TomlArray(p.payload_torque_P_Nm)},
                        {"quad_force_N", quad_forces},
                        {"sinusoid_on_s", p.sinusoid_on_s},
                        {"sinusoid_off_s", p.sinusoid_off_s},
@@ -90,7 +91,7 @@ toml::table DefaultScenarioTable(bool with_disturbances) {
                        {"payload_torque_frequency_radps", p.payload_torque_frequency_radps},
                        {"quad_force_amplitude_N", p.quad_force_amplitude_N},
                        {"quad_force_frequency_radps", p.quad_force_frequency_radps},
-                       {"gust_force_N", Array(p.gust_force_I_N)},
+                       {"gust_force_N", TomlArray(p.gust_force_I_N)},
                        {"gust_on_s", p.gust_on_s},
                        {"gust_off_s", p.gust_off_s}});
   t.insert("noise", toml::table{{"mode", with_disturbances ? "force" : "off"},

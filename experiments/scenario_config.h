@@ -40,6 +40,9 @@ struct ScenarioConfig {
   Eigen::VectorXd NoiseStdDev() const;
 };
 
+/// A TOML array of the vector's components (for default tables).
+toml::array TomlArray(const Eigen::VectorXd& v);
+
 /// The default TOML of a scenario: Table 1 plant, three quadrotors, Table 4
 /// disturbances (when `with_disturbances`), NOTES.md §11 initial state.
 toml::table DefaultScenarioTable(bool with_disturbances);

@@ -23,14 +23,12 @@ bool IsUncertain(Sec6Experiment::Scenario s) {
          s == Sec6Experiment::Scenario::kUncertainAttitude;
 }
 
-toml::array Array3(const Eigen::Vector3d& v) { return toml::array{v.x(), v.y(), v.z()}; }
-
 toml::table PointSegment(const Eigen::Vector3d& target_I_m, double yaw_deg) {
   // A point has no direction, radius or speed; they keep their defaults so
   // that a user's [[path.segment]] may turn it into a line.
   return toml::table{{"type", "point"},
-                     {"point_m", Array3(target_I_m)},
-                     {"direction", Array3(Eigen::Vector3d::UnitX())},
+                     {"point_m", TomlArray(target_I_m)},
+                     {"direction", TomlArray(Eigen::Vector3d::UnitX())},
                      {"radius_m", 1.0},
                      {"speed_mps", 0.0},
                      {"payload_yaw_deg", yaw_deg}};
@@ -67,8 +65,8 @@ toml::table Sec6Experiment::DefaultConfig() const {
   const double second_yaw_deg = attitude ? 20.0 : 0.0;
 
   toml::table& payload = *t["payload"].as_table();
-  payload.insert_or_assign("initial_position_m", Array3(first_I_m));
-  payload.insert_or_assign("initial_euler_deg", Array3(Eigen::Vector3d(0.0, 0.0, first_yaw_deg)));
+  payload.insert_or_assign("initial_position_m", TomlArray(first_I_m));
+  payload.insert_or_assign("initial_euler_deg", TomlArray(Eigen::Vector3d(0.0, 0.0, first_yaw_deg)));
   if (IsUncertain(scenario_)) {
     const double model_kg = payload["mass_kg"].value<double>().value_or(0.0);
     payload.insert_or_assign("mass_kg", model_kg + kUnmodelledObject_kg);
@@ -78,9 +76,9 @@ toml::table Sec6Experiment::DefaultConfig() const {
   toml::table& ctl = *t["controller"].as_table();
   const control::PathFollowingGains g = control::PathFollowingGains::FlightTest();
   ctl.insert_or_assign("period_s", 0.02);
-  ctl.insert_or_assign("k_v_per_s", Array3(g.k_v_per_s));
-  ctl.insert_or_assign("K0_Nspm", Array3(g.K0_Nspm));
-  ctl.insert_or_assign("k_r_per_s", Array3(g.k_r_per_s));
+  ctl.insert_or_assign("k_v_per_s", TomlArray(g.k_v_per_s));
+  ctl.insert_or_assign("K0_Nspm", TomlArray(g.K0_Nspm));
+  ctl.insert_or_assign("k_r_per_s", TomlArray(g.k_r_per_s));
   ctl.insert_or_assign("quad_yaw", "zero");
   (*t["estimator"].as_table()).insert_or_assign("period_s", 0.02);
 

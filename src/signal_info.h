@@ -16,11 +16,6 @@ struct SignalInfo {
   std::string frame;        ///< e.g. "F_I (NED)", "F_P", "" when not a vector.
   std::string description;  ///< One sentence for readers of the HDF5 file.
 
-  /// True when the signal declares neither units nor a frame: a generic port
-  /// (a gain, an adder, a noise source) that takes its meaning from what it
-  /// is wired to.
-  bool is_generic() const { return units.empty() && frame.empty(); }
-
   /// Number of scalars in one sample.
   int size() const {
     int n = 1;

@@ -4,6 +4,7 @@
 // defaults plus overrides, and run its closed loop in memory (no HDF5),
 // sampling outputs every `sample_period_s`.
 
+#include <algorithm>
 #include <functional>
 #include <map>
 #include <string>
@@ -100,6 +101,23 @@ double MeanOver(const ClosedLoopRun& run, double t0, double t1, F f) {
   }
   EXPECT_GT(n, 0) << "no samples in [" << t0 << ", " << t1 << ")";
   return n ? sum / n : 0.0;
+}
+
+/// Maximum of f(sample) (>= 0) over samples with t0 ≤ t < t1; 0 when none.
+template <typename F>
+double MaxOver(const ClosedLoopRun& run, double t0, double t1, F f) {
+  double m = 0.0;
+  for (size_t k = 0; k < run.t_s.size(); ++k) {
+    if (run.t_s[k] >= t0 && run.t_s[k] < t1) m = std::max(m, f(k));
+  }
+  return m;
+}
+
+/// Index of the first sample at or after t (the last sample when none).
+inline size_t SampleAt(const ClosedLoopRun& run, double t_s) {
+  size_t k = 0;
+  while (k + 1 < run.t_s.size() && run.t_s[k] < t_s - 1e-9) ++k;
+  return k;
 }
 
 /// First sample time at which the active segment is `segment`.

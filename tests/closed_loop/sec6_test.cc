@@ -2,9 +2,7 @@
 // stabilization after a position or payload-yaw step, with and without an
 // unmodelled 200 g object on the payload.
 
-#include <algorithm>
 #include <cmath>
-#include <functional>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -17,22 +15,6 @@ namespace {
 constexpr double kStep_s = 10.0;
 constexpr double kGravity_mps2 = 9.81;
 constexpr double kLambdaT_per_s = 0.1;  // Table 2's lambda_T.
-
-// Index of the first sample at or after t.
-size_t SampleAt(const ClosedLoopRun& run, double t_s) {
-  size_t k = 0;
-  while (k + 1 < run.t_s.size() && run.t_s[k] < t_s - 1e-9) ++k;
-  return k;
-}
-
-double MaxOver(const ClosedLoopRun& run, double t0, double t1,
-               const std::function<double(size_t)>& f) {
-  double m = 0.0;
-  for (size_t k = 0; k < run.t_s.size(); ++k) {
-    if (run.t_s[k] >= t0 && run.t_s[k] < t1) m = std::max(m, f(k));
-  }
-  return m;
-}
 
 // A: the payload holds x_t until the step, then reaches the new x_t = [0.6,
 // 0, -1] m without overshoot while its attitude stays level (the geometry is
