@@ -6,6 +6,7 @@
 
 #include "config_builder.h"
 #include "control_configuration.h"
+#include "stability_config.h"
 
 namespace slung::experiments {
 
@@ -59,6 +60,7 @@ toml::table DefaultClosedLoopTable() {
   segments.push_back(Segment("line", Array3(105, 23, -10), Array3(0, 1, 0), 0.0, 0.0));
   segments.push_back(Segment("line", Array3(105, 83, -10), Array3(-0.98, -0.20, -0.10), 0.0, 90.0));
   t.insert("path", toml::table{{"segment", segments}});
+  t.insert("stability", DefaultStabilityTable());  // read by `slung check-gains` only
   return t;
 }
 

@@ -4,6 +4,7 @@
 #include "run_context.h"
 #include "run_diagnostics.h"
 #include "simulator.h"
+#include "stability_config.h"
 
 namespace slung::experiments {
 
@@ -11,6 +12,7 @@ std::vector<std::string> ClosedLoopExperiment::Validate(const toml::table& confi
   std::vector<std::string> problems;
   const ScenarioConfig scenario = ParseScenario(config, &problems);
   ParseClosedLoop(config, scenario, &problems);
+  ParseStability(config, &problems);  // the simulation ignores [stability]; check it anyway
   return problems;
 }
 

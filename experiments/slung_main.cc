@@ -12,6 +12,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "check_gains_command.h"
 #include "config_builder.h"
 #include "exit_codes.h"
 #include "experiment_registry.h"
@@ -368,6 +369,9 @@ int SlungMain(int argc, char** argv) {
       app.add_subcommand("inspect", "Describe an HDF5 file (also an incomplete .partial one)");
   inspect->add_option("file", inspect_path, "HDF5 file")->required();
 
+  CheckGainsOptions check_gains_options;
+  CLI::App* check_gains = AddCheckGainsCommand(app, &check_gains_options);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -390,6 +394,7 @@ int SlungMain(int argc, char** argv) {
     std::cout << ToTomlText(config);
     return exit_code::kOk;
   }
+  if (app.got_subcommand(check_gains)) return RunCheckGains(check_gains_options, std::cout, std::cerr);
   if (app.got_subcommand(run)) return RunExperiment(run_options, out, force, timing, command_line);
   if (app.got_subcommand(compare)) {
     return Compare(compare_options, compare_out, compare_force, compare_timing, tolerances, command_line);
