@@ -115,7 +115,9 @@ Eq26Sides CalcEq26(double f_d_norm_N, double a_j, double l_m, double m_p_kg, dou
   // terms have independent k_F, so the minimum of the max is the max of minima.
   s.k_F1_star = lambda_1 / k_r1;
   s.k_F2_star = lambda_2 / k_r2;
-  s.rhs_min = std::max(4.0 * lambda_1 * k_r1 * m_p_kg, 4.0 * lambda_2 * k_r2 * sigma_j * sigma_j);
+  s.rhs_min_1 = 4.0 * lambda_1 * k_r1 * m_p_kg;
+  s.rhs_min_2 = 4.0 * lambda_2 * k_r2 * sigma_j * sigma_j;
+  s.rhs_min = std::max(s.rhs_min_1, s.rhs_min_2);
   return s;
 }
 

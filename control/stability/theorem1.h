@@ -151,7 +151,9 @@ double MinEigenvalue(const Eigen::MatrixXd& S);
 struct Eq26Sides {
   double lhs = 0.0;          ///< ‖f_d,j‖/(2 a_j l), N/m.
   double rhs = 0.0;          ///< max{Ξ_1² m_p/k_F1, Ξ_2² σ_j²/k_F2} for the given k_F.
-  double rhs_min = 0.0;      ///< its minimum over k_F1, k_F2: max{4λ_1k_r1m_p, 4λ_2k_r2σ_j²}.
+  double rhs_min = 0.0;      ///< its minimum over k_F1, k_F2: max{rhs_min_1, rhs_min_2}.
+  double rhs_min_1 = 0.0;    ///< min over k_F1 of Ξ_1² m_p/k_F1 = 4 λ_1 k_r1 m_p.
+  double rhs_min_2 = 0.0;    ///< min over k_F2 of Ξ_2² σ_j²/k_F2 = 4 λ_2 k_r2 σ_j².
   double k_F1_star = 0.0;    ///< argmin over k_F1: λ_1/k_r1.
   double k_F2_star = 0.0;    ///< argmin over k_F2: λ_2/k_r2.
 };

@@ -81,11 +81,11 @@ Theorem1Report EvaluateTheorem1(const Theorem1Inputs& in) {
   r.conditions.push_back(MakeCondition("Remark 1 theta_d (deg) <= theta_max", in.theta_d_rad * kRadToDeg,
                                        Rel::kLessEqual, theta_max * kRadToDeg));
   r.quantities.push_back({"theta_max = arccos(1/delta_r) (Remark 1)", theta_max * kRadToDeg, "deg"});
-  r.quantities.push_back({"C_r (Eq. 21)", C_r, "1"});
-  r.quantities.push_back({"gamma_j (Eq. 21)", gamma, "1"});
+  r.quantities.push_back({"C_r (Eq. 21)", C_r, ""});
+  r.quantities.push_back({"gamma_j (Eq. 21)", gamma, ""});
   r.quantities.push_back({"Eq. (58) max |omega_p| = delta_omega", in.delta_omega_radps, "rad/s"});
   r.quantities.push_back({"Eq. (58) max |r_j|/l = sqrt(1 - 1/delta_r^2)",
-                          std::sqrt(1.0 - 1.0 / (in.delta_r * in.delta_r)), "1"});
+                          std::sqrt(1.0 - 1.0 / (in.delta_r * in.delta_r)), ""});
   r.quantities.push_back({"Eq. (58) max |v_j|/l = delta_v", in.delta_v_per_s, "1/s"});
   r.quantities.push_back({"Eq. (58) max |b_hat_j| = eps m_p g", in.epsilon * mp * g, "N"});
   if (!invertible) {
@@ -114,8 +114,8 @@ Theorem1Report EvaluateTheorem1(const Theorem1Inputs& in) {
   const InertiaNorms Jn = CalcInertiaNorms(in.payload_inertia_kgm2);
   const Eigen::Matrix3d H_Delta = CalcHDeltaBlock(in);
   r.quantities.push_back({"E_0 = max |E_j| (Eq. 21)", E_0, "1/m"});
-  r.quantities.push_back({"delta_R (Eq. 21, worst over the set)", delta_R, "1"});
-  r.quantities.push_back({"min eig H_P (Eq. 52)", MinEigenvalue(CalcHP(in)), "1"});
+  r.quantities.push_back({"delta_R (Eq. 21, worst over the set)", delta_R, ""});
+  r.quantities.push_back({"min eig H_P (Eq. 52)", MinEigenvalue(CalcHP(in)), ""});
 
   double K0_min = 0.0;
   for (int j = 0; j < n; ++j) {
@@ -150,10 +150,12 @@ Theorem1Report EvaluateTheorem1(const Theorem1Inputs& in) {
     r.quantities.push_back({J("|f_d,j| min over the set j = ", j), dist[j].f_d_min_N, "N"});
     r.quantities.push_back({J("sigma_j (Eq. 21) j = ", j), q.sigma, "kg^0.5"});
     r.quantities.push_back({J("G_r,j (Eq. 21) j = ", j), q.G_r, "N/m"});
-    r.quantities.push_back({J("h_delta,j (Eq. A18) j = ", j), q.h_delta, "1"});
-    r.quantities.push_back({J("min eig H_A (Eq. 53) j = ", j), MinEigenvalue(CalcHA(in, Jn, q)), "1"});
-    r.quantities.push_back({J("Eq. (26) k_F1 minimising j = ", j), s.k_F1_star, "1"});
-    r.quantities.push_back({J("Eq. (26) k_F2 minimising j = ", j), s.k_F2_star, "1"});
+    r.quantities.push_back({J("h_delta,j (Eq. A18) j = ", j), q.h_delta, ""});
+    r.quantities.push_back({J("min eig H_A (Eq. 53) j = ", j), MinEigenvalue(CalcHA(in, Jn, q)), ""});
+    r.quantities.push_back({J("Eq. (26) k_F1 minimising j = ", j), s.k_F1_star, ""});
+    r.quantities.push_back({J("Eq. (26) k_F2 minimising j = ", j), s.k_F2_star, ""});
+    r.quantities.push_back({J("Eq. (26) min 4 lambda_1 k_r1 m_p j = ", j), s.rhs_min_1, "N/m"});
+    r.quantities.push_back({J("Eq. (26) min 4 lambda_2 k_r2 sigma_j^2 j = ", j), s.rhs_min_2, "N/m"});
     r.quantities.push_back({J("Eq. (58) max |r_j| j = ", j), q.l_m * std::sqrt(1.0 - 1.0 / (in.delta_r * in.delta_r)), "m"});
     r.quantities.push_back({J("Eq. (58) max |v_j| j = ", j), q.l_m * in.delta_v_per_s, "m/s"});
   }
