@@ -116,6 +116,10 @@ Theorem1Report EvaluateTheorem1(const Theorem1Inputs& in) {
   r.quantities.push_back({"E_0 = max |E_j| (Eq. 21)", E_0, "1/m"});
   r.quantities.push_back({"delta_R (Eq. 21, worst over the set)", delta_R, ""});
   r.quantities.push_back({"min eig H_P (Eq. 52)", MinEigenvalue(CalcHP(in)), ""});
+  // A principal minor of H_P that no analysis constant enters: H_K,j ≻ 0
+  // needs it > 0, i.e. k_r1 > (k_v + k_p)²/(4 k_p).
+  r.quantities.push_back({"H_P minor on (e_v, R_1) = m_p^2 (k_p k_r1 - (k_v + k_p)^2/4)",
+                          mp * mp * (in.k_p * in.k_r1 - (in.k_v + in.k_p) * (in.k_v + in.k_p) / 4), ""});
 
   double K0_min = 0.0;
   for (int j = 0; j < n; ++j) {

@@ -42,3 +42,9 @@ target_link_libraries(integrator_failure_test PRIVATE slung_hdf5 GTest::gtest_ma
 target_compile_definitions(integrator_failure_test PRIVATE SLUNG_BINARY="$<TARGET_FILE:slung>")
 add_dependencies(integrator_failure_test slung)
 gtest_discover_tests(integrator_failure_test)
+
+# `slung check-gains` (Theorem 1): in-process runs of the command and its search.
+add_executable(check_gains_test check_gains_test.cc)
+target_include_directories(check_gains_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/framework)
+target_link_libraries(check_gains_test PRIVATE slung_experiments GTest::gtest_main)
+gtest_discover_tests(check_gains_test)
