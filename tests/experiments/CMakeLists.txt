@@ -48,3 +48,11 @@ add_executable(check_gains_test check_gains_test.cc)
 target_include_directories(check_gains_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/framework)
 target_link_libraries(check_gains_test PRIVATE slung_experiments GTest::gtest_main)
 gtest_discover_tests(check_gains_test)
+
+# `slung check-gains` through the executable; --json checked with Python.
+add_executable(check_gains_cli_test check_gains_cli_test.cc)
+target_include_directories(check_gains_cli_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/framework)
+target_link_libraries(check_gains_cli_test PRIVATE GTest::gtest_main)
+target_compile_definitions(check_gains_cli_test PRIVATE SLUNG_BINARY="$<TARGET_FILE:slung>")
+add_dependencies(check_gains_cli_test slung)
+gtest_discover_tests(check_gains_cli_test PROPERTIES LABELS integration)
