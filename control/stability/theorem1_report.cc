@@ -36,6 +36,61 @@ void AddUnevaluated(int n, Theorem1Report* r) {
   r->conditions.push_back(MakeCondition("Eq. (58) eps_phi < (K_0 - min K_0)/2", kNaN, Rel::kLess, kNaN));
 }
 
+// What the rows of quad j need from the whole configuration.
+struct PerQuadContext {
+  const Eigen::Matrix3d& E;
+  const DisturbanceBounds& dist;
+  double beta, alpha_1, alpha_2, E_0, delta_R, gamma, C_r;
+  const InertiaNorms& Jn;
+  const Eigen::Matrix3d& H_Delta;
+};
+
+// Appends quad j's conditions and quantities; returns its min K_0.
+double AddQuadRows(const Theorem1Inputs& in, const PerQuadContext& c, int j, Theorem1Report* out) {
+  Theorem1Report& r = *out;
+  const auto& dist = c.dist;
+  const double mp = in.payload_mass_kg, g = in.gravity_mps2;
+  PerQuad q;
+  q.a = in.weights[j];
+  q.m_kg = in.quad_mass_kg[j];
+  q.l_m = in.cable_length_m[j];
+  q.sigma = CalcSigma(c.E, in.payload_inertia_kgm2);
+  q.gamma = c.gamma;
+  q.G_r = CalcGr(dist.f_d_min_N, in.theta_d_rad, c.C_r, q.l_m, q.a);
+  q.E_delta_R_max = dist.E_delta_R_max;
+  q.delta_R = c.delta_R;
+  q.h_delta = CalcHDelta(in, q, c.beta, c.alpha_1, c.alpha_2, c.E, in.anchors_P_m[j]);
+
+  r.conditions.push_back(MakeCondition(J("Remark 1 j = ", j, ": equilibrium cable angle (deg) <= theta_d"),
+                                       dist.theta_eq_max_rad * kRadToDeg, Rel::kLessEqual,
+                                       in.theta_d_rad * kRadToDeg));
+  r.conditions.push_back(MakeCondition(J("Eq. (58) j = ", j, ": max |b_j| (N) <= eps m_p g"), dist.b_max_N,
+                                       Rel::kLessEqual, in.epsilon * mp * g));
+  r.conditions.push_back(MakeCondition(J("Eq. (21) G_r,j > 0 j = ", j), q.G_r, Rel::kGreater, 0.0));
+  const Eq26Sides s = CalcEq26(dist.f_d_min_N, q.a, q.l_m, mp, q.sigma, in.lambda_1, in.k_r1, in.k_F1,
+                               in.lambda_2, in.k_r2, in.k_F2);
+  r.conditions.push_back(MakeCondition(J("Eq. (26) j = ", j), s.lhs, Rel::kGreater, s.rhs));
+  r.conditions.push_back(MakeCondition(J("Eq. (26) j = ", j, ", right side minimised over k_F"), s.lhs,
+                                       Rel::kGreater, s.rhs_min));
+  const Eigen::MatrixXd H_K = CalcHK(in, c.Jn, q);
+  r.conditions.push_back(MakeCondition(J("H_K,j > 0 (Eq. 57) j = ", j), MinEigenvalue(H_K), Rel::kGreater, 0.0));
+  const Eigen::MatrixXd block = CalcEq57Block(H_K, CalcHdelta(q.h_delta, q.a, c.E_0), c.H_Delta);
+  r.conditions.push_back(MakeCondition(J("Eq. (57) block > 0 j = ", j), MinEigenvalue(block), Rel::kGreater, 0.0));
+
+  r.quantities.push_back({J("|f_d,j| min over the set j = ", j), dist.f_d_min_N, "N"});
+  r.quantities.push_back({J("sigma_j (Eq. 21) j = ", j), q.sigma, "kg^0.5"});
+  r.quantities.push_back({J("G_r,j (Eq. 21) j = ", j), q.G_r, "N/m"});
+  r.quantities.push_back({J("h_delta,j (Eq. A18) j = ", j), q.h_delta, ""});
+  r.quantities.push_back({J("min eig H_A (Eq. 53) j = ", j), MinEigenvalue(CalcHA(in, c.Jn, q)), ""});
+  r.quantities.push_back({J("Eq. (26) k_F1 minimising j = ", j), s.k_F1_star, ""});
+  r.quantities.push_back({J("Eq. (26) k_F2 minimising j = ", j), s.k_F2_star, ""});
+  r.quantities.push_back({J("Eq. (26) min 4 lambda_1 k_r1 m_p j = ", j), s.rhs_min_1, "N/m"});
+  r.quantities.push_back({J("Eq. (26) min 4 lambda_2 k_r2 sigma_j^2 j = ", j), s.rhs_min_2, "N/m"});
+  r.quantities.push_back({J("Eq. (58) max |r_j| j = ", j), q.l_m * std::sqrt(1.0 - 1.0 / (in.delta_r * in.delta_r)), "m"});
+  r.quantities.push_back({J("Eq. (58) max |v_j| j = ", j), q.l_m * in.delta_v_per_s, "m/s"});
+  return CalcK0Min(H_K, q.a);
+}
+
 }  // namespace
 
 std::vector<Condition> Eq11Conditions(const std::vector<Eigen::Vector3d>& t,
@@ -123,45 +178,8 @@ Theorem1Report EvaluateTheorem1(const Theorem1Inputs& in) {
 
   double K0_min = 0.0;
   for (int j = 0; j < n; ++j) {
-    PerQuad q;
-    q.a = in.weights[j];
-    q.m_kg = in.quad_mass_kg[j];
-    q.l_m = in.cable_length_m[j];
-    q.sigma = CalcSigma(E[j], in.payload_inertia_kgm2);
-    q.gamma = gamma;
-    q.G_r = CalcGr(dist[j].f_d_min_N, in.theta_d_rad, C_r, q.l_m, q.a);
-    q.E_delta_R_max = dist[j].E_delta_R_max;
-    q.delta_R = delta_R;
-    q.h_delta = CalcHDelta(in, q, beta[j], alpha_1, alpha_2, E[j], in.anchors_P_m[j]);
-
-    r.conditions.push_back(MakeCondition(J("Remark 1 j = ", j, ": equilibrium cable angle (deg) <= theta_d"),
-                                         dist[j].theta_eq_max_rad * kRadToDeg, Rel::kLessEqual,
-                                         in.theta_d_rad * kRadToDeg));
-    r.conditions.push_back(MakeCondition(J("Eq. (58) j = ", j, ": max |b_j| (N) <= eps m_p g"), dist[j].b_max_N,
-                                         Rel::kLessEqual, in.epsilon * mp * g));
-    r.conditions.push_back(MakeCondition(J("Eq. (21) G_r,j > 0 j = ", j), q.G_r, Rel::kGreater, 0.0));
-    const Eq26Sides s = CalcEq26(dist[j].f_d_min_N, q.a, q.l_m, mp, q.sigma, in.lambda_1, in.k_r1, in.k_F1,
-                                 in.lambda_2, in.k_r2, in.k_F2);
-    r.conditions.push_back(MakeCondition(J("Eq. (26) j = ", j), s.lhs, Rel::kGreater, s.rhs));
-    r.conditions.push_back(MakeCondition(J("Eq. (26) j = ", j, ", right side minimised over k_F"), s.lhs,
-                                         Rel::kGreater, s.rhs_min));
-    const Eigen::MatrixXd H_K = CalcHK(in, Jn, q);
-    r.conditions.push_back(MakeCondition(J("H_K,j > 0 (Eq. 57) j = ", j), MinEigenvalue(H_K), Rel::kGreater, 0.0));
-    const Eigen::MatrixXd block = CalcEq57Block(H_K, CalcHdelta(q.h_delta, q.a, E_0), H_Delta);
-    r.conditions.push_back(MakeCondition(J("Eq. (57) block > 0 j = ", j), MinEigenvalue(block), Rel::kGreater, 0.0));
-    K0_min = std::max(K0_min, CalcK0Min(H_K, q.a));
-
-    r.quantities.push_back({J("|f_d,j| min over the set j = ", j), dist[j].f_d_min_N, "N"});
-    r.quantities.push_back({J("sigma_j (Eq. 21) j = ", j), q.sigma, "kg^0.5"});
-    r.quantities.push_back({J("G_r,j (Eq. 21) j = ", j), q.G_r, "N/m"});
-    r.quantities.push_back({J("h_delta,j (Eq. A18) j = ", j), q.h_delta, ""});
-    r.quantities.push_back({J("min eig H_A (Eq. 53) j = ", j), MinEigenvalue(CalcHA(in, Jn, q)), ""});
-    r.quantities.push_back({J("Eq. (26) k_F1 minimising j = ", j), s.k_F1_star, ""});
-    r.quantities.push_back({J("Eq. (26) k_F2 minimising j = ", j), s.k_F2_star, ""});
-    r.quantities.push_back({J("Eq. (26) min 4 lambda_1 k_r1 m_p j = ", j), s.rhs_min_1, "N/m"});
-    r.quantities.push_back({J("Eq. (26) min 4 lambda_2 k_r2 sigma_j^2 j = ", j), s.rhs_min_2, "N/m"});
-    r.quantities.push_back({J("Eq. (58) max |r_j| j = ", j), q.l_m * std::sqrt(1.0 - 1.0 / (in.delta_r * in.delta_r)), "m"});
-    r.quantities.push_back({J("Eq. (58) max |v_j| j = ", j), q.l_m * in.delta_v_per_s, "m/s"});
+    const PerQuadContext ctx{E[j], dist[j], beta[j], alpha_1, alpha_2, E_0, delta_R, gamma, C_r, Jn, H_Delta};
+    K0_min = std::max(K0_min, AddQuadRows(in, ctx, j, &r));
   }
   r.quantities.push_back({"min K_0 for H_K,j > 0 (all j)", K0_min, "N*s/m"});
   r.conditions.push_back(MakeCondition("Eq. (58) eps_phi < (K_0 - min K_0)/2", in.epsilon_phi, Rel::kLess,
