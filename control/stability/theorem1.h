@@ -74,7 +74,7 @@ struct Theorem1Inputs {
   double delta_r = 1.2;            ///< δ_r > 1, 1.
   double delta_v_per_s = 1.0;      ///< δ_v: ‖v_j‖/l ≤ δ_v, 1/s.
   double delta_omega_radps = 0.5;  ///< δ_ω: ‖ω_p‖ ≤ δ_ω, rad/s.
-  double theta_d_rad = 0.1;        ///< θ_d: equilibrium cable angle bound, rad.
+  double theta_d_rad = 5.0 * 3.14159265358979323846 / 180.0;  ///< θ_d: equilibrium cable angle bound, rad.
   double epsilon = 0.5;            ///< ε: ‖b̂_j‖ ≤ ε m_p g, 1.
   double epsilon_phi = 0.01;       ///< ε_φ: ‖ρ_j(0)‖ ≤ ε_φ ‖Φ_j(0)‖, 1.
   Eigen::Vector3d delta_T_N = Eigen::Vector3d::Zero();   ///< Δ_T,0, F_I, N.
