@@ -24,8 +24,12 @@ add_library(slung_experiments OBJECT
   sec5_experiment.cc
   sec6_experiment.cc
   run_diagnostics.cc
+  viewer/json_writer.cc
+  viewer/view_data.cc
+  viewer/campaign_data.cc
+  viewer/view_command.cc
 )
-target_include_directories(slung_experiments PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(slung_experiments PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/viewer)
 # toml++ disables std::to_chars for floats on GCC (old GCC lacked it; GCC 12 has
 # it): enable it so configs print floats in shortest round-trip form (0.1, not
 # 0.10000000000000001). PUBLIC: every translation unit including toml++ must agree.
@@ -35,6 +39,8 @@ target_link_libraries(slung_experiments
          CLI11::CLI11
   PRIVATE ${Simbody_LIBRARIES})
 target_include_directories(slung_experiments PRIVATE ${Simbody_INCLUDE_DIR})
+
+add_subdirectory(viewer)
 
 add_executable(slung main.cc)
 target_link_libraries(slung PRIVATE slung_experiments)

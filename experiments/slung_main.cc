@@ -20,6 +20,7 @@
 #include "hdf5_inspector.h"
 #include "plant_comparison.h"
 #include "run_context.h"
+#include "view_command.h"
 
 namespace slung::experiments {
 
@@ -368,6 +369,9 @@ int SlungMain(int argc, char** argv) {
       app.add_subcommand("inspect", "Describe an HDF5 file (also an incomplete .partial one)");
   inspect->add_option("file", inspect_path, "HDF5 file")->required();
 
+  ViewOptions view_options;
+  CLI::App* view = AddViewCommand(app, &view_options);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -394,6 +398,7 @@ int SlungMain(int argc, char** argv) {
   if (app.got_subcommand(compare)) {
     return Compare(compare_options, compare_out, compare_force, compare_timing, tolerances, command_line);
   }
+  if (app.got_subcommand(view)) return RunView(view_options);
   return Inspect(inspect_path);
 }
 

@@ -1,0 +1,28 @@
+#pragma once
+
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+namespace slung::experiments {
+
+/// Options of `slung view`.
+struct ViewOptions {
+  std::string input;     ///< a run file (also .partial or a compare file) or a campaign DIR.
+  std::string out;       ///< the page; default RUN.html beside the run, DIR/view.html.
+  bool force = false;    ///< overwrite an existing page.
+  int max_frames = 5000; ///< frame budget of the replay (per track).
+  std::string color_by = "run";  ///< campaign: the summary.csv column that colours the paths.
+};
+
+/// Registers `slung view` on `app`; returns the subcommand.
+CLI::App* AddViewCommand(CLI::App& app, ViewOptions* options);
+
+/// `slung view`: writes one self-contained HTML page (the three.js bundle and
+/// the decimated data embedded; no network, no server) that replays a run in
+/// 3-D or overlays a campaign's payload paths. Returns the exit code: 0, 64
+/// (bad --color-by), 65 (not a Slung run or campaign), 66 (input missing),
+/// 70 (the bundle was not built), 73 (output exists, no --force), 74 (I/O).
+int RunView(const ViewOptions& options);
+
+}  // namespace slung::experiments

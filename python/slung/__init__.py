@@ -1,0 +1,19 @@
+"""Read Slung run files and campaigns.
+
+    import slung
+    run = slung.load("out/sec5.h5")          # also a .partial or a `slung compare` file
+    run.status, run.config["t_final_s"], run.attrs["git_sha"]
+    x_p = run["plant/payload_position"]      # numpy array, (n, 3), m, F_I
+    t = run.time("plant")                    # s
+    df = run.frame("plant")                  # pandas DataFrame indexed by t, units in df.attrs
+
+    summary = slung.load_campaign("campaign/")   # summary.csv as a DataFrame
+    run7 = summary.slung.run(7)                  # opens campaign/runs/00007.h5
+
+Pure Python on h5py and numpy; pandas is needed only for frame() and
+load_campaign().
+"""
+from ._run import NotASlungFile, Run, load
+from ._campaign import load_campaign, run_path
+
+__all__ = ["load", "load_campaign", "run_path", "Run", "NotASlungFile"]
