@@ -14,16 +14,18 @@ Also prints the summary figures the README table quotes.
 import os
 import sys
 
-import h5py
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
+import slung  # noqa: E402
 
-def read(f, path):
-    return np.asarray(f[path][()])
+
+def read(run, path):
+    return np.asarray(run[path])
 
 
 def quat_to_R(q):
@@ -49,9 +51,8 @@ def main():
         sys.exit(__doc__)
     path, outdir = sys.argv[1], sys.argv[2]
     os.makedirs(outdir, exist_ok=True)
-    f = h5py.File(path, "r")
-    status = f.attrs["status"]
-    status = status.decode() if isinstance(status, bytes) else str(status)
+    f = slung.load(path)
+    status = f.status
     if status != "ok":
         print(f"warning: {path} has status '{status}'", file=sys.stderr)
 
@@ -71,12 +72,8 @@ def main():
     dR, dRt = read(f, "/estimator/delta_R_hat"), read(f, "/estimator/delta_R_true")
     dP, dPt = read(f, "/estimator/delta_perp_hat"), read(f, "/estimator/delta_perp_true")
     euler = read(f, "/plant/payload_euler_deg") if "/plant/payload_euler_deg" in f else None
-    cfg = f["/config"][()]
-    cfg = cfg.decode() if isinstance(cfg, bytes) else str(cfg)
     n = quads.shape[1]
-
-    import tomllib  # Python 3.11
-    c = tomllib.loads(cfg)
+    c = f.config
     d = c["disturbance"]
     sd_on, sd_off = d["sinusoid_on_s"], d["sinusoid_off_s"]
     gd_on, gd_off = d["gust_on_s"], d["gust_off_s"]

@@ -16,18 +16,16 @@ last 5 s and the mean Delta_T_hat over the last 5 s.
 import os
 import sys
 
-import h5py
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
+import slung  # noqa: E402
+
 STEP_S = 10.0
-
-
-def text(value):
-    return value.decode() if isinstance(value, bytes) else str(value)
 
 
 def settling_time(t, err, band, t_from):
@@ -66,23 +64,23 @@ def summarize(name, tc, ep, er, yaw_cmd_deg, te, dT, dR, yaw_deg, tp):
 
 
 def plot(path, outdir):
-    f = h5py.File(path, "r")
-    name = text(f.attrs["experiment"])
-    status = text(f.attrs["status"])
+    f = slung.load(path)
+    name = f.attrs["experiment"]
+    status = f.status
     if status != "ok":
         print(f"warning: {path} has status '{status}'", file=sys.stderr)
-    tp = f["/plant/t"][()]
-    xp = f["/plant/payload_position"][()]
-    euler = f["/plant/payload_euler_deg"][()]
-    tip = f["/plant/cable_tip"][()]
-    tc = f["/controller/t"][()]
-    ep = f["/controller/path_error"][()]
-    er = f["/controller/attitude_error"][()]
-    yaw_cmd_deg = np.degrees(f["/controller/payload_yaw_command"][()].reshape(-1))
-    te = f["/estimator/t"][()]
-    dT = f["/estimator/delta_T_hat"][()]
-    dR = f["/estimator/delta_R_hat"][()]
-    dP = f["/estimator/delta_perp_hat"][()]
+    tp = f.time("plant")
+    xp = f["/plant/payload_position"]
+    euler = f["/plant/payload_euler_deg"]
+    tip = f["/plant/cable_tip"]
+    tc = f.time("controller")
+    ep = f["/controller/path_error"]
+    er = f["/controller/attitude_error"]
+    yaw_cmd_deg = np.degrees(f["/controller/payload_yaw_command"].reshape(-1))
+    te = f.time("estimator")
+    dT = f["/estimator/delta_T_hat"]
+    dR = f["/estimator/delta_R_hat"]
+    dP = f["/estimator/delta_perp_hat"]
     # x_t from the controller's own e_p = x_p - x_t, sampled where it was computed.
     xp_at_c = np.column_stack([np.interp(tc, tp, xp[:, i]) for i in range(3)])
     xt = xp_at_c - ep
@@ -110,7 +108,7 @@ def plot(path, outdir):
         ax[1, 1].plot(te, np.linalg.norm(dP[:, j, :], axis=1), ":", label=f"|Delta_perp,{j + 1}| (N)")
     ax[1, 1].set(xlabel="t (s)", ylabel="m / N", title="(d) cable tips and quad disturbances")
     ax[1, 1].legend(ncol=3, fontsize=7)
-    fig.suptitle(f"{name} ({text(f.attrs['status'])})")
+    fig.suptitle(f"{name} ({status})")
     fig.tight_layout()
     out = os.path.join(outdir, f"{name}.png")
     fig.savefig(out, dpi=110)

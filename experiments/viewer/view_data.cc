@@ -94,10 +94,14 @@ std::vector<std::vector<double>> Anchors(const Hdf5Reader& reader, const std::st
   if (!reader.IsDataset("/config")) {
     throw ViewInputError("'" + path + "' has no /config, so it is not a Slung run file");
   }
-  toml::parse_result parsed = toml::parse(reader.ReadText("/config"));
-  if (!parsed) throw ViewInputError("'" + path + "': /config is not valid TOML");
+  toml::table config;
+  try {
+    config = toml::parse(reader.ReadText("/config"));
+  } catch (const toml::parse_error& e) {
+    throw ViewInputError("'" + path + "': /config is not valid TOML: " + std::string(e.description()));
+  }
   std::vector<std::vector<double>> anchors;
-  if (const toml::array* quads = parsed.table()["quadrotor"].as_array()) {
+  if (const toml::array* quads = config["quadrotor"].as_array()) {
     for (const toml::node& q : *quads) {
       std::vector<double> a;
       if (const toml::array* v = q.as_table() ? (*q.as_table())["anchor_m"].as_array() : nullptr) {
