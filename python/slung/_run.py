@@ -39,11 +39,12 @@ def _component_names(name, shape):
     if len(shape) == 1 or (len(shape) == 2 and shape[1] == 1):
         return [name]
     axes = []
+    matrix = "rotation" in name
     for k, size in enumerate(shape[1:]):
         last = k == len(shape) - 2
         if last and size == 4 and "quaternion" in name:
             axes.append(_QUATERNION)
-        elif last and size in (2, 3) and not (len(shape) == 2 and _per_quad(name)):
+        elif last and size in (2, 3) and not matrix and not (len(shape) == 2 and _per_quad(name)):
             axes.append(_VECTOR[:size])
         else:
             axes.append([str(i + 1) for i in range(size)])

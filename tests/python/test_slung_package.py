@@ -67,8 +67,7 @@ class RunTest(unittest.TestCase):
         with slung.load(fixture("compare.h5")) as run:
             self.assertIn(run.status, text)
             shape = run["kane/plant/quad_quaternion"].shape
-            self.assertRegex(text, r"/kane/plant/quad_quaternion\D+" +
-                             r"\D+".join(str(s) for s in shape))
+            self.assertIn(f"/kane/plant/quad_quaternion: float64 {shape}", text)
 
     def test_frame_columns_index_and_units(self):
         with slung.load(fixture("run.h5")) as run:
@@ -104,7 +103,9 @@ class RunTest(unittest.TestCase):
             self.assertIn("kane/plant", run.groups)
             self.assertIn("deviation", run.groups)
             kane, simbody = run.frame("kane/plant"), run.frame("/simbody/plant")
-            self.assertEqual(list(kane.columns), list(simbody.columns))
+            # The Kane model also logs its signed constraint tension.
+            self.assertEqual(set(kane.columns) - set(simbody.columns),
+                             {f"cable_tension_signed_{j}" for j in (1, 2, 3)})
             np.testing.assert_allclose(kane["payload_position_z"], simbody["payload_position_z"],
                                        atol=1e-4)
 
