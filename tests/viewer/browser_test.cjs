@@ -8,7 +8,7 @@
 'use strict';
 const path = require('path');
 const assert = require('assert/strict');
-const { chromium } = require(path.join(process.argv[2], 'playwright-core'));
+const { chromium } = require(path.resolve(process.argv[2], 'playwright-core'));
 const pagesDir = path.resolve(process.argv[3]);
 
 const CHROMIUM_ARGS = ['--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
@@ -89,14 +89,20 @@ async function checkSlack(browser) {
   assert.ok(tautFrame > 0, 'slack.html: the fixture has a taut frame');
   await setSlider(page, tautFrame);
   const taut = await page.getAttribute('body', 'data-cables');
-  const tautShot = await page.locator('#scene canvas').screenshot();
+  const tautShot = await sceneShot(page);
   await setSlider(page, slackFrame);
   const slack = await page.getAttribute('body', 'data-cables');
   assert.equal(taut.split(',')[0], 'taut', 'slack.html: cable 1 drawn taut at a taut frame');
   assert.equal(slack.split(',')[0], 'slack', 'slack.html: cable 1 drawn slack in the interval');
   const style = await page.evaluate(() => document.getElementById('readout').textContent);
   assert.match(style, /T1=[0-9.]+N \(slack\)/, 'slack.html: the readout marks cable 1 slack');
-  assert.ok(!tautShot.equals(await page.locator('#scene canvas').screenshot()));
+  // The cables are drawn (pixels change when they are hidden), also while slack.
+  const slackShot = await sceneShot(page);
+  assert.ok(!tautShot.equals(slackShot), 'slack.html: the taut and slack frames differ');
+  await page.evaluate(() => window.slungViewer.setCablesVisible(false));
+  await nextFrames(page);
+  assert.ok(!slackShot.equals(await sceneShot(page)), 'slack.html: the slack cables are drawn');
+  await page.evaluate(() => window.slungViewer.setCablesVisible(true));
   console.log(`ok slack.html: cable 1 taut at frame ${tautFrame}, drawn slack at frame ${slackFrame}`);
   return opened;
 }

@@ -47,8 +47,9 @@ function buildControls(frameCount) {
   follow.id = 'follow';
   follow.checked = true;
   followLabel.prepend(follow);
+  const all = element('button', { id: 'all', text: 'whole scene' }, bar);
   const readout = element('span', { id: 'readout' }, bar);
-  return { play, slider, time, speed, follow, readout };
+  return { play, slider, time, speed, follow, all, readout };
 }
 
 function main() {
@@ -79,10 +80,18 @@ function main() {
 
   const box = view.bounds;
   const centre = box.getCenter(new THREE.Vector3());
-  const size = Math.max(box.getSize(new THREE.Vector3()).length(), 3);
-  camera.position.copy(centre).add(new THREE.Vector3(-0.6 * size, -0.5 * size, -0.45 * size));
-  controls.target.copy(centre);
-  controls.update();
+  const size = Math.max(box.getSize(new THREE.Vector3()).length(), 5);
+  const lookFrom = new THREE.Vector3(-0.8, -0.7, -0.5);
+  // Whole scene, or the vehicle at `focus` from a few cable lengths away.
+  function frameCamera(focus, distance) {
+    controls.target.copy(focus);
+    camera.position.copy(focus).addScaledVector(lookFrom, distance);
+    controls.update();
+  }
+  ui.all.addEventListener('click', () => {
+    ui.follow.checked = false;
+    frameCamera(centre, size);
+  });
   scene.add(new THREE.AxesHelper(1));
   const grid = new THREE.GridHelper(2 * size, 20, 0x555555, 0x333333);
   grid.rotation.x = Math.PI / 2;  // GridHelper lies in x-z; NED's ground plane is x-y.
@@ -135,6 +144,8 @@ function main() {
   window.addEventListener('resize', resize);
   resize();
   show(0);
+  if (view.vehicleSize) frameCamera(view.update(0).focus, view.vehicleSize);
+  else frameCamera(centre, size);
 
   let wall = performance.now();
   let drawn = false;
@@ -160,7 +171,8 @@ function main() {
     requestAnimationFrame(tick);
   }
   requestAnimationFrame(tick);
-  window.slungViewer = { show, frameCount: times.length, data };
+  window.slungViewer = { show, frameCount: times.length, data,
+                         setCablesVisible: (v) => view.setCablesVisible && view.setCablesVisible(v) };
 }
 
 main();

@@ -27,7 +27,7 @@ export class TimePlot {
     this.drawCurves();
   }
 
-  x(t) { return 50 * this.ratio + (t - this.t0) / (this.t1 - this.t0) * (this.w - 60 * this.ratio); }
+  x(t) { return 60 * this.ratio + (t - this.t0) / (this.t1 - this.t0) * (this.w - 70 * this.ratio); }
 
   drawCurves() {
     const g = this.cache.getContext('2d');
@@ -45,8 +45,8 @@ export class TimePlot {
       g.strokeStyle = '#444';
       g.strokeRect(this.x(this.t0), top, this.x(this.t1) - this.x(this.t0), bottom - top);
       g.fillStyle = '#aaa';
-      g.fillText(hi.toPrecision(3), 2, top + 10 * this.ratio);
-      g.fillText(lo.toPrecision(3), 2, bottom);
+      g.fillText(hi.toPrecision(5), 2, top + 10 * this.ratio);
+      g.fillText(lo.toPrecision(5), 2, bottom);
       panel.forEach((s, k) => {
         g.strokeStyle = s.color;
         g.lineWidth = this.ratio;

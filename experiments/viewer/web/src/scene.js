@@ -78,6 +78,7 @@ function buildTrack(THREE, scene, data, track, color) {
     scene.add(quad);
     quads.push(quad);
     const line = makeLine(THREE, [0, 0, 0, 0, 0, 0], tautMaterial());
+    line.frustumCulled = false;  // its vertices move every frame; the cached bounds would not.
     line.userData.taut = line.material;
     line.userData.slack = slackMaterial;
     scene.add(line);
@@ -116,7 +117,7 @@ function buildTrack(THREE, scene, data, track, color) {
     }
     return { focus: x_p, cables: states, readout: tensions.join('  ') };
   }
-  return { update, maxTension_N };
+  return { update, maxTension_N, cables };
 }
 
 function trackBounds(THREE, tracks) {
@@ -161,8 +162,18 @@ export function buildRunScene(THREE, scene, data) {
       `  (max tension ${built[k].maxTension_N.toFixed(1)} N)`);
   legendLines.unshift(`${data.title}  [status: ${data.status}]`);
   legendLines.push('cables: blue (0 N) .. red (max), grey dashed = slack; yellow = path');
+  // Camera distance for the vehicle: 2.5 times its farthest quad from the payload at t0.
+  const tr0 = data.tracks[0];
+  let reach = 1;
+  for (let j = 0; j < data.n_quads; ++j) {
+    reach = Math.max(reach, vec3(THREE, tr0.quad_position, j).distanceTo(vec3(THREE, tr0.payload_position, 0)));
+  }
   return {
     times,
+    vehicleSize: 2.5 * reach,
+    setCablesVisible(visible) {
+      for (const b of built) for (const c of b.cables) c.visible = visible;
+    },
     bounds: trackBounds(THREE, data.tracks),
     plotSeries: plotSeriesOf(data),
     update(i) {
