@@ -103,6 +103,15 @@ async function checkSlack(browser) {
   await nextFrames(page);
   assert.ok(!slackShot.equals(await sceneShot(page)), 'slack.html: the slack cables are drawn');
   await page.evaluate(() => window.slungViewer.setCablesVisible(true));
+  // At the last frame (the payload 2.3 m above its start), from the side, 2 m
+  // away: the cables are drawn there too.
+  await setSlider(page, frames - 1);
+  await page.evaluate(() => window.slungViewer.lookAtPayload(2.0, [-1, 0, 0]));
+  await nextFrames(page);
+  const lastShot = await sceneShot(page);
+  await page.evaluate(() => window.slungViewer.setCablesVisible(false));
+  await nextFrames(page);
+  assert.ok(!lastShot.equals(await sceneShot(page)), 'slack.html: the cables are drawn at the end');
   console.log(`ok slack.html: cable 1 taut at frame ${tautFrame}, drawn slack at frame ${slackFrame}`);
   return opened;
 }

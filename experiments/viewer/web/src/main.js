@@ -81,11 +81,11 @@ function main() {
   const box = view.bounds;
   const centre = box.getCenter(new THREE.Vector3());
   const size = Math.max(box.getSize(new THREE.Vector3()).length(), 5);
-  const lookFrom = new THREE.Vector3(-0.8, -0.7, -0.5);
+  const lookFrom = new THREE.Vector3(-0.8, -0.7, -0.5).normalize();
   // Whole scene, or the vehicle at `focus` from a few cable lengths away.
-  function frameCamera(focus, distance) {
+  function frameCamera(focus, distance, from = lookFrom) {
     controls.target.copy(focus);
-    camera.position.copy(focus).addScaledVector(lookFrom, distance);
+    camera.position.copy(focus).addScaledVector(from.clone().normalize(), distance);
     controls.update();
   }
   ui.all.addEventListener('click', () => {
@@ -172,7 +172,10 @@ function main() {
   }
   requestAnimationFrame(tick);
   window.slungViewer = { show, frameCount: times.length, data,
-                         setCablesVisible: (v) => view.setCablesVisible && view.setCablesVisible(v) };
+                         setCablesVisible: (v) => view.setCablesVisible && view.setCablesVisible(v),
+                         // Camera `distance` (m) from the payload shown, along `from` (F_I).
+                         lookAtPayload: (distance, from) => frameCamera(
+                             view.update(frame).focus, distance, new THREE.Vector3(...from)) };
 }
 
 main();
