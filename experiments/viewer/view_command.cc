@@ -1,6 +1,6 @@
 #include "view_command.h"
 
-#include <unistd.h>
+#include <cstdlib>
 
 #include <filesystem>
 #include <fstream>

@@ -42,3 +42,8 @@ target_link_libraries(integrator_failure_test PRIVATE slung_hdf5 GTest::gtest_ma
 target_compile_definitions(integrator_failure_test PRIVATE SLUNG_BINARY="$<TARGET_FILE:slung>")
 add_dependencies(integrator_failure_test slung)
 gtest_discover_tests(integrator_failure_test)
+
+# `slung view`: decimation and JSON text (the pages are tested in tests/viewer).
+add_executable(view_data_test view_data_test.cc)
+target_link_libraries(view_data_test PRIVATE slung_experiments GTest::gtest_main)
+gtest_discover_tests(view_data_test)
