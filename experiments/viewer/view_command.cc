@@ -61,7 +61,10 @@ std::string Page(const std::string& title, const std::string& json, const std::s
 std::string HtmlEscape(const std::string& text) {
   std::string out;
   for (char c : text) {
-    out += c == '<' ? std::string("&lt;") : c == '>' ? std::string("&gt;") : c == '&' ? std::string("&amp;") : std::string(1, c);
+    if (c == '<') out += "&lt;";
+    else if (c == '>') out += "&gt;";
+    else if (c == '&') out += "&amp;";
+    else out += c;
   }
   return out;
 }
