@@ -21,6 +21,7 @@
 #include "hdf5_inspector.h"
 #include "plant_comparison.h"
 #include "run_context.h"
+#include "view_command.h"
 
 namespace slung::experiments {
 
@@ -371,6 +372,8 @@ int SlungMain(int argc, char** argv) {
 
   CheckGainsOptions check_gains_options;
   CLI::App* check_gains = AddCheckGainsCommand(app, &check_gains_options);
+  ViewOptions view_options;
+  CLI::App* view = AddViewCommand(app, &view_options);
 
   try {
     app.parse(argc, argv);
@@ -399,6 +402,7 @@ int SlungMain(int argc, char** argv) {
   if (app.got_subcommand(compare)) {
     return Compare(compare_options, compare_out, compare_force, compare_timing, tolerances, command_line);
   }
+  if (app.got_subcommand(view)) return RunView(view_options);
   return Inspect(inspect_path);
 }
 

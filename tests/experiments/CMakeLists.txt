@@ -56,3 +56,7 @@ target_link_libraries(check_gains_cli_test PRIVATE GTest::gtest_main)
 target_compile_definitions(check_gains_cli_test PRIVATE SLUNG_BINARY="$<TARGET_FILE:slung>")
 add_dependencies(check_gains_cli_test slung)
 gtest_discover_tests(check_gains_cli_test PROPERTIES LABELS integration)
+# `slung view`: decimation and JSON text (the pages are tested in tests/viewer).
+add_executable(view_data_test view_data_test.cc)
+target_link_libraries(view_data_test PRIVATE slung_experiments GTest::gtest_main)
+gtest_discover_tests(view_data_test)
