@@ -1,5 +1,7 @@
 cmake_minimum_required(VERSION 3.22)
-project(slung VERSION 0.1.0 LANGUAGES C CXX)
+# The one place of Slung's version: `slung --version`, the HDF5 attribute
+# slung_version, slung/version.h and SlungConfigVersion.cmake all read it.
+project(slung VERSION 0.2.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -60,3 +62,6 @@ add_subdirectory(control)
 add_subdirectory(estimation)
 add_subdirectory(experiments)
 add_subdirectory(tests)
+
+include(cmake/SlungInstall.cmake)
+include(cmake/SlungDoxygen.cmake)

@@ -1,10 +1,10 @@
 # slung_experiments: the experiment interface and registry, the configuration
 # pipeline, the `slung` command line and the experiments themselves.
-# An OBJECT library: experiments register themselves from static initializers
-# (SLUNG_REGISTER_EXPERIMENT), which a static archive would drop when nothing
-# references their object file.
-add_library(slung_experiments OBJECT
+# The built-in experiments are an explicit table (builtin_experiments.cc), so
+# this is an ordinary static library that programs built on Slung link.
+add_library(slung_experiments
   experiment_registry.cc
+  builtin_experiments.cc
   config_builder.cc
   run_context.cc
   slung_main.cc

@@ -6,7 +6,6 @@
 
 #include "config_builder.h"
 #include "diagram_builder.h"
-#include "experiment_registry.h"
 #include "hdf5_logger_builder.h"
 #include "pd_controller.h"
 #include "run_context.h"
@@ -145,7 +144,5 @@ int DemoExperiment::Run(const toml::table& config, RunContext& context) const {
       Number(config, "pendulum.initial_rate_rad_per_s"));
   return context.Simulate(&simulator, Number(config, "t_final_s"));
 }
-
-SLUNG_REGISTER_EXPERIMENT(DemoExperiment);
 
 }  // namespace slung::experiments

@@ -6,7 +6,11 @@
 namespace slung::experiments {
 
 ExperimentRegistry& ExperimentRegistry::Global() {
-  static ExperimentRegistry registry;
+  static ExperimentRegistry registry = [] {
+    ExperimentRegistry r;
+    for (auto& e : BuiltinExperiments()) r.Register(std::move(e));
+    return r;
+  }();
   return registry;
 }
 

@@ -8,13 +8,15 @@
 
 namespace slung::experiments {
 
-/// The experiments known to `slung`, by name. Experiments register
-/// themselves from their .cc file with SLUNG_REGISTER_EXPERIMENT(Class),
-/// which runs at static-initialization time (slung_experiments is an OBJECT
-/// library so that every registration is linked in).
+/// The experiments known to `slung`, by name.
+///
+/// Global() starts with the built-in experiments of BuiltinExperiments(), an
+/// explicit table (no static-initialization registrars, so the experiments
+/// work from a static library). A program built on Slung adds its own with
+/// Register() or through SlungMain's `extra_experiments`.
 class ExperimentRegistry {
  public:
-  /// The process-wide registry.
+  /// The process-wide registry, holding the built-in experiments on first use.
   static ExperimentRegistry& Global();
 
   /// Throws std::logic_error when the name is empty or already registered.
@@ -30,13 +32,14 @@ class ExperimentRegistry {
   std::vector<std::unique_ptr<Experiment>> experiments_;
 };
 
-/// Registers an Experiment of type T at static-initialization time.
-template <class T>
-struct ExperimentRegistrar {
-  ExperimentRegistrar() { ExperimentRegistry::Global().Register(std::make_unique<T>()); }
-};
+/// The experiments shipped with Slung (`demo`, `hover-perturbed`, `sec5`,
+/// `sec6-*`): the table in builtin_experiments.cc. A new built-in experiment
+/// is one line there.
+std::vector<std::unique_ptr<Experiment>> BuiltinExperiments();
 
 }  // namespace slung::experiments
 
+// Experiments are listed in BuiltinExperiments(); static registration is gone
+// because a static library drops unreferenced registrar objects.
 #define SLUNG_REGISTER_EXPERIMENT(Class) \
-  static const ::slung::experiments::ExperimentRegistrar<Class> slung_registrar_##Class
+  static_assert(sizeof(Class) == 0, "add " #Class " to BuiltinExperiments() in builtin_experiments.cc")

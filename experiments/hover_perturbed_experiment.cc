@@ -1,7 +1,6 @@
 #include "hover_perturbed_experiment.h"
 
 #include "constant_vector_source.h"
-#include "experiment_registry.h"
 #include "run_context.h"
 #include "run_diagnostics.h"
 #include "simulator.h"
@@ -66,7 +65,5 @@ int HoverPerturbedExperiment::Run(const toml::table& config, RunContext& context
   context.AddMonitor([&](const Context& c, std::string* reason) { return diagnostics.Check(c, reason); });
   return context.Simulate(&simulator, scenario.t_final_s);
 }
-
-SLUNG_REGISTER_EXPERIMENT(HoverPerturbedExperiment);
 
 }  // namespace slung::experiments

@@ -1,7 +1,6 @@
 #include "sec5_experiment.h"
 
 #include "closed_loop_config.h"
-#include "experiment_registry.h"
 #include "scenario_config.h"
 
 namespace slung::experiments {
@@ -29,7 +28,5 @@ toml::table Sec5Experiment::DefaultConfig() const {
   (*t["simulator"].as_table()).insert_or_assign("accuracy", 1e-6);
   return t;
 }
-
-SLUNG_REGISTER_EXPERIMENT(Sec5Experiment);
 
 }  // namespace slung::experiments

@@ -3,7 +3,6 @@
 #include <memory>
 
 #include "closed_loop_config.h"
-#include "experiment_registry.h"
 #include "path_following_gains.h"
 #include "scenario_config.h"
 
@@ -95,17 +94,5 @@ toml::table Sec6Experiment::DefaultConfig() const {
   sim.insert_or_assign("accuracy", 1e-6);
   return t;
 }
-
-namespace {
-const struct Sec6Registrar {
-  Sec6Registrar() {
-    for (auto s : {Sec6Experiment::Scenario::kPosition, Sec6Experiment::Scenario::kAttitude,
-                   Sec6Experiment::Scenario::kUncertainPosition,
-                   Sec6Experiment::Scenario::kUncertainAttitude}) {
-      ExperimentRegistry::Global().Register(std::make_unique<Sec6Experiment>(s));
-    }
-  }
-} kSec6Registrar;
-}  // namespace
 
 }  // namespace slung::experiments

@@ -20,6 +20,7 @@
 #include "hdf5_inspector.h"
 #include "plant_comparison.h"
 #include "run_context.h"
+#include "slung/version.h"
 
 namespace slung::experiments {
 
@@ -305,12 +306,19 @@ int Inspect(const std::string& path) {
 
 }  // namespace
 
-int SlungMain(int argc, char** argv) {
+int SlungMain(int argc, char** argv, std::vector<std::unique_ptr<Experiment>> extra_experiments) {
+  try {
+    for (auto& e : extra_experiments) ExperimentRegistry::Global().Register(std::move(e));
+  } catch (const std::logic_error& e) {
+    std::cerr << "slung: " << e.what() << "; give the experiment another name\n";
+    return exit_code::kSoftware;
+  }
   std::string command_line;
   for (int i = 0; i < argc; ++i) command_line += (i ? " " : "") + ShellQuote(argv[i]);
 
   CLI::App app{"slung: cooperative slung-load transport simulations"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", "slung " SLUNG_VERSION_STRING);
   app.footer(
       "Exit codes: 0 ok, 1 compare tolerance exceeded, 3 numerical failure, 64 usage, 65 bad configuration, 66 missing input "
       "file, 73 output exists (use --force), 74 I/O error, 130/143 interrupted by SIGINT/SIGTERM.");

@@ -8,3 +8,4 @@ option(SLUNG_FUZZ "Build the libFuzzer harnesses in tests/fuzz (clang++ only; se
 if(SLUNG_FUZZ)
   add_subdirectory(fuzz)
 endif()
+add_subdirectory(install)

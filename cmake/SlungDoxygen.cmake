@@ -1,0 +1,12 @@
+# `cmake --build build --target doxygen` writes the API reference of the
+# public, stable headers (docs/public-headers.md) into build/docs/html.
+# Doxygen is optional (Debian package `doxygen`); warnings fail the target.
+find_package(Doxygen QUIET)
+if(DOXYGEN_FOUND)
+  configure_file(${PROJECT_SOURCE_DIR}/docs/Doxyfile.in ${PROJECT_BINARY_DIR}/docs/Doxyfile @ONLY)
+  add_custom_target(doxygen
+    COMMAND ${DOXYGEN_EXECUTABLE} ${PROJECT_BINARY_DIR}/docs/Doxyfile
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+    COMMENT "API reference of the public headers -> ${PROJECT_BINARY_DIR}/docs/html"
+    VERBATIM)
+endif()

@@ -1,0 +1,22 @@
+#include "demo_experiment.h"
+#include "experiment_registry.h"
+#include "hover_perturbed_experiment.h"
+#include "sec5_experiment.h"
+#include "sec6_experiment.h"
+
+namespace slung::experiments {
+
+std::vector<std::unique_ptr<Experiment>> BuiltinExperiments() {
+  using Scenario = Sec6Experiment::Scenario;
+  std::vector<std::unique_ptr<Experiment>> e;
+  e.push_back(std::make_unique<DemoExperiment>());
+  e.push_back(std::make_unique<HoverPerturbedExperiment>());
+  e.push_back(std::make_unique<Sec5Experiment>());
+  for (Scenario s : {Scenario::kPosition, Scenario::kAttitude, Scenario::kUncertainPosition,
+                     Scenario::kUncertainAttitude}) {
+    e.push_back(std::make_unique<Sec6Experiment>(s));
+  }
+  return e;
+}
+
+}  // namespace slung::experiments

@@ -1,0 +1,3 @@
+#include "slung/experiments/slung_main.h"
+
+int main(int argc, char** argv) { return slung::experiments::SlungMain(argc, argv); }

@@ -1,0 +1,23 @@
+#!/bin/bash
+# Installs the build tree BUILD into PREFIX (removed first) and checks the
+# layout a consumer relies on:  install_test.sh BUILD PREFIX VERSION
+set -eu
+build=$1 prefix=$2 version=$3
+rm -rf "$prefix"
+cmake --install "$build" --prefix "$prefix" > /dev/null
+fail() { echo "FAIL: $*"; exit 1; }
+for f in include/slung/version.h include/slung/systems/leaf_system.h include/slung/plant/simbody_slung_load_plant.h \
+         include/slung/control/attitude_tracker.h include/slung/estimation/ude_estimator.h \
+         include/slung/experiments/slung_main.h include/slung/sundials/ode_integrator.h \
+         lib/libslung_sundials.so lib/libslung_experiments.a lib/cmake/Slung/SlungConfig.cmake \
+         lib/cmake/Slung/SlungConfigVersion.cmake lib/cmake/Slung/SlungTargets.cmake bin/slung; do
+  [[ -e $prefix/$f ]] || fail "$prefix/$f is not installed"
+done
+# SUNDIALS stays inside libslung_sundials.so: no SUNDIALS header, no exported N_V*.
+if grep -rlE '#include <(sundials|cvode|arkode|nvector)/' "$prefix/include"; then fail "an installed header includes SUNDIALS"; fi
+if nm -D --defined-only "$prefix/lib/libslung_sundials.so" | grep -E ' (N_V|SUN|CVode|ARKStep|ERKStep)'; then
+  fail "libslung_sundials.so exports SUNDIALS symbols"
+fi
+grep -q "#define SLUNG_VERSION_STRING \"$version\"" "$prefix/include/slung/version.h" || fail "version.h is not $version"
+[[ $("$prefix/bin/slung" --version) == "slung $version" ]] || fail "installed slung --version is not 'slung $version'"
+echo "PASS: installed into $prefix"
