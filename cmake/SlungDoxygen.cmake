@@ -10,3 +10,10 @@ if(DOXYGEN_FOUND)
     COMMENT "API reference of the public headers -> ${PROJECT_BINARY_DIR}/docs/html"
     VERBATIM)
 endif()
+
+# Doxygen is in data/debian-packages.txt, so CI builds the reference too.
+if(DOXYGEN_FOUND)
+  add_test(NAME doxygen_builds_without_warnings
+           COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target doxygen)
+  set_tests_properties(doxygen_builds_without_warnings PROPERTIES LABELS integration)
+endif()

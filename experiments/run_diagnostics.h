@@ -22,7 +22,7 @@ namespace slung::experiments {
 /// |                      | would go slack, which it cannot represent)                    |
 /// | thrust_saturation    | a quad's thrust limit active for longer than 0.5 s           |
 ///
-/// Each condition is a group /diag/<name> with datasets t (s), value and
+/// Each condition is a group `/diag/<name>` with datasets t (s), value and
 /// active (1 at onset, 0 when it clears; the value at a clear is the worst
 /// seen during the episode). Non-finite states are the Simulator's own
 /// failure. A rope constraint violated by more than 1e-3 m stops the run

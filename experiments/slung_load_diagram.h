@@ -14,7 +14,7 @@ namespace slung::experiments {
 /// the plant (system "plant", Simbody or Kane per the scenario), the Table 4
 /// disturbance source ("disturbance") fed by seeded band-limited white noise
 /// ("noise"), wired to the plant's disturbance inputs, and every plant output
-/// logged at the scenario's log period into /plant/<port>. The plant's thrust
+/// logged at the scenario's log period into `/plant/<port>`. The plant's thrust
 /// and torque inputs are left for the caller to connect. `logs` may be null
 /// (nothing logged).
 struct SlungLoadParts {
