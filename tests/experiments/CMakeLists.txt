@@ -9,6 +9,10 @@ target_include_directories(simbody_pendulum_test PRIVATE ${PROJECT_SOURCE_DIR}/t
 target_link_libraries(simbody_pendulum_test PRIVATE slung_experiments GTest::gtest_main)
 gtest_discover_tests(simbody_pendulum_test)
 
+add_executable(slung_main_extension_test slung_main_extension_test.cc)
+target_link_libraries(slung_main_extension_test PRIVATE slung_experiments GTest::gtest_main)
+gtest_discover_tests(slung_main_extension_test)
+
 # Runs the `slung` executable (exit codes, signals, files on disk).
 add_executable(slung_cli_test slung_cli_test.cc)
 target_include_directories(slung_cli_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/framework)

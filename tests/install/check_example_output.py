@@ -34,8 +34,8 @@ if e.max() > e[0] + 1e-6:
 if not e[-1] < 0.5 * e[0]:
     fail.append(f"|e_p| at the end {e[-1]:.3f} m is not below half the initial {e[0]:.3f} m")
 tension = f["plant/cable_tension"][()]
-if tension.min() < 0:
-    fail.append("negative cable tension")
+if not tension.min() > 1.0:
+    fail.append(f"a cable went slack or nearly (min tension {tension.min():.3f} N, expected > 1 N)")
 if fail:
     sys.exit("FAIL: " + "; ".join(fail))
 print("PASS: pd-lift output")
