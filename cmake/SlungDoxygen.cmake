@@ -12,7 +12,7 @@ if(DOXYGEN_FOUND)
 endif()
 
 # Doxygen is in data/debian-packages.txt, so CI builds the reference too.
-if(DOXYGEN_FOUND)
+if(DOXYGEN_FOUND AND NOT SLUNG_SANITIZE)
   add_test(NAME doxygen_builds_without_warnings
            COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target doxygen)
   set_tests_properties(doxygen_builds_without_warnings PROPERTIES LABELS integration)

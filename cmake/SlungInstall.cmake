@@ -16,7 +16,8 @@ set(SLUNG_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/Slung)
 
 configure_file(${PROJECT_SOURCE_DIR}/cmake/version.h.in
                ${PROJECT_BINARY_DIR}/generated/slung/version.h @ONLY)
-target_include_directories(slung_systems PUBLIC $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>)
+# In the tree only the CLI reads it; installed, it is include/slung/version.h.
+target_include_directories(slung_experiments PRIVATE ${PROJECT_BINARY_DIR}/generated)
 target_compile_features(slung_systems PUBLIC cxx_std_17)
 install(FILES ${PROJECT_BINARY_DIR}/generated/slung/version.h
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/slung)

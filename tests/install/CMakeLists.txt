@@ -1,6 +1,12 @@
+add_test(NAME slung_version_flag COMMAND slung --version)
+set_tests_properties(slung_version_flag PROPERTIES PASS_REGULAR_EXPRESSION "^slung ${PROJECT_VERSION}\n$")
+
 # Slung as an installed package: install into a prefix under the build tree,
-# then find_package(Slung) from outside the tree (label integration: they
-# install and build, so the sanitizer run skips them).
+# then find_package(Slung) from outside the tree (label integration). Not in a
+# sanitizer build: its libraries need -fsanitize, which the package does not export.
+if(SLUNG_SANITIZE)
+  return()
+endif()
 set(_prefix ${CMAKE_BINARY_DIR}/install-test/prefix)
 set(_work ${CMAKE_BINARY_DIR}/install-test)
 
@@ -36,6 +42,3 @@ foreach(_case IN LISTS _consumer_cases)
 endforeach()
 set_tests_properties(install_custom_controller_example ${_consumer_tests} PROPERTIES
                      FIXTURES_REQUIRED slung_install LABELS integration)
-
-add_test(NAME slung_version_flag COMMAND slung --version)
-set_tests_properties(slung_version_flag PROPERTIES PASS_REGULAR_EXPRESSION "^slung ${PROJECT_VERSION}\n$")
