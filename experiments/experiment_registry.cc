@@ -15,10 +15,12 @@ ExperimentRegistry& ExperimentRegistry::Global() {
 }
 
 void ExperimentRegistry::Register(std::unique_ptr<Experiment> experiment) {
+  if (experiment == nullptr) throw std::logic_error("ExperimentRegistry: a null experiment");
   const std::string name = experiment->name();
-  if (name.empty()) throw std::logic_error("ExperimentRegistry: an experiment has an empty name");
+  if (name.empty()) throw std::logic_error("ExperimentRegistry: an experiment has an empty name; give it a name");
   if (Find(name) != nullptr) {
-    throw std::logic_error("ExperimentRegistry: experiment '" + name + "' is registered twice");
+    throw std::logic_error("ExperimentRegistry: experiment '" + name +
+                           "' is registered twice; give the new one another name");
   }
   experiments_.push_back(std::move(experiment));
 }

@@ -19,7 +19,8 @@ class ExperimentRegistry {
   /// The process-wide registry, holding the built-in experiments on first use.
   static ExperimentRegistry& Global();
 
-  /// Throws std::logic_error when the name is empty or already registered.
+  /// Throws std::logic_error for a null experiment, an empty name or a name
+  /// already registered.
   void Register(std::unique_ptr<Experiment> experiment);
   /// nullptr when absent.
   const Experiment* Find(const std::string& name) const;

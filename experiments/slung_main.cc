@@ -310,7 +310,7 @@ int SlungMain(int argc, char** argv, std::vector<std::unique_ptr<Experiment>> ex
   try {
     for (auto& e : extra_experiments) ExperimentRegistry::Global().Register(std::move(e));
   } catch (const std::logic_error& e) {
-    std::cerr << "slung: " << e.what() << "; give the experiment another name\n";
+    std::cerr << "slung: " << e.what() << "\n";
     return exit_code::kSoftware;
   }
   std::string command_line;

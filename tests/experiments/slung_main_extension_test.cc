@@ -56,7 +56,7 @@ TEST(SlungMainExtensionTest, ExtraExperimentWithATakenNameIsRefused) {
   testing::internal::CaptureStderr();
   EXPECT_EQ(Main({"my_app", "list"}, std::move(extra)), exit_code::kSoftware);
   EXPECT_EQ(testing::internal::GetCapturedStderr(),
-            "slung: ExperimentRegistry: experiment 'sec5' is registered twice; give the experiment "
+            "slung: ExperimentRegistry: experiment 'sec5' is registered twice; give the new one "
             "another name\n");
 }
 
