@@ -15,6 +15,7 @@
 #include "slung/hdf5/hdf5_logger_builder.h"
 #include "slung/systems/diagram_builder.h"
 #include "slung/systems/simulator.h"
+#include "slung/systems/text_format.h"
 
 namespace custom {
 
@@ -85,7 +86,7 @@ std::vector<std::string> PdLiftExperiment::Validate(const toml::table& config) c
   for (const auto& [key, unused] : PdDefaults()) {
     const double v = Pd(config, key);
     if (!(std::isfinite(v) && v > 0.0)) {
-      problems.push_back(std::string("pd.") + key + " = " + std::to_string(v) +
+      problems.push_back(std::string("pd.") + key + " = " + slung::FormatNumber(v) +
                          " must be a finite number > 0; set it with --set pd." + key + "=VALUE");
     }
   }
