@@ -6,15 +6,21 @@
 namespace slung::experiments {
 
 ExperimentRegistry& ExperimentRegistry::Global() {
-  static ExperimentRegistry registry;
+  static ExperimentRegistry registry = [] {
+    ExperimentRegistry r;
+    for (auto& e : BuiltinExperiments()) r.Register(std::move(e));
+    return r;
+  }();
   return registry;
 }
 
 void ExperimentRegistry::Register(std::unique_ptr<Experiment> experiment) {
+  if (experiment == nullptr) throw std::logic_error("ExperimentRegistry: a null experiment");
   const std::string name = experiment->name();
-  if (name.empty()) throw std::logic_error("ExperimentRegistry: an experiment has an empty name");
+  if (name.empty()) throw std::logic_error("ExperimentRegistry: an experiment has an empty name; give it a name");
   if (Find(name) != nullptr) {
-    throw std::logic_error("ExperimentRegistry: experiment '" + name + "' is registered twice");
+    throw std::logic_error("ExperimentRegistry: experiment '" + name +
+                           "' is registered twice; give the new one another name");
   }
   experiments_.push_back(std::move(experiment));
 }
