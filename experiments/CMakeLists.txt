@@ -21,9 +21,16 @@ add_library(slung_experiments OBJECT
   closed_loop_config.cc
   closed_loop_diagram.cc
   closed_loop_experiment.cc
+  closed_loop_metrics.cc
   sec5_experiment.cc
   sec6_experiment.cc
   run_diagnostics.cc
+  campaign/campaign_spec.cc
+  campaign/campaign_sampler.cc
+  campaign/campaign_layout.cc
+  campaign/campaign_engines.cc
+  campaign/campaign_summary.cc
+  campaign/campaign_command.cc
 )
 target_include_directories(slung_experiments PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # toml++ disables std::to_chars for floats on GCC (old GCC lacked it; GCC 12 has

@@ -10,7 +10,10 @@ ClosedLoopDiagram BuildClosedLoopDiagram(const ScenarioConfig& scenario,
                                          std::shared_ptr<Hdf5File> file) {
   DiagramBuilder builder;
   std::unique_ptr<Hdf5LoggerBuilder> logs;
-  if (file) logs = std::make_unique<Hdf5LoggerBuilder>(file);
+  if (file) {
+    logs = std::make_unique<Hdf5LoggerBuilder>(file);
+    logs->set_selection(scenario.log);
+  }
   const SlungLoadParts parts = AddSlungLoadParts(scenario, &builder, logs.get());
   ClosedLoopDiagram out;
   out.plant = parts.plant;
@@ -59,6 +62,27 @@ ClosedLoopDiagram BuildClosedLoopDiagram(const ScenarioConfig& scenario,
   builder.Connect(controller.GetOutputPort("sample_time"), tracker.GetInputPort("reference_sample_time"));
   builder.Connect(tracker.GetOutputPort("thrust"), plant.GetInputPort("thrust"));
   builder.Connect(tracker.GetOutputPort("torque"), plant.GetInputPort("torque"));
+
+  const double tc0 = closed_loop.controller.period_s;
+  const std::pair<const char*, const char*> controller_metrics[] = {
+      {"segment_index", "segment"}, {"position_error", "path_error"},
+      {"attitude_error", "attitude_error"}, {"payload_yaw_command", "payload_yaw_command"}};
+  for (const auto& [port, name] : controller_metrics) {
+    out.metrics.Add(name, controller.GetOutputPort(port), tc0, &builder);
+  }
+  out.metrics.Add("torque", tracker.GetOutputPort("torque"), tc0, &builder);
+  for (const char* port : {"delta_T_hat", "delta_R_hat", "delta_perp_hat"}) {
+    out.metrics.Add(port, estimator.GetOutputPort(port), closed_loop.estimator.period_s, &builder);
+  }
+  for (const char* port : {"delta_T_true", "delta_R_true", "delta_perp_true"}) {
+    out.metrics.Add(port, truth.GetOutputPort(port), closed_loop.estimator.period_s, &builder);
+  }
+  for (const char* port : {"cable_tension", "cable_tip", "payload_euler_deg"}) {
+    out.metrics.Add(port, plant.GetOutputPort(port), scenario.log_period_s, &builder);
+  }
+  for (const char* port : {"tilt_saturated", "thrust_saturated"}) {
+    out.metrics.Add(port, tracker.GetOutputPort(port), closed_loop.attitude.period_s, &builder);
+  }
 
   if (logs) {
     const double tc = closed_loop.controller.period_s;

@@ -4,6 +4,7 @@
 
 #include "attitude_tracker.h"
 #include "closed_loop_config.h"
+#include "closed_loop_metrics.h"
 #include "diagram.h"
 #include "disturbance_truth.h"
 #include "hdf5_file.h"
@@ -42,6 +43,11 @@ struct ClosedLoopDiagram {
   control::AttitudeTracker* tracker = nullptr;
   estimation::UdeEstimator* estimator = nullptr;
   estimation::DisturbanceTruth* truth = nullptr;
+  /// Recorders for the /summary metrics (see closed_loop_metrics.h): the
+  /// controller's segment, path_error, attitude_error, payload_yaw_command and
+  /// torque; the estimates and truths; the plant's cable_tension, cable_tip
+  /// and payload_euler_deg; the tracker's saturation flags.
+  MetricSinks metrics;
 };
 
 /// Builds the closed loop; logs into `file` (no logging when null).

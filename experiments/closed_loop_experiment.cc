@@ -23,7 +23,21 @@ int ClosedLoopExperiment::Run(const toml::table& config, RunContext& context) co
   SetInitialState(scenario, *loop.diagram, *loop.plant, &simulator.get_mutable_context());
   RunDiagnostics diagnostics(*loop.diagram, *loop.plant, loop.tracker, context.file());
   context.AddMonitor([&](const Context& c, std::string* reason) { return diagnostics.Check(c, reason); });
-  return context.Simulate(&simulator, scenario.t_final_s);
+  const int code = context.Simulate(&simulator, scenario.t_final_s);
+  if (context.file()) {
+    const auto traces = loop.metrics.Read(*loop.diagram, simulator.get_context());
+    std::vector<Metric> metrics = ExperimentMetrics(traces, config);
+    const std::vector<Metric> common =
+        CommonClosedLoopMetrics(traces, scenario.description.num_quads(), simulator.statistics());
+    metrics.insert(metrics.end(), common.begin(), common.end());
+    WriteSummary(metrics, context.file().get());
+  }
+  return code;
+}
+
+std::vector<Metric> ClosedLoopExperiment::ExperimentMetrics(const std::map<std::string, Trace>&,
+                                                            const toml::table&) const {
+  return {};
 }
 
 }  // namespace slung::experiments

@@ -46,6 +46,7 @@ int HoverPerturbedExperiment::Run(const toml::table& config, RunContext& context
 
   DiagramBuilder builder;
   Hdf5LoggerBuilder logs(context.file());
+  logs.set_selection(scenario.log);
   const SlungLoadParts parts = AddSlungLoadParts(scenario, &builder, &logs);
   Eigen::VectorXd thrust_N(n);
   for (int j = 0; j < n; ++j) {

@@ -1,5 +1,6 @@
 #include "scenario_config.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <Eigen/Geometry>
@@ -47,6 +48,7 @@ toml::table DefaultScenarioTable(bool with_disturbances) {
   t.insert("seed", 1);
   t.insert("plant", "simbody");
   t.insert("log_period_s", 0.01);
+  t.insert("log", toml::table{{"keep", toml::array{"*"}}, {"period_s", 0.0}});
   t.insert("simulator", toml::table{{"integration_scheme", sim.integration_scheme},
                                     {"accuracy", sim.accuracy},
                                     {"max_step_size", sim.max_step_size},
@@ -101,6 +103,32 @@ toml::table DefaultScenarioTable(bool with_disturbances) {
   return t;
 }
 
+namespace {
+// The groups Hdf5Logger can write for a slung-load experiment.
+const std::vector<std::string> kLogGroups = {"plant",      "disturbance",      "noise",
+                                             "controller", "attitude_tracker", "estimator"};
+
+Hdf5LoggerBuilder::Selection ParseLogSelection(const ConfigReader& log, const toml::table& root) {
+  Hdf5LoggerBuilder::Selection selection;
+  selection.period_s = log.NonNegative("period_s", 0.0, "s");
+  selection.keep.clear();
+  const toml::array* keep = root["log"]["keep"].as_array();
+  for (std::size_t i = 0; keep != nullptr && i < keep->size(); ++i) {
+    const std::string entry = (*keep)[i].value<std::string>().value_or("");
+    const std::string group = entry.substr(0, entry.find('/'));
+    const bool known = std::find(kLogGroups.begin(), kLogGroups.end(), group) != kLogGroups.end();
+    if (entry != "*" && (!known || entry.back() == '/')) {
+      std::string groups;
+      for (const auto& g : kLogGroups) groups += (groups.empty() ? "" : ", ") + g;
+      log.Problem("keep[" + std::to_string(i + 1) + "]",
+                  "= \"" + entry + "\" is not \"*\", a group or \"group/signal\"; groups: " + groups);
+    }
+    selection.keep.push_back(entry);
+  }
+  return selection;
+}
+}  // namespace
+
 ScenarioConfig ParseScenario(const toml::table& table, std::vector<std::string>* problems) {
   ScenarioConfig c;
   const ConfigReader root(table, "", problems);
@@ -110,6 +138,7 @@ ScenarioConfig ParseScenario(const toml::table& table, std::vector<std::string>*
   c.seed = static_cast<std::uint64_t>(seed < 0 ? 1 : seed);
   c.plant = root.String("plant", c.plant, {"simbody", "kane"});
   c.log_period_s = root.Period("log_period_s", c.log_period_s);
+  c.log = ParseLogSelection(root.Table("log"), table);
 
   const ConfigReader sim = root.Table("simulator");
   c.simulator.integration_scheme = sim.String("integration_scheme", c.simulator.integration_scheme,

@@ -8,6 +8,7 @@
 
 #include "config_reader.h"
 #include "disturbance_source.h"
+#include "hdf5_logger_builder.h"
 #include "simulator_config.h"
 #include "slung_load_description.h"
 
@@ -34,6 +35,10 @@ struct ScenarioConfig {
   std::uint64_t seed = 1;
   double t_final_s = 100.0;
   double log_period_s = 0.01;
+  /// [log]: `keep` (entries "*", "group" or "group/signal") and `period_s`
+  /// (0: each group at its own period; > 0: decimated to it). /config, /diag
+  /// and /summary are always written.
+  Hdf5LoggerBuilder::Selection log;
   SimulatorConfig simulator;
 
   /// Per-channel noise σ (3 payload + 3 per quad), N, for the chosen mode.

@@ -1,5 +1,9 @@
 #include "sec5_experiment.h"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
 #include "closed_loop_config.h"
 #include "experiment_registry.h"
 #include "scenario_config.h"
@@ -28,6 +32,42 @@ toml::table Sec5Experiment::DefaultConfig() const {
   (*t["simulator"].as_table()).insert_or_assign("max_step_size", 0.001);
   (*t["simulator"].as_table()).insert_or_assign("accuracy", 1e-6);
   return t;
+}
+
+std::vector<Metric> Sec5Experiment::ExperimentMetrics(const std::map<std::string, Trace>& traces,
+                                                      const toml::table& config) const {
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  // The L2 window ends before P3 and at the latest 58 s: the end of the quiet
+  // stretch after the sinusoids in the default scenario.
+  constexpr double kL2WindowEnd_s = 58.0;
+  const Trace& ep = traces.at("path_error");
+  const std::vector<double> sw = ChangeTimes(traces.at("segment"));
+  const auto switch_time = [&](std::size_t i) { return i < sw.size() ? sw[i] : kNaN; };
+  const double t_arc = switch_time(0), t_l2 = switch_time(1), t_p3 = switch_time(2);
+  const double t_end = ep.samples() > 0 ? ep.t_s.back() : kNaN;
+  const double sd_off = config["disturbance"]["sinusoid_off_s"].value<double>().value_or(kNaN);
+  const double gd_on = config["disturbance"]["gust_on_s"].value<double>().value_or(kNaN);
+  const double gd_off = config["disturbance"]["gust_off_s"].value<double>().value_or(kNaN);
+  const double l2_end = std::min(t_p3, kL2WindowEnd_s);
+  const bool gust_seen = !std::isnan(MaxNormOver(ep, gd_on, gd_off));
+  return {
+      {"switch_time_arc_s", t_arc, "s", "L1 -> arc"},
+      {"switch_time_L2_s", t_l2, "s", "arc -> L2"},
+      {"switch_time_P3_s", t_p3, "s", "L2 -> L3 (P3)"},
+      {"mean_path_error_last5s_L1_m", MeanNormOver(ep, t_arc - 5.0, t_arc), "m",
+       "mean |e_p| over the last 5 s of L1"},
+      {"mean_path_error_last5s_L2_m", t_p3 > sd_off ? MeanNormOver(ep, l2_end - 5.0, l2_end) : kNaN,
+       "m", "mean |e_p| over the 5 s before min(P3, 58 s) on L2 (after the sinusoids)"},
+      {"mean_path_error_last5s_run_m", MeanNormOver(ep, t_end - 5.0, kInf), "m",
+       "mean |e_p| over the last 5 s of the run"},
+      {"max_path_error_arc_m", MaxNormOver(ep, t_arc, std::isnan(t_l2) ? kInf : t_l2), "m",
+       "max |e_p| on the arc"},
+      {"max_path_error_gust_m", gust_seen ? MaxNormOver(ep, gd_on, gd_off + 5.0) : kNaN, "m",
+       "max |e_p| from the gust onset to 5 s after it ends"},
+      {"max_path_error_after_P3_m", MaxNormOver(ep, t_p3, kInf), "m", "max |e_p| after the P3 switch"},
+      {"max_path_error_m", MaxNormOver(ep, -kInf, kInf), "m", "max |e_p| over the run"},
+  };
 }
 
 SLUNG_REGISTER_EXPERIMENT(Sec5Experiment);

@@ -15,6 +15,13 @@ class Sec5Experiment final : public ClosedLoopExperiment {
   std::string name() const override { return "sec5"; }
   std::string description() const override;
   toml::table DefaultConfig() const override;
+
+ protected:
+  /// The figures of the README's Sec. V table (mean ‖e_p‖ over the quiet
+  /// windows, maxima on the arc, under the gust and after P3) and the segment
+  /// switch times.
+  std::vector<Metric> ExperimentMetrics(const std::map<std::string, Trace>& traces,
+                                        const toml::table& config) const override;
 };
 
 }  // namespace slung::experiments

@@ -36,6 +36,13 @@ class Sec6Experiment final : public ClosedLoopExperiment {
   std::string description() const override;
   toml::table DefaultConfig() const override;
 
+ protected:
+  /// The figures of the README's Sec. VI table: means over the last 5 s, and
+  /// the overshoot and 2 % settling time of the stepped quantity (x for A and
+  /// C-I, payload yaw for B and C-II).
+  std::vector<Metric> ExperimentMetrics(const std::map<std::string, Trace>& traces,
+                                        const toml::table& config) const override;
+
  private:
   Scenario scenario_;
 };

@@ -12,6 +12,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "campaign/campaign_command.h"
 #include "config_builder.h"
 #include "exit_codes.h"
 #include "experiment_registry.h"
@@ -368,6 +369,8 @@ int SlungMain(int argc, char** argv) {
       app.add_subcommand("inspect", "Describe an HDF5 file (also an incomplete .partial one)");
   inspect->add_option("file", inspect_path, "HDF5 file")->required();
 
+  const campaign::CampaignCommand campaign_command(&app);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -390,6 +393,7 @@ int SlungMain(int argc, char** argv) {
     std::cout << ToTomlText(config);
     return exit_code::kOk;
   }
+  if (campaign_command.selected()) return campaign_command.Run();
   if (app.got_subcommand(run)) return RunExperiment(run_options, out, force, timing, command_line);
   if (app.got_subcommand(compare)) {
     return Compare(compare_options, compare_out, compare_force, compare_timing, tolerances, command_line);

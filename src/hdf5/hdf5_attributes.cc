@@ -124,4 +124,22 @@ std::string ReadStringDataset(hid_t file, const std::string& path) {
   });
 }
 
+void WriteDoubleDataset(hid_t file, const std::string& path, const std::vector<double>& values,
+                        bool scalar, const std::string& units, const std::string& description) {
+  const hsize_t size = values.size();
+  Hdf5Handle space(scalar ? H5Screate(H5S_SCALAR) : H5Screate_simple(1, &size, nullptr), H5Sclose,
+                   "H5Screate(" + path + ")");
+  Hdf5Handle lcpl(H5Pcreate(H5P_LINK_CREATE), H5Pclose, "H5Pcreate(link create)");
+  CheckHdf5(H5Pset_create_intermediate_group(lcpl.get(), 1), "H5Pset_create_intermediate_group");
+  Hdf5Handle dataset(H5Dcreate2(file, path.c_str(), H5T_IEEE_F64LE, space.get(), lcpl.get(),
+                                H5P_DEFAULT, H5P_DEFAULT),
+                     H5Dclose, "H5Dcreate2(" + path + ")");
+  if (!values.empty()) {
+    CheckHdf5(H5Dwrite(dataset.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()),
+              "H5Dwrite(" + path + ")");
+  }
+  WriteStringAttribute(dataset.get(), "units", units);
+  WriteStringAttribute(dataset.get(), "description", description);
+}
+
 }  // namespace slung

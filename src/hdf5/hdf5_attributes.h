@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <hdf5.h>
 
@@ -26,5 +27,11 @@ void WriteStringDataset(hid_t file, const std::string& path, const std::string& 
 
 /// Reads a scalar string dataset (fixed or variable length).
 std::string ReadStringDataset(hid_t file, const std::string& path);
+
+/// Writes `values` as a float64 dataset at `path` (scalar when `scalar`, else
+/// 1-D), creating intermediate groups, with string attributes `units` and
+/// `description`.
+void WriteDoubleDataset(hid_t file, const std::string& path, const std::vector<double>& values,
+                        bool scalar, const std::string& units, const std::string& description);
 
 }  // namespace slung

@@ -81,6 +81,18 @@ void Hdf5File::WriteText(const std::string& dataset_path, const std::string& tex
   WriteStringDataset(file_.get(), dataset_path, text);
 }
 
+void Hdf5File::WriteScalar(const std::string& dataset_path, double value, const std::string& units,
+                           const std::string& description) {
+  CheckOpen("WriteScalar(" + dataset_path + ")");
+  WriteDoubleDataset(file_.get(), dataset_path, {value}, /*scalar=*/true, units, description);
+}
+
+void Hdf5File::WriteVector(const std::string& dataset_path, const std::vector<double>& values,
+                           const std::string& units, const std::string& description) {
+  CheckOpen("WriteVector(" + dataset_path + ")");
+  WriteDoubleDataset(file_.get(), dataset_path, values, /*scalar=*/false, units, description);
+}
+
 Hdf5TimeSeries& Hdf5File::CreateTimeSeries(const std::string& dataset_path, const SignalInfo& info,
                                            const std::string& time_path) {
   CheckOpen("CreateTimeSeries(" + dataset_path + ")");

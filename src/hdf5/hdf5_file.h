@@ -56,6 +56,13 @@ class Hdf5File {
 
   /// Writes a scalar UTF-8 string dataset (e.g. "/config").
   void WriteText(const std::string& dataset_path, const std::string& text);
+  /// Writes a scalar float64 dataset with `units` and `description` attributes
+  /// (e.g. a /summary metric).
+  void WriteScalar(const std::string& dataset_path, double value, const std::string& units,
+                   const std::string& description);
+  /// Writes a 1-D float64 dataset with `units` and `description` attributes.
+  void WriteVector(const std::string& dataset_path, const std::vector<double>& values,
+                   const std::string& units, const std::string& description);
 
   /// Creates an extendible dataset of shape (n, *info.shape) at `dataset_path`
   /// whose `time` attribute is `time_path`. The returned reference stays valid

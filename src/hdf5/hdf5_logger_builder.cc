@@ -1,5 +1,6 @@
 #include "hdf5_logger_builder.h"
 
+#include <cmath>
 #include <stdexcept>
 #include "text_format.h"
 
@@ -9,10 +10,25 @@ Hdf5LoggerBuilder::Hdf5LoggerBuilder(std::shared_ptr<Hdf5File> file) : file_(std
   if (!file_) throw std::invalid_argument("Hdf5LoggerBuilder: file is null; pass an open Hdf5File");
 }
 
-void Hdf5LoggerBuilder::Log(const OutputPort& port, double period_s, const std::string& group,
+bool Hdf5LoggerBuilder::Selection::Keeps(const std::string& group, const std::string& signal) const {
+  for (const std::string& entry : keep) {
+    if (entry == "*" || entry == group || entry == group + "/" + signal) return true;
+  }
+  return false;
+}
+
+double Hdf5LoggerBuilder::Selection::Period(double own_period_s) const {
+  if (!(period_s > own_period_s)) return own_period_s;
+  // A relative margin so that 0.1 / 0.01 counts as 10, not 11.
+  return own_period_s * std::ceil(period_s / own_period_s - 1e-9);
+}
+
+void Hdf5LoggerBuilder::Log(const OutputPort& port, double own_period_s, const std::string& group,
                             const std::string& signal) {
   const std::string g = group.empty() ? port.system().name() : group;
   const std::string s = signal.empty() ? port.name() : signal;
+  if (!selection_.Keeps(g, s)) return;
+  const double period_s = selection_.Period(own_period_s);
   Hdf5LogGroup* target = nullptr;
   for (auto& existing : groups_) {
     if (existing.name == g) target = &existing;

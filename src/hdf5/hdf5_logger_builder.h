@@ -22,11 +22,28 @@ namespace slung {
 /// per group).
 class Hdf5LoggerBuilder {
  public:
+  /// Which logged signals reach the file, and how often.
+  struct Selection {
+    /// Entries "*" (everything), "group" or "group/signal"; a port is logged
+    /// when any entry matches it.
+    std::vector<std::string> keep = {"*"};
+    /// 0: every group at its own period. > 0: every group at the smallest
+    /// multiple of its own period that is >= period_s (decimation on the
+    /// group's own sample grid).
+    double period_s = 0.0;
+
+    bool Keeps(const std::string& group, const std::string& signal) const;
+    double Period(double own_period_s) const;
+  };
+
   explicit Hdf5LoggerBuilder(std::shared_ptr<Hdf5File> file);
+
+  /// Applies `selection` to the Log() calls that follow.
+  void set_selection(Selection selection) { selection_ = std::move(selection); }
 
   /// Logs `port` every `period_s` into `/<group>/<signal>`; `group` defaults
   /// to the port's system name and `signal` to the port name. `info` defaults
-  /// to the port's SignalInfo. Throws std::invalid_argument when the group
+  /// to the port's SignalInfo. Ports the selection drops are ignored. Throws std::invalid_argument when the group
   /// already has a different period or the signal is logged twice.
   void Log(const OutputPort& port, double period_s, const std::string& group = "",
            const std::string& signal = "");
@@ -42,6 +59,7 @@ class Hdf5LoggerBuilder {
     std::string signal;
   };
   std::shared_ptr<Hdf5File> file_;
+  Selection selection_;
   std::vector<Hdf5LogGroup> groups_;
   std::vector<Entry> entries_;
 };
