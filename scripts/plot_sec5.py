@@ -9,7 +9,7 @@ Fig. 4: (a) payload attitude snapshots (payload triangle, cables, quadrotors)
         at four times; (b) path error e_p.
 Fig. 5: estimated effective disturbances next to their truths, and errors.
 Fig. 6: (a) cable tip coordinates r_j; (b) lift f_j and torque magnitude.
-Also prints the summary figures the README table quotes.
+Also prints the summary figures the README table quotes, from the run's /summary.
 """
 import os
 import sys
@@ -33,15 +33,6 @@ def quat_to_R(q):
         [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
         [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
     ])
-
-
-def window_mask(t, on, off):
-    return (t >= on) & (t < off)
-
-
-def mean_norm(t, e, t0, t1):
-    m = (t >= t0) & (t < t1)
-    return float(np.mean(np.linalg.norm(e[m], axis=1))) if m.any() else float("nan")
 
 
 def main():
@@ -228,23 +219,15 @@ def main():
     fig.savefig(os.path.join(outdir, "fig6.png"), dpi=120)
     plt.close(fig)
 
-    # ---- summary ----------------------------------------------------------
-    switches = [tc[k] for k in range(1, len(seg)) if seg[k] != seg[k - 1]]
-    t_arc = switches[0] if len(switches) > 0 else float("nan")
-    t_p3 = switches[2] if len(switches) > 2 else float("nan")
+    # ---- summary: the run's own /summary metrics ---------------------------
+    summary = f["/summary"]
+    switches = [summary[k][()] for k in ("switch_time_arc_s", "switch_time_L2_s", "switch_time_P3_s")]
     print(f"status: {status}")
-    print(f"segment_switch_times_s: {', '.join(f'{s:.2f}' for s in switches)}")
-    print(f"mean_path_error_last5s_L1_m: {mean_norm(tc, ep, t_arc - 5, t_arc):.4g}")
-    print(f"mean_path_error_last5s_L2_m: {mean_norm(tc, ep, min(t_p3, 58.0) - 5, min(t_p3, 58.0)) if t_p3 > sd_off else float('nan'):.4g}")
-    print(f"mean_path_error_last5s_run_m: {mean_norm(tc, ep, tc[-1] - 5, tc[-1] + 1):.4g}")
-    print(f"max_path_error_arc_m: {np.max(np.linalg.norm(ep[(tc >= t_arc) & (tc < (switches[1] if len(switches) > 1 else tc[-1]))], axis=1)):.4g}")
-    print(f"max_path_error_gust_m: {np.max(np.linalg.norm(ep[window_mask(tc, gd_on, gd_off + 5)], axis=1)) if window_mask(tc, gd_on, gd_off).any() else float('nan'):.4g}")
-    m = te >= te[-1] - 5
-    print(f"final_delta_T_error_N: {np.linalg.norm(np.mean(dT[m] - dTt[m], axis=0)):.4g}")
-    print(f"final_delta_R_error_Nm: {np.linalg.norm(np.mean(dR[m] - dRt[m], axis=0)):.4g}")
-    print(f"max_cable_tip_last10s_m: {np.max(np.linalg.norm(tips[tp >= tp[-1] - 10], axis=2)):.4g}")
-    print(f"max_torque_Nm: {np.max(np.linalg.norm(torque, axis=2)):.4g}")
-
+    print(f"segment_switch_times_s: {', '.join(f'{s:.2f}' for s in switches if np.isfinite(s))}")
+    for name in ("mean_path_error_last5s_L1_m", "mean_path_error_last5s_L2_m", "mean_path_error_last5s_run_m",
+                 "max_path_error_arc_m", "max_path_error_gust_m", "final_delta_T_error_N",
+                 "final_delta_R_error_Nm", "max_cable_tip_last10s_m", "max_torque_Nm"):
+        print(f"{name}: {summary[name][()]:.4g}")
 
 if __name__ == "__main__":
     main()

@@ -23,45 +23,25 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-STEP_S = 10.0
-
 
 def text(value):
     return value.decode() if isinstance(value, bytes) else str(value)
 
 
-def settling_time(t, err, band, t_from):
-    """First time after t_from from which |err| stays inside band."""
-    after = t >= t_from
-    outside = np.where(after & (np.abs(err) > band))[0]
-    if outside.size == 0:
-        return 0.0
-    if outside[-1] + 1 >= t.size:
-        return float("nan")
-    return float(t[outside[-1] + 1] - t_from)
-
-
-def summarize(name, tc, ep, er, yaw_cmd_deg, te, dT, dR, yaw_deg, tp):
-    last = tc >= tc[-1] - 5.0
-    last_e = te >= te[-1] - 5.0
+def summarize(f, name):
+    """The README's figures, from the run's own /summary metrics."""
+    m = {k: float(v[()]) for k, v in f["/summary"].items()}
     row = {"run": name,
-           "mean |e_p| last 5 s (m)": float(np.mean(np.linalg.norm(ep[last], axis=1))),
-           "mean |e_r| last 5 s": float(np.mean(np.linalg.norm(er[last], axis=1))),
-           "mean Delta_T_hat last 5 s (N)": np.round(np.mean(dT[last_e], axis=0), 4).tolist(),
-           "mean |Delta_R_hat| last 5 s (N m)": float(np.mean(np.linalg.norm(dR[last_e], axis=1)))}
+           "mean |e_p| last 5 s (m)": m["mean_path_error_last5s_m"],
+           "mean |e_r| last 5 s": m["mean_attitude_error_last5s"],
+           "mean Delta_T_hat last 5 s (N)": [round(m[f"mean_delta_T_hat_last5s_{a}_N"], 4) for a in "xyz"],
+           "mean |Delta_R_hat| last 5 s (N m)": m["mean_delta_R_hat_norm_last5s_Nm"]}
     if "attitude" in name:
-        step = yaw_cmd_deg[-1] - yaw_cmd_deg[0]
-        after = tp >= STEP_S
-        yaw_err = yaw_deg - yaw_cmd_deg[-1]
-        row["yaw overshoot (%)"] = float(100.0 * max(0.0, np.max(yaw_deg[after] - yaw_cmd_deg[-1]))
-                                         / abs(step))
-        row["yaw 2% settling after step (s)"] = settling_time(tp, yaw_err, 0.02 * abs(step), STEP_S)
+        row["yaw overshoot (%)"] = m["yaw_overshoot_pct"]
+        row["yaw 2% settling after step (s)"] = m["yaw_settling_after_step_s"]
     else:
-        x_err = ep[:, 0]
-        after = tc >= STEP_S
-        step = 0.9
-        row["x overshoot (%)"] = float(100.0 * max(0.0, np.max(x_err[after])) / step)
-        row["x 2% settling after step (s)"] = settling_time(tc, x_err, 0.02 * step, STEP_S)
+        row["x overshoot (%)"] = m["x_overshoot_pct"]
+        row["x 2% settling after step (s)"] = m["x_settling_after_step_s"]
     return row
 
 
@@ -77,7 +57,6 @@ def plot(path, outdir):
     tip = f["/plant/cable_tip"][()]
     tc = f["/controller/t"][()]
     ep = f["/controller/path_error"][()]
-    er = f["/controller/attitude_error"][()]
     yaw_cmd_deg = np.degrees(f["/controller/payload_yaw_command"][()].reshape(-1))
     te = f["/estimator/t"][()]
     dT = f["/estimator/delta_T_hat"][()]
@@ -115,7 +94,7 @@ def plot(path, outdir):
     out = os.path.join(outdir, f"{name}.png")
     fig.savefig(out, dpi=110)
     plt.close(fig)
-    return summarize(name, tc, ep, er, yaw_cmd_deg, te, dT, dR, euler[:, 2], tp), out
+    return summarize(f, name), out
 
 
 def main():

@@ -21,9 +21,9 @@ double SplitMix64::Normal() {
   return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * u2);
 }
 
-SplitMix64 RunStream(std::uint64_t seed, std::int64_t run, std::uint64_t stream) {
+SplitMix64 RunStream(std::uint64_t seed, std::int64_t sample, std::uint64_t stream) {
   SplitMix64 a(seed);
-  SplitMix64 b(a.Next() ^ static_cast<std::uint64_t>(run));
+  SplitMix64 b(a.Next() ^ static_cast<std::uint64_t>(sample));
   SplitMix64 c(b.Next() ^ (stream * 0xD1B54A32D192ED03ULL));
   return SplitMix64(c.Next());
 }
@@ -122,10 +122,11 @@ RunSample SampleRun(const CampaignSpec& spec, std::int64_t run) {
   RunSample sample;
   bool seed_varied = false;
   std::int64_t grid_index = run % spec.grid_points;
+  const std::int64_t sample_index = run / spec.grid_points;
   for (std::size_t k = 0; k < spec.vary.size(); ++k) {
     const Vary& v = spec.vary[k];
     seed_varied = seed_varied || v.key == "seed";
-    SplitMix64 rng = RunStream(spec.seed, run, k + 1);
+    SplitMix64 rng = RunStream(spec.seed, sample_index, k + 1);
     toml::array holder;
     if (v.kind == Vary::Kind::kChoice) {
       const auto i = static_cast<std::size_t>(rng.Next() % v.values.size());
@@ -145,7 +146,7 @@ RunSample SampleRun(const CampaignSpec& spec, std::int64_t run) {
     InsertPath(&sample.overrides, v.key, std::move(*holder.get(0)));
   }
   if (!seed_varied) {
-    const auto seed = static_cast<std::int64_t>(RunStream(spec.seed, run, 0).Next() >> 33);
+    const auto seed = static_cast<std::int64_t>(RunStream(spec.seed, sample_index, 0).Next() >> 33);
     sample.overrides.insert_or_assign("seed", seed);
     sample.columns.insert(sample.columns.begin(), Column{"seed", std::to_string(seed)});
   }

@@ -26,11 +26,13 @@ class SplitMix64 {
   std::uint64_t state_;
 };
 
-/// The generator of stream `stream` of run `run`: one SplitMix64 seeded by
-/// mixing (seed, run, stream). Stream 0 draws the run's `seed` key, stream k
-/// the k-th [[vary]] entry. A run's draws depend only on these three numbers,
-/// so growing `runs` keeps every earlier run's parameters.
-SplitMix64 RunStream(std::uint64_t seed, std::int64_t run, std::uint64_t stream);
+/// The generator of stream `stream` of sample `sample`: one SplitMix64 seeded
+/// by mixing (seed, sample, stream). Stream 0 draws the run's `seed` key,
+/// stream k the k-th [[vary]] entry. Run i is sample i / G at grid point
+/// i % G (G grid points), so every grid point gets the same samples (e.g. the
+/// same draws on both plants), and a run's draws depend only on (seed, i / G,
+/// entry): growing `runs` keeps every earlier run's parameters.
+SplitMix64 RunStream(std::uint64_t seed, std::int64_t sample, std::uint64_t stream);
 
 /// One varied value, flattened: `name` is the key or key[i] (i from 1).
 struct Column {

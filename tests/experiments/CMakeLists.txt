@@ -42,3 +42,30 @@ target_link_libraries(integrator_failure_test PRIVATE slung_hdf5 GTest::gtest_ma
 target_compile_definitions(integrator_failure_test PRIVATE SLUNG_BINARY="$<TARGET_FILE:slung>")
 add_dependencies(integrator_failure_test slung)
 gtest_discover_tests(integrator_failure_test)
+
+# Campaign specs: bad specs (exit 65 + key), the sampler's streams.
+add_executable(campaign_spec_test campaign_spec_test.cc)
+target_include_directories(campaign_spec_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/framework)
+target_link_libraries(campaign_spec_test PRIVATE slung_experiments GTest::gtest_main)
+target_compile_definitions(campaign_spec_test PRIVATE SLUNG_BINARY="$<TARGET_FILE:slung>")
+add_dependencies(campaign_spec_test slung)
+gtest_discover_tests(campaign_spec_test)
+
+# Campaigns end to end (local and GNU parallel engines, resume after SIGINT and
+# SIGKILL, reproducibility): child processes and GNU parallel, so `integration`.
+add_executable(campaign_run_test campaign_run_test.cc)
+target_include_directories(campaign_run_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/framework)
+target_link_libraries(campaign_run_test PRIVATE slung_hdf5 GTest::gtest_main)
+target_compile_definitions(campaign_run_test PRIVATE SLUNG_BINARY="$<TARGET_FILE:slung>")
+add_dependencies(campaign_run_test slung)
+gtest_discover_tests(campaign_run_test PROPERTIES LABELS integration)
+
+# A real one-node Slurm cluster (scripts/slurm-up, slurm-down): the slurm
+# engine's run files equal the local engine's.
+add_executable(campaign_slurm_test campaign_slurm_test.cc)
+target_include_directories(campaign_slurm_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/framework)
+target_link_libraries(campaign_slurm_test PRIVATE slung_hdf5 GTest::gtest_main)
+target_compile_definitions(campaign_slurm_test PRIVATE SLUNG_BINARY="$<TARGET_FILE:slung>"
+                                                       SLUNG_SCRIPTS="${PROJECT_SOURCE_DIR}/scripts")
+add_dependencies(campaign_slurm_test slung)
+gtest_discover_tests(campaign_slurm_test PROPERTIES LABELS integration)

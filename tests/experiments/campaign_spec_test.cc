@@ -1,0 +1,162 @@
+// Campaign specs: each bad spec is refused by `slung campaign run` with exit 65
+// and a message naming the key; the sampler's streams are stable per
+// (seed, run, entry), so growing `runs` keeps the earlier samples.
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "campaign/campaign_sampler.h"
+#include "campaign/campaign_spec.h"
+#include "config_builder.h"
+#include "hdf5_test_util.h"
+
+namespace slung::experiments::campaign {
+namespace {
+
+using slung::testing::RunCommand;
+using slung::testing::TempDir;
+
+struct BadSpec {
+  const char* name;
+  const char* body;      // appended to a valid header unless it starts with '!'
+  const char* fragment;  // must appear in the output
+};
+
+constexpr const char* kHeader = "experiment = \"sec5\"\nruns = 2\nseed = 1\n";
+
+class BadSpecTest : public ::testing::TestWithParam<BadSpec> {};
+
+TEST_P(BadSpecTest, RefusedWithExit65NamingTheKey) {
+  const BadSpec& bad = GetParam();
+  TempDir dir(std::string("campaign_bad_") + bad.name);
+  const std::string spec = dir.File("spec.toml");
+  std::ofstream(spec) << (bad.body[0] == '!' ? std::string(bad.body + 1) : kHeader + std::string(bad.body));
+  int code = 0;
+  const std::string out = RunCommand(std::string(SLUNG_BINARY) + " campaign run '" + spec + "' --out '" +
+                                         dir.File("c") + "'",
+                                     &code);
+  EXPECT_EQ(code, 65) << out;
+  EXPECT_NE(out.find(bad.fragment), std::string::npos) << out;
+  EXPECT_FALSE(std::filesystem::exists(dir.File("c"))) << "nothing is written for a bad spec";
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Specs, BadSpecTest,
+    ::testing::Values(
+        BadSpec{"UnknownTopLevelKey", "runz = 3\n", "runz: is not a campaign key; keys: experiment, runs"},
+        BadSpec{"MissingExperiment", "!runs = 2\n", "experiment: is missing or not a string"},
+        BadSpec{"UnknownExperiment", "!experiment = \"sec9\"\nruns = 2\n", "experiment: 'sec9' is not an experiment"},
+        BadSpec{"ZeroRuns", "!experiment = \"sec5\"\nruns = 0\n", "runs: = 0; give the number of runs"},
+        BadSpec{"FractionalRuns", "!experiment = \"sec5\"\nruns = 2.5\n", "runs: = 2.5; give the number of runs"},
+        BadSpec{"NegativeSeed", "!experiment = \"sec5\"\nruns = 2\nseed = -1\n", "seed: = -1; give an integer >= 0"},
+        BadSpec{"UnknownVaryKey", "[[vary]]\nkey = \"payload.mass\"\nuniform = [1, 2]\n",
+                "vary[1] (payload.mass).key: 'payload.mass' is not a key of experiment 'sec5'"},
+        BadSpec{"LowAboveHigh", "[[vary]]\nkey = \"payload.mass_kg\"\nuniform = [1.5, 1.1]\n",
+                "vary[1] (payload.mass_kg).uniform: low 1.5 > high 1.1; give low <= high"},
+        BadSpec{"NegativeStd", "[[vary]]\nkey = \"payload.mass_kg\"\nnormal = { mean = 1.3, std = -0.1 }\n",
+                "vary[1] (payload.mass_kg).normal.std: = -0.1; a standard deviation must be >= 0"},
+        BadSpec{"WrongShape",
+                "[[vary]]\nkey = \"disturbance.gust_force_N\"\nnormal = { mean = [0, 5], std = [1, 1] }\n",
+                "vary[1] (disturbance.gust_force_N).normal.mean: has 2 elements; the key has 3"},
+        BadSpec{"NumericDistributionOnString", "[[vary]]\nkey = \"plant\"\nuniform = [0, 1]\n",
+                "vary[1] (plant).uniform: needs a numeric key, but the key is a string"},
+        BadSpec{"NoDistribution", "[[vary]]\nkey = \"payload.mass_kg\"\n",
+                "vary[1] (payload.mass_kg): has no distribution"},
+        BadSpec{"TwoDistributions", "[[vary]]\nkey = \"payload.mass_kg\"\nuniform = [1, 2]\nscale = [1, 2]\n",
+                "vary[1] (payload.mass_kg): has 2 distributions"},
+        BadSpec{"VariedTwice",
+                "[[vary]]\nkey = \"payload.mass_kg\"\nuniform = [1, 2]\n[[vary]]\nkey = \"payload.mass_kg\"\n"
+                "scale = [1, 2]\n",
+                "vary[2] (payload.mass_kg).key: 'payload.mass_kg' is varied twice"},
+        BadSpec{"UnknownBaseKey", "[base]\npayload.mas = 1.0\n", "unknown key 'payload.mas'"},
+        BadSpec{"ChoiceOfWrongType", "[[vary]]\nkey = \"payload.mass_kg\"\nchoice = [\"heavy\"]\n",
+                "vary[1] (payload.mass_kg).choice[1]: = \"heavy\" does not match the key's value"},
+        BadSpec{"DirectionOnScalar", "[[vary]]\nkey = \"payload.mass_kg\"\ndirection = { scale = [0, 2] }\n",
+                "vary[1] (payload.mass_kg).direction: needs a 3-vector key"},
+        BadSpec{"UniformNotAPair", "[[vary]]\nkey = \"payload.mass_kg\"\nuniform = [1]\n",
+                "vary[1] (payload.mass_kg).uniform: = [1] is not [low, high]"},
+        BadSpec{"UnknownVaryField", "[[vary]]\nkey = \"payload.mass_kg\"\nuniform = [1, 2]\nsigma = 1\n",
+                "vary[1] (payload.mass_kg).sigma: is not a [[vary]] field"},
+        BadSpec{"SyntaxError", "!experiment = \n", "TOML syntax error"}),
+    [](const ::testing::TestParamInfo<BadSpec>& info) { return std::string(info.param.name); });
+
+// SplitMix64's published first outputs for state 0 (Vigna's reference code).
+TEST(CampaignSamplerTest, SplitMix64MatchesTheReference) {
+  SplitMix64 g(0);
+  EXPECT_EQ(g.Next(), 0xE220A8397B1DCDAFULL);
+  EXPECT_EQ(g.Next(), 0x6E789E6AA1B965F4ULL);
+  EXPECT_EQ(g.Next(), 0x06C45D188009454FULL);
+}
+
+CampaignSpec Parse(const std::string& text) {
+  std::vector<std::string> problems;
+  CampaignSpec spec = ParseCampaignSpec(text, "spec", &problems);
+  EXPECT_TRUE(problems.empty()) << problems.front();
+  return spec;
+}
+
+constexpr const char* kVaried =
+    "[base]\nplant = \"kane\"\n"
+    "[[vary]]\nkey = \"payload.mass_kg\"\nuniform = [1.1, 1.5]\n"
+    "[[vary]]\nkey = \"disturbance.gust_force_N\"\nnormal = { mean = [0.0, 5.0, 0.0], std = [0.5, 1.0, 0.5] }\n"
+    "[[vary]]\nkey = \"disturbance.payload_force_N\"\ndirection = { scale = [0, 2] }\n";
+
+// Run i's parameters depend on (seed, i) only: 20 → 30 runs keeps runs 0-19.
+TEST(CampaignSamplerTest, GrowingRunsKeepsEarlierSamples) {
+  const CampaignSpec small = Parse(std::string("experiment = \"sec5\"\nruns = 20\nseed = 7\n") + kVaried);
+  const CampaignSpec large = Parse(std::string("experiment = \"sec5\"\nruns = 30\nseed = 7\n") + kVaried);
+  for (int run = 0; run < 20; ++run) {
+    EXPECT_EQ(ToTomlText(SampleRun(small, run).overrides), ToTomlText(SampleRun(large, run).overrides)) << run;
+  }
+  EXPECT_NE(ToTomlText(SampleRun(large, 0).overrides), ToTomlText(SampleRun(large, 1).overrides));
+}
+
+// Draws respect their bounds; `direction` keeps |x| = base norm × U(0, 2).
+TEST(CampaignSamplerTest, DrawsRespectTheirDistributions) {
+  const CampaignSpec spec = Parse(std::string("experiment = \"sec5\"\nruns = 200\nseed = 3\n") + kVaried);
+  const toml::table base = spec.BaseConfig();
+  const double f0 = Eigen::Vector3d(*base["disturbance"]["payload_force_N"][0].value<double>(),
+                                    *base["disturbance"]["payload_force_N"][1].value<double>(),
+                                    *base["disturbance"]["payload_force_N"][2].value<double>())
+                        .norm();
+  double gust_y_sum = 0.0;
+  for (int run = 0; run < 200; ++run) {
+    const RunSample s = SampleRun(spec, run);
+    const double m = *s.overrides["payload"]["mass_kg"].value<double>();
+    EXPECT_GE(m, 1.1);
+    EXPECT_LT(m, 1.5);
+    Eigen::Vector3d f;
+    for (int i = 0; i < 3; ++i) f(i) = *s.overrides["disturbance"]["payload_force_N"][i].value<double>();
+    EXPECT_LE(f.norm(), 2.0 * f0 + 1e-12);
+    gust_y_sum += *s.overrides["disturbance"]["gust_force_N"][1].value<double>();
+    EXPECT_TRUE(s.overrides["seed"].is_integer());
+  }
+  EXPECT_NEAR(gust_y_sum / 200.0, 5.0, 4.0 * 1.0 / std::sqrt(200.0));
+}
+
+// Grid values form a cartesian product; run i is sample i / G of point i % G.
+TEST(CampaignSamplerTest, GridsFormACartesianProduct) {
+  const CampaignSpec spec = Parse(
+      "experiment = \"sec5\"\nruns = 2\n[[vary]]\nkey = \"plant\"\ngrid = [\"kane\", \"simbody\"]\n"
+      "[[vary]]\nkey = \"payload.mass_kg\"\ngrid = [1.2, 1.3, 1.4]\n");
+  ASSERT_EQ(spec.total_runs(), 12);
+  EXPECT_EQ(*SampleRun(spec, 0).overrides["plant"].value<std::string>(), "kane");
+  EXPECT_EQ(*SampleRun(spec, 1).overrides["plant"].value<std::string>(), "simbody");
+  EXPECT_EQ(*SampleRun(spec, 2).overrides["payload"]["mass_kg"].value<double>(), 1.3);
+  EXPECT_EQ(*SampleRun(spec, 5).overrides["payload"]["mass_kg"].value<double>(), 1.4);
+  // Grid points share samples: runs 0 and 1 differ only in the plant.
+  EXPECT_EQ(*SampleRun(spec, 0).overrides["seed"].value<std::int64_t>(),
+            *SampleRun(spec, 1).overrides["seed"].value<std::int64_t>());
+  // Run 7 is the second sample of run 1's grid point.
+  EXPECT_EQ(*SampleRun(spec, 7).overrides["plant"].value<std::string>(), "simbody");
+  EXPECT_EQ(*SampleRun(spec, 7).overrides["payload"]["mass_kg"].value<double>(), 1.2);
+  EXPECT_NE(*SampleRun(spec, 7).overrides["seed"].value<std::int64_t>(),
+            *SampleRun(spec, 1).overrides["seed"].value<std::int64_t>());
+}
+
+}  // namespace
+}  // namespace slung::experiments::campaign
