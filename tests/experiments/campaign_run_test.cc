@@ -109,7 +109,7 @@ TEST(CampaignRunTest, InvalidSampleBecomesInvalidRun) {
   const std::vector<std::string> rows = Lines(dir.File("c/summary.csv"));
   ASSERT_EQ(rows.size(), 5u);
   EXPECT_EQ(rows[1].rfind("0,ok,", 0), 0u) << rows[1];
-  EXPECT_EQ(rows[2].rfind("1,invalid,invalid: payload.mass_kg: = -1", 0), 0u) << rows[2];
+  EXPECT_EQ(rows[2].rfind("1,invalid,invalid: payload.mass_kg = -1 kg; it must be finite and > 0,", 0), 0u) << rows[2];
 }
 
 // GNU parallel gives the same files as the local engine.

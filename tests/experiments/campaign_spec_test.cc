@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
 #include <gtest/gtest.h>
 
 #include "campaign/campaign_sampler.h"
@@ -25,6 +26,8 @@ struct BadSpec {
   const char* body;      // appended to a valid header unless it starts with '!'
   const char* fragment;  // must appear in the output
 };
+
+void PrintTo(const BadSpec& bad, std::ostream* os) { *os << bad.name; }
 
 constexpr const char* kHeader = "experiment = \"sec5\"\nruns = 2\nseed = 1\n";
 
@@ -78,7 +81,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadSpec{"DirectionOnScalar", "[[vary]]\nkey = \"payload.mass_kg\"\ndirection = { scale = [0, 2] }\n",
                 "vary[1] (payload.mass_kg).direction: needs a 3-vector key"},
         BadSpec{"UniformNotAPair", "[[vary]]\nkey = \"payload.mass_kg\"\nuniform = [1]\n",
-                "vary[1] (payload.mass_kg).uniform: = [1] is not [low, high]"},
+                "vary[1] (payload.mass_kg).uniform: = [ 1 ] is not [low, high]"},
         BadSpec{"UnknownVaryField", "[[vary]]\nkey = \"payload.mass_kg\"\nuniform = [1, 2]\nsigma = 1\n",
                 "vary[1] (payload.mass_kg).sigma: is not a [[vary]] field"},
         BadSpec{"SyntaxError", "!experiment = \n", "TOML syntax error"}),
