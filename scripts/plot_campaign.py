@@ -88,7 +88,10 @@ def failures(status, messages):
     for s, msg in zip(status, messages):
         if s in ("failed", "invalid"):
             t = re.search(r"at t = ([0-9.eE+-]+) s", msg)
-            cause = re.sub(r"[-+]?\d+\.?\d*(e[-+]?\d+)?", "#", msg)[:120]
+            flag = re.match(r"failed: (\S+)", msg)
+            inner = re.search(r"\(([^()]*)\)\)?$", msg)  # the plant's reason, e.g. a cable past horizontal
+            cause = (flag.group(1) + ": " if flag else "") + (inner.group(1) if inner else msg)
+            cause = re.sub(r"\d+\.?\d*(e[-+]?\d+)?", "#", cause)[:140]
             causes[(s, cause)].append(float(t.group(1)) if t else float("nan"))
     for (s, cause), times in sorted(causes.items(), key=lambda kv: -len(kv[1])):
         t = np.array(times)
@@ -115,7 +118,8 @@ def main():
     ok = np.array([s == "ok" for s in status])
     counts = collections.Counter(status)
     print(f"runs: {n}; " + ", ".join(f"{k}: {counts[k]}" for k in ("ok", "failed", "invalid", "missing")))
-    print(f"success rate: {ok.mean() * 100:.1f} % ({ok.sum()} of {n})")
+    done = np.array([s != "missing" for s in status])
+    print(f"success rate: {ok.sum() / max(done.sum(), 1) * 100:.1f} % ({ok.sum()} of the {done.sum()} runs done)")
     if "wall_time_s" in numeric:
         w = numeric["wall_time_s"][np.isfinite(numeric["wall_time_s"])]
         print(f"simulation wall time per run: median {np.median(w):.3f} s, total {w.sum():.1f} s")
@@ -148,7 +152,7 @@ def main():
             for j, (k, x) in enumerate(keys.items()):
                 ax = axs[i, j]
                 ax.scatter(x[ok], numeric[m][ok], s=2, alpha=0.5)
-                bad = ~ok & np.isfinite(x)
+                bad = ~ok & done & np.isfinite(x)
                 if bad.any():
                     lo = np.nanmin(numeric[m][ok]) if ok.any() else 0.0
                     ax.scatter(x[bad], np.full(bad.sum(), lo), s=6, color="r", marker="x")
@@ -164,12 +168,12 @@ def main():
     fig, axs = plt.subplots(1, 1 + len(keys), figsize=(2.6 * (1 + len(keys)), 2.4), squeeze=False)
     names = ["ok", "failed", "invalid", "missing"]
     axs[0, 0].bar(names, [counts[k] for k in names], color=["C2", "C3", "C1", "C7"])
-    axs[0, 0].set_title(f"success {ok.mean() * 100:.1f} %", fontsize=8)
+    axs[0, 0].set_title(f"success {ok.sum() / max(done.sum(), 1) * 100:.1f} % of {done.sum()} runs", fontsize=8)
     axs[0, 0].tick_params(labelsize=6)
     for ax, (k, x) in zip(axs[0, 1:], keys.items()):
         edges = np.quantile(x, np.linspace(0, 1, 9))
         idx = np.clip(np.searchsorted(edges, x, side="right") - 1, 0, 7)
-        rate = [ok[idx == b].mean() * 100 if (idx == b).any() else np.nan for b in range(8)]
+        rate = [ok[(idx == b) & done].mean() * 100 if ((idx == b) & done).any() else np.nan for b in range(8)]
         ax.plot(0.5 * (edges[:-1] + edges[1:]), rate, "o-")
         ax.set_ylim(-5, 105)
         ax.set_xlabel(k, fontsize=6)

@@ -170,6 +170,7 @@ int RunLocal(const Layout& layout, const std::vector<std::int64_t>& pending, con
       }
       running[pid] = run;
     }
+    report(false);
     if (running.empty()) break;
     int status = 0;
     const pid_t pid = waitpid(-1, &status, 0);
@@ -183,7 +184,6 @@ int RunLocal(const Layout& layout, const std::vector<std::int64_t>& pending, con
       ++finished;
       if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) ++failed;
     }
-    report(false);
   }
   report(true);
   const int stop = StopSignal(options);

@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstring>
 #include <filesystem>
@@ -65,6 +66,38 @@ TEST(CampaignRunTest, RunReproducesFromItsToml) {
                                        &code);
     ASSERT_EQ(code, 0) << out;
     ExpectSameDatasets(RunPath(dir.File("c"), run, ".h5"), again);
+  }
+}
+
+// One run of a campaign can log everything: the same trajectory (the kept
+// payload path matches bitwise at its decimated times) and the same metrics.
+TEST(CampaignRunTest, RunCanLogEverything) {
+  TempDir dir("campaign_full_log");
+  int code = 0;
+  ASSERT_EQ((Campaign({"run", WriteSpec(dir.File("spec.toml"), 1, 2.0), "--out", dir.File("c")}, &code), code), 0);
+  const std::string small = RunPath(dir.File("c"), 0, ".h5");
+  const std::string full = dir.File("full.h5");
+  const std::string out = RunCommand(std::string(SLUNG_BINARY) + " run sec5 --config '" +
+                                         RunPath(dir.File("c"), 0, ".toml") + "' --set 'log.keep=[\"*\"]'" +
+                                         " --set log.period_s=0 --out '" + full + "'",
+                                     &code);
+  ASSERT_EQ(code, 0) << out;
+  const Hdf5Reader rs(small), rf(full);
+  EXPECT_FALSE(rs.Exists("/controller"));
+  EXPECT_TRUE(rf.Exists("/controller/path_error"));
+  EXPECT_TRUE(rf.Exists("/estimator/delta_T_hat"));
+  const std::vector<double> ts = rs.ReadDoubles("/plant/t"), tf = rf.ReadDoubles("/plant/t");
+  const std::vector<double> xs = rs.ReadDoubles("/plant/payload_position"), xf = rf.ReadDoubles("/plant/payload_position");
+  ASSERT_EQ(ts.size(), 21u);  // 2 s at 0.1 s
+  ASSERT_EQ(tf.size(), 201u);  // at log_period_s = 0.01 s
+  for (std::size_t k = 0; k < ts.size(); ++k) {
+    EXPECT_EQ(ts[k], tf[10 * k]) << k;
+    for (int i = 0; i < 3; ++i) EXPECT_EQ(xs[3 * k + i], xf[30 * k + i]) << k;
+  }
+  for (const auto& o : rs.ListObjects()) {
+    if (!o.is_dataset || o.path.rfind("/summary/", 0) != 0 || IsNonReproducible(o.path)) continue;
+    const double a = rs.ReadDoubles(o.path)[0], b = rf.ReadDoubles(o.path)[0];
+    EXPECT_TRUE(a == b || (std::isnan(a) && std::isnan(b))) << o.path << ": " << a << " vs " << b;
   }
 }
 

@@ -48,6 +48,38 @@ TEST(Hdf5LoggerTest, LogsSampledSineAtExactTimes) {
   }
 }
 
+// A selection keeps only the listed groups and signals, and decimates each kept
+// group to a multiple of its own period.
+TEST(Hdf5LoggerTest, SelectionKeepsListedSignalsAndDecimates) {
+  TempDir dir("logger_selection");
+  const std::string path = dir.File("run.h5");
+  {
+    auto file = std::make_shared<Hdf5File>(path);
+    DiagramBuilder builder;
+    auto& a = builder.AddSystem<Sine>("a", 1.0, 1.0, 0.0, 1);
+    auto& b = builder.AddSystem<Sine>("b", 1.0, 2.0, 0.0, 1);
+    Hdf5LoggerBuilder logs(file);
+    logs.set_selection(Hdf5LoggerBuilder::Selection{{"a/y", "c"}, 0.1});
+    logs.Log(a.GetOutputPort("y"), 0.01);
+    logs.Log(a.GetOutputPort("y"), 0.01, "a", "y_again");
+    logs.Log(b.GetOutputPort("y"), 0.01);
+    logs.AddTo(&builder);
+    auto diagram = builder.Build();
+    Simulator simulator(*diagram);
+    ASSERT_TRUE(simulator.AdvanceTo(1.0).succeeded());
+    file->Close("ok");
+  }
+  Hdf5Reader reader(path);
+  EXPECT_TRUE(reader.Exists("/a/y"));
+  EXPECT_FALSE(reader.Exists("/a/y_again"));
+  EXPECT_FALSE(reader.Exists("/b"));
+  const std::vector<double> t = reader.ReadDoubles("/a/t");
+  ASSERT_EQ(t.size(), 11u);
+  EXPECT_NEAR(t[3], 0.3, 1e-15);
+  EXPECT_DOUBLE_EQ(Hdf5LoggerBuilder::Selection{{"*"}, 0.0}.Period(0.002), 0.002);
+  EXPECT_DOUBLE_EQ(Hdf5LoggerBuilder::Selection{{"*"}, 0.005}.Period(0.002), 0.006);
+}
+
 // Two groups with their own periods get their own time datasets and row counts.
 TEST(Hdf5LoggerTest, GroupsHaveIndependentPeriods) {
   TempDir dir("logger_groups");
