@@ -21,6 +21,7 @@ add_library(slung_experiments
   closed_loop_config.cc
   closed_loop_diagram.cc
   closed_loop_experiment.cc
+  closed_loop_metrics.cc
   sec5_experiment.cc
   sec6_experiment.cc
   run_diagnostics.cc
@@ -30,6 +31,12 @@ add_library(slung_experiments
   viewer/view_data.cc
   viewer/campaign_data.cc
   viewer/view_command.cc
+  campaign/campaign_spec.cc
+  campaign/campaign_sampler.cc
+  campaign/campaign_layout.cc
+  campaign/campaign_engines.cc
+  campaign/campaign_summary.cc
+  campaign/campaign_command.cc
 )
 target_include_directories(slung_experiments PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/viewer)
 # toml++ disables std::to_chars for floats on GCC (old GCC lacked it; GCC 12 has

@@ -13,6 +13,7 @@
 #include <CLI/CLI.hpp>
 
 #include "check_gains_command.h"
+#include "campaign/campaign_command.h"
 #include "config_builder.h"
 #include "exit_codes.h"
 #include "experiment_registry.h"
@@ -382,6 +383,7 @@ int SlungMain(int argc, char** argv, std::vector<std::unique_ptr<Experiment>> ex
   CLI::App* check_gains = AddCheckGainsCommand(app, &check_gains_options);
   ViewOptions view_options;
   CLI::App* view = AddViewCommand(app, &view_options);
+  const campaign::CampaignCommand campaign_command(&app);
 
   try {
     app.parse(argc, argv);
@@ -406,6 +408,7 @@ int SlungMain(int argc, char** argv, std::vector<std::unique_ptr<Experiment>> ex
     return exit_code::kOk;
   }
   if (app.got_subcommand(check_gains)) return RunCheckGains(check_gains_options, std::cout, std::cerr);
+  if (campaign_command.selected()) return campaign_command.Run();
   if (app.got_subcommand(run)) return RunExperiment(run_options, out, force, timing, command_line);
   if (app.got_subcommand(compare)) {
     return Compare(compare_options, compare_out, compare_force, compare_timing, tolerances, command_line);
