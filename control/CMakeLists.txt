@@ -12,6 +12,7 @@ add_library(slung_control
   path_following_controller.cc
   attitude_reference.cc
   attitude_tracker.cc
+  px4_attitude_controller.cc
 )
 target_include_directories(slung_control PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(slung_control PUBLIC slung_systems slung_plant Eigen3::Eigen)

@@ -18,6 +18,7 @@ add_library(slung_experiments OBJECT
   slung_load_diagram.cc
   hover_perturbed_experiment.cc
   plant_comparison.cc
+  lab_config.cc
   closed_loop_config.cc
   closed_loop_diagram.cc
   closed_loop_experiment.cc

@@ -59,6 +59,7 @@ toml::table DefaultClosedLoopTable() {
   segments.push_back(Segment("line", Array3(105, 23, -10), Array3(0, 1, 0), 0.0, 0.0));
   segments.push_back(Segment("line", Array3(105, 83, -10), Array3(-0.98, -0.20, -0.10), 0.0, 90.0));
   t.insert("path", toml::table{{"segment", segments}});
+  for (auto&& [k, v] : DefaultLabTables()) t.insert(k, v);
   return t;
 }
 
@@ -150,6 +151,10 @@ ClosedLoopConfig ParseClosedLoop(const toml::table& table, const ScenarioConfig&
                                 " s must divide controller.period_s = " +
                                 FormatNumber(c.controller.period_s) + " s (e.g. 0.002 for 0.01)");
   }
+
+  c.lab = ParseLab(table, scenario, c.controller.period_s, problems);
+  c.lab.px4_config.max_tilt_rad = c.attitude.max_tilt_rad;
+  c.lab.px4_config.max_thrust_N = c.attitude.max_thrust_N;
 
   c.model = scenario.description;
   const double model_mass = root.Table("controller_model").NonNegative("payload_mass_kg", 0.0, "kg (0 = true mass)");

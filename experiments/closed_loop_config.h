@@ -6,6 +6,7 @@
 #include "toml_config.h"
 
 #include "attitude_tracker.h"
+#include "lab_config.h"
 #include "path.h"
 #include "path_following_controller.h"
 #include "scenario_config.h"
@@ -24,10 +25,12 @@ struct ClosedLoopConfig {
   control::AttitudeTrackerConfig attitude;
   estimation::UdeEstimatorConfig estimator;
   plant::SlungLoadDescription model;
+  LabConfig lab;  ///< sensors, actuators, PX4 loop, attachment (all off by default).
 };
 
 /// [controller], [estimator], [attitude], [controller_model] and [path] with
-/// Sec. V defaults (Table 2 gains, Table 3 path per NOTES.md §11).
+/// Sec. V defaults (Table 2 gains, Table 3 path per NOTES.md §11), and the lab
+/// tables of DefaultLabTables (all off).
 toml::table DefaultClosedLoopTable();
 
 /// Parses the closed-loop tables of `table`; `scenario` supplies the true plant

@@ -1,9 +1,25 @@
 #include "closed_loop_diagram.h"
 
+#include <vector>
+
 #include "diagram_builder.h"
 #include "hdf5_logger_builder.h"
+#include "px4_attitude_controller.h"
 
 namespace slung::experiments {
+
+namespace {
+void LogAll(const System& system, double period_s, Hdf5LoggerBuilder* logs) {
+  for (int i = 0; i < system.num_output_ports(); ++i) logs->Log(system.get_output_port(i), period_s);
+}
+
+// The hover share (m_j + m_p/N) g of each quad: the actuators' initial thrust.
+std::vector<double> HoverThrust(const plant::SlungLoadDescription& d) {
+  std::vector<double> f;
+  for (const auto& q : d.quads) f.push_back((q.mass_kg + d.payload_mass_kg / d.num_quads()) * d.gravity_mps2);
+  return f;
+}
+}  // namespace
 
 ClosedLoopDiagram BuildClosedLoopDiagram(const ScenarioConfig& scenario,
                                          const ClosedLoopConfig& closed_loop,
@@ -11,34 +27,65 @@ ClosedLoopDiagram BuildClosedLoopDiagram(const ScenarioConfig& scenario,
   DiagramBuilder builder;
   std::unique_ptr<Hdf5LoggerBuilder> logs;
   if (file) logs = std::make_unique<Hdf5LoggerBuilder>(file);
-  const SlungLoadParts parts = AddSlungLoadParts(scenario, &builder, logs.get());
+  const LabConfig& lab = closed_loop.lab;
+  const SlungLoadParts parts = AddSlungLoadParts(WithLabAttachment(scenario, lab), &builder, logs.get());
   ClosedLoopDiagram out;
   out.plant = parts.plant;
   auto& plant = *parts.plant;
+  const int n = scenario.description.num_quads();
 
   control::Path path(closed_loop.segments, closed_loop.path_options);
   auto& estimator =
       builder.AddSystem<estimation::UdeEstimator>("estimator", closed_loop.model, closed_loop.estimator);
   auto& controller = builder.AddSystem<control::PathFollowingController>(
       "controller", closed_loop.model, path, closed_loop.controller);
-  auto& tracker =
-      builder.AddSystem<control::AttitudeTracker>("attitude_tracker", closed_loop.model, closed_loop.attitude);
+  LeafSystem* inner = nullptr;
+  double inner_period_s = closed_loop.attitude.period_s;
+  if (lab.px4) {
+    inner = &builder.AddSystem<control::Px4AttitudeController>("px4_attitude", closed_loop.model,
+                                                              lab.px4_config);
+    inner_period_s = lab.px4_config.period_s;
+  } else {
+    inner = &builder.AddSystem<control::AttitudeTracker>("attitude_tracker", closed_loop.model,
+                                                         closed_loop.attitude);
+  }
+  auto& tracker = *inner;
   auto& truth = builder.AddSystem<estimation::DisturbanceTruth>("disturbance_truth", scenario.description);
   out.controller = &controller;
   out.tracker = &tracker;
   out.estimator = &estimator;
   out.truth = &truth;
 
-  // Every input of a controller block named like a plant output is fed by it.
-  auto feed_from_plant = [&](const System& block) {
+  const System* mocap = nullptr;
+  const System* imu = nullptr;
+  if (lab.mocap) mocap = &builder.AddSystem<plant::sensors::MotionCapture>("mocap", n, lab.mocap_config);
+  if (lab.imu) imu = &builder.AddSystem<plant::sensors::Imu>("imu", n, lab.imu_config);
+  const System* actuators = nullptr;
+  if (lab.actuators) {
+    actuators = &builder.AddSystem<plant::actuators::RotorActuators>(
+        "actuators", n, lab.actuators_config, HoverThrust(scenario.description));
+  }
+
+  // Every input named like a plant output is fed by the first listed sensor
+  // that measures it, else by the plant itself.
+  auto feed = [&](const System& block, std::vector<const System*> sensors) {
     for (int i = 0; i < block.num_input_ports(); ++i) {
       const InputPort& in = block.get_input_port(i);
-      if (plant.HasOutputPort(in.name())) builder.Connect(plant.GetOutputPort(in.name()), in);
+      const System* source = &plant;
+      for (const System* s : sensors) {
+        if (s && s->HasOutputPort(in.name())) {
+          source = s;
+          break;
+        }
+      }
+      if (source->HasOutputPort(in.name())) builder.Connect(source->GetOutputPort(in.name()), in);
     }
   };
-  feed_from_plant(estimator);
-  feed_from_plant(controller);
-  feed_from_plant(tracker);
+  if (mocap) feed(*mocap, {});
+  if (imu) feed(*imu, {});
+  feed(estimator, {mocap, imu});
+  feed(controller, {mocap});
+  feed(tracker, {imu});
   for (const char* port : {"payload_rotation", "cable_tip"}) {
     builder.Connect(plant.GetOutputPort(port), truth.GetInputPort(port));
   }
@@ -57,8 +104,15 @@ ClosedLoopDiagram BuildClosedLoopDiagram(const ScenarioConfig& scenario,
     builder.Connect(controller.GetOutputPort(port), tracker.GetInputPort(port));
   }
   builder.Connect(controller.GetOutputPort("sample_time"), tracker.GetInputPort("reference_sample_time"));
-  builder.Connect(tracker.GetOutputPort("thrust"), plant.GetInputPort("thrust"));
-  builder.Connect(tracker.GetOutputPort("torque"), plant.GetInputPort("torque"));
+  if (actuators) {
+    builder.Connect(tracker.GetOutputPort("thrust"), actuators->GetInputPort("thrust_command"));
+    builder.Connect(tracker.GetOutputPort("torque"), actuators->GetInputPort("torque_command"));
+    builder.Connect(actuators->GetOutputPort("thrust"), plant.GetInputPort("thrust"));
+    builder.Connect(actuators->GetOutputPort("torque"), plant.GetInputPort("torque"));
+  } else {
+    builder.Connect(tracker.GetOutputPort("thrust"), plant.GetInputPort("thrust"));
+    builder.Connect(tracker.GetOutputPort("torque"), plant.GetInputPort("torque"));
+  }
 
   if (logs) {
     const double tc = closed_loop.controller.period_s;
@@ -73,9 +127,10 @@ ClosedLoopDiagram BuildClosedLoopDiagram(const ScenarioConfig& scenario,
     }
     logs->Log(tracker.GetOutputPort("thrust"), tc, "controller", "lift");
     logs->Log(tracker.GetOutputPort("torque"), tc, "controller", "torque");
-    for (int i = 0; i < tracker.num_output_ports(); ++i) {
-      logs->Log(tracker.get_output_port(i), closed_loop.attitude.period_s);
-    }
+    LogAll(tracker, inner_period_s, logs.get());
+    if (mocap) LogAll(*mocap, lab.mocap_config.period_s, logs.get());
+    if (imu) LogAll(*imu, lab.imu_config.period_s, logs.get());
+    if (actuators) LogAll(*actuators, inner_period_s, logs.get());
     const double te = closed_loop.estimator.period_s;
     for (const char* port : {"delta_T_hat", "delta_R_hat", "delta_perp_hat"}) {
       logs->Log(estimator.GetOutputPort(port), te, "estimator", port);

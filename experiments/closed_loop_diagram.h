@@ -3,6 +3,9 @@
 #include <memory>
 
 #include "attitude_tracker.h"
+#include "imu.h"
+#include "motion_capture.h"
+#include "rotor_actuators.h"
 #include "closed_loop_config.h"
 #include "diagram.h"
 #include "disturbance_truth.h"
@@ -35,11 +38,29 @@ namespace slung::experiments {
 /// - /attitude_tracker/* at the inner-loop period;
 /// - /estimator/* at the estimator period: delta_T_hat, delta_R_hat,
 ///   delta_perp_hat and their truths delta_T_true, delta_R_true, delta_perp_true.
+///
+/// The lab models of ClosedLoopConfig::lab, when enabled, sit between the
+/// plant and the controller blocks (all off by default):
+/// - "mocap" (MotionCapture): the controller and the UDE read the payload pose
+///   and velocity, the cable tips and the quad attitudes from it instead of the
+///   plant; logged in /mocap/* at its period (with `dropped`);
+/// - "imu" (Imu): the inner loop reads ω_j from the gyro, and the UDE with
+///   estimator.use_imu reads the accelerometer; the inner loop takes R_Ij from
+///   the plant (an ideal onboard attitude estimate); /imu/* at its period,
+///   with the true biases;
+/// - "actuators" (RotorActuators): between the inner loop's commands and the
+///   plant; the UDE still reads the commanded thrust, so saturation, lag and
+///   thrust loss appear to it as disturbances; /actuators/* at the inner-loop
+///   period (thrust, torque, thrust_saturated, torque_saturated, thrust_loss_factor);
+/// - "px4_attitude" (Px4AttitudeController) replaces "attitude_tracker"; logged
+///   in /px4_attitude/* at its period;
+/// - the attachment offset d_j is applied to the true plant only.
 struct ClosedLoopDiagram {
   std::unique_ptr<Diagram> diagram;
   plant::SlungLoadPlantBase* plant = nullptr;
   control::PathFollowingController* controller = nullptr;
-  control::AttitudeTracker* tracker = nullptr;
+  /// The inner loop: control::AttitudeTracker or control::Px4AttitudeController.
+  LeafSystem* tracker = nullptr;
   estimation::UdeEstimator* estimator = nullptr;
   estimation::DisturbanceTruth* truth = nullptr;
 };

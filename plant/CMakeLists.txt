@@ -5,8 +5,13 @@ add_library(slung_plant
   slung_load_plant_base.cc
   kane_slung_load_model.cc
   simbody_slung_load_plant.cc
+  sensors/sensor_noise.cc
+  sensors/motion_capture.cc
+  sensors/imu.cc
+  actuators/rotor_actuators.cc
 )
-target_include_directories(slung_plant PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(slung_plant PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
+  ${CMAKE_CURRENT_SOURCE_DIR}/sensors ${CMAKE_CURRENT_SOURCE_DIR}/actuators)
 target_link_libraries(slung_plant PUBLIC slung_systems Eigen3::Eigen)
 # The Simbody plant hides Simbody behind a pimpl, so Simbody stays private.
 target_include_directories(slung_plant PRIVATE ${Simbody_INCLUDE_DIR})

@@ -11,3 +11,11 @@ gtest_discover_tests(simbody_slung_load_plant_test)
 add_executable(plant_fidelity_test plant_fidelity_test.cc)
 target_link_libraries(plant_fidelity_test PRIVATE slung_plant GTest::gtest_main)
 gtest_discover_tests(plant_fidelity_test)
+
+# Lab sensor and actuator models alone (plant/sensors, plant/actuators).
+add_executable(lab_sensors_test lab_sensors_test.cc)
+target_link_libraries(lab_sensors_test PRIVATE slung_plant GTest::gtest_main)
+gtest_discover_tests(lab_sensors_test)
+add_executable(rotor_actuators_test rotor_actuators_test.cc)
+target_link_libraries(rotor_actuators_test PRIVATE slung_plant slung_primitives GTest::gtest_main)
+gtest_discover_tests(rotor_actuators_test)

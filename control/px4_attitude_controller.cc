@@ -1,0 +1,143 @@
+#include "px4_attitude_controller.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include <Eigen/Geometry>
+
+#include "attitude_reference.h"
+#include "slung_load_signals.h"
+#include "so3.h"
+#include "text_format.h"
+
+namespace slung::control {
+
+namespace {
+enum Input { kVirtualForce, kYaw, kSampleTime, kQuadQuaternion, kQuadAngularVelocity };
+
+void Check(const std::string& field, const Eigen::Vector3d& v, bool allow_zero) {
+  for (int i = 0; i < 3; ++i) {
+    if (!std::isfinite(v(i)) || v(i) < 0.0 || (!allow_zero && v(i) == 0.0)) {
+      throw std::invalid_argument("Px4AttitudeController: " + field + "[" + std::to_string(i + 1) +
+                                  "] = " + FormatNumber(v(i)) + "; it must be finite and " +
+                                  (allow_zero ? ">= 0" : "> 0"));
+    }
+  }
+}
+}  // namespace
+
+Eigen::Vector3d Px4AttitudeLaw::RateSetpoint(const Eigen::Matrix3d& R_Ij, const Eigen::Matrix3d& R_Ij_d,
+                                             Eigen::Vector3d* attitude_error) const {
+  Eigen::Quaterniond q_e(Eigen::Matrix3d(R_Ij.transpose() * R_Ij_d));
+  if (q_e.w() < 0.0) q_e.coeffs() = -q_e.coeffs();
+  const Eigen::Vector3d e = 2.0 * q_e.vec();
+  if (attitude_error != nullptr) *attitude_error = e;
+  const Eigen::Vector3d w = config.attitude_p_per_s.cwiseProduct(e);
+  return w.cwiseMax(-config.max_rate_radps).cwiseMin(config.max_rate_radps);
+}
+
+Eigen::Vector3d Px4AttitudeLaw::RateTorque(const Eigen::Vector3d& omega_sp, const Eigen::Vector3d& omega,
+                                           const Eigen::Vector3d& omega_prev,
+                                           Eigen::Vector3d* integral_Nm) const {
+  const Eigen::Vector3d e = omega_sp - omega;
+  const Eigen::Vector3d limit = Eigen::Vector3d::Constant(config.rate_integral_limit_Nm);
+  *integral_Nm = (*integral_Nm + config.rate_i_Nm_per_rad.cwiseProduct(e) * config.period_s)
+                     .cwiseMax(-limit)
+                     .cwiseMin(limit);
+  return config.rate_p_Nms_per_rad.cwiseProduct(e) + *integral_Nm -
+         config.rate_d_Nms2_per_rad.cwiseProduct(omega - omega_prev) / config.period_s;
+}
+
+Px4AttitudeController::Px4AttitudeController(std::string name, plant::SlungLoadDescription model,
+                                             Px4AttitudeConfig config)
+    : LeafSystem(std::move(name)), n_(model.num_quads()), law_{config} {
+  const auto& c = law_.config;
+  if (!(c.period_s > 0.0) || !std::isfinite(c.period_s)) {
+    throw std::invalid_argument("Px4AttitudeController: period_s = " + FormatNumber(c.period_s) +
+                                "; it must be finite and > 0");
+  }
+  Check("attitude_p_per_s", c.attitude_p_per_s, false);
+  Check("max_rate_radps", c.max_rate_radps, false);
+  Check("rate_p_Nms_per_rad", c.rate_p_Nms_per_rad, false);
+  Check("rate_i_Nm_per_rad", c.rate_i_Nm_per_rad, true);
+  Check("rate_d_Nms2_per_rad", c.rate_d_Nms2_per_rad, true);
+  Check("rate_integral_limit_Nm", Eigen::Vector3d::Constant(c.rate_integral_limit_Nm), true);
+  if (!(c.max_tilt_rad > 0.0 && c.max_tilt_rad < 0.5 * M_PI)) {
+    throw std::invalid_argument("Px4AttitudeController: max_tilt_rad = " + FormatNumber(c.max_tilt_rad) +
+                                "; give a tilt limit in (0, pi/2)");
+  }
+  if (!(c.max_thrust_N > 0.0)) {
+    throw std::invalid_argument("Px4AttitudeController: max_thrust_N = " + FormatNumber(c.max_thrust_N) +
+                                "; give a limit > 0 or +inf for none");
+  }
+  const int n = n_;
+  namespace s = plant::signals;
+  DeclareInputPort("virtual_force", SignalInfo{{n, 3}, "N", s::kInertialFrame, "virtual control force f_v,j"});
+  DeclareInputPort("quad_yaw_command", SignalInfo{{n}, "rad", "", "yaw command psi_j"});
+  DeclareInputPort("reference_sample_time",
+                   SignalInfo{{1}, "s", "", "time of the outer-loop update behind f_v (-1: none)"});
+  DeclareInputPort("quad_quaternion", s::QuadQuaternion(n));
+  DeclareInputPort("quad_angular_velocity", s::QuadAngularVelocity(n));
+
+  int offset = 0;
+  auto out = [&](const std::string& port, SignalInfo info) {
+    const int at = offset, size = info.size();
+    DeclareOutputPort(
+        port, std::move(info),
+        [at, size](const Context& ctx, Eigen::VectorXd* y) {
+          *y = ctx.get_discrete_state(kOutputGroup).segment(at, size);
+        },
+        Feedthrough::kStateOnly);
+    offset += size;
+    return at;
+  };
+  thrust_ = out("thrust", s::Thrust(n));
+  torque_ = out("torque", s::Torque(n));
+  error_ = out("attitude_error", SignalInfo{{n, 3}, "rad", s::kQuadFrame, "2 vec(q_e), q_e = q(R^T R_d)"});
+  rate_sp_ = out("rate_setpoint", SignalInfo{{n, 3}, "rad/s", s::kQuadFrame, "rate setpoint omega_sp,j"});
+  integral_ = out("rate_integral", SignalInfo{{n, 3}, "N*m", s::kQuadFrame, "rate-PID integral I_j"});
+  tilt_sat_ = out("tilt_saturated", SignalInfo{{n}, "1", "", "1 when the tilt limit was active"});
+  thrust_sat_ = out("thrust_saturated", SignalInfo{{n}, "1", "", "1 when the thrust limit was active"});
+
+  DeclareDiscreteState(Eigen::VectorXd::Zero(6 * n + 1));
+  Eigen::VectorXd outputs = Eigen::VectorXd::Zero(offset);
+  for (int j = 0; j < n; ++j) {
+    outputs(thrust_ + j) = (model.quads[j].mass_kg + model.payload_mass_kg / n) * model.gravity_mps2;
+  }
+  DeclareDiscreteState(outputs);
+  DeclarePeriodicDiscreteUpdate(
+      c.period_s, 0.0, [this](const Context& ctx, DiscreteValues* next) { Update(ctx, next); },
+      "PX4-like attitude P and rate PID");
+}
+
+void Px4AttitudeController::Update(const Context& context, DiscreteValues* next) const {
+  const Eigen::VectorXd& f_v = EvalInput(context, kVirtualForce);
+  const Eigen::VectorXd& yaw = EvalInput(context, kYaw);
+  const Eigen::VectorXd& q = EvalInput(context, kQuadQuaternion);
+  const Eigen::VectorXd& w = EvalInput(context, kQuadAngularVelocity);
+  Eigen::VectorXd& pid = (*next)[kPidGroup];
+  Eigen::VectorXd& y = (*next)[kOutputGroup];
+  const bool first = pid(6 * n_) == 0.0;
+  for (int j = 0; j < n_; ++j) {
+    const AttitudeReference a =
+        CalcAttitudeReference(f_v.segment<3>(3 * j), yaw(j), law_.config.max_tilt_rad);
+    const Eigen::Vector3d omega = w.segment<3>(3 * j);
+    const Eigen::Vector3d omega_prev = first ? omega : Eigen::Vector3d(pid.segment<3>(6 * j + 3));
+    Eigen::Vector3d e, integral = pid.segment<3>(6 * j);
+    const Eigen::Vector3d w_sp = law_.RateSetpoint(RotationFromWxyz(q, 4 * j), a.R_Ij_d, &e);
+    const Eigen::Vector3d tau = law_.RateTorque(w_sp, omega, omega_prev, &integral);
+    pid.segment<3>(6 * j) = integral;
+    pid.segment<3>(6 * j + 3) = omega;
+    const bool limited = a.thrust_N > law_.config.max_thrust_N;
+    y(thrust_ + j) = limited ? law_.config.max_thrust_N : a.thrust_N;
+    y.segment<3>(torque_ + 3 * j) = tau;
+    y.segment<3>(error_ + 3 * j) = e;
+    y.segment<3>(rate_sp_ + 3 * j) = w_sp;
+    y.segment<3>(integral_ + 3 * j) = integral;
+    y(tilt_sat_ + j) = a.tilt_saturated ? 1.0 : 0.0;
+    y(thrust_sat_ + j) = limited ? 1.0 : 0.0;
+  }
+  pid(6 * n_) = 1.0;
+}
+
+}  // namespace slung::control

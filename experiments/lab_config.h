@@ -1,0 +1,46 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "toml_config.h"
+
+#include "imu.h"
+#include "motion_capture.h"
+#include "px4_attitude_controller.h"
+#include "rotor_actuators.h"
+#include "scenario_config.h"
+
+namespace slung::experiments {
+
+/// What the Sec. VI lab had and the ideal loop leaves out, each off by
+/// default: motion capture for the outer loop and the UDE, an IMU on each
+/// quadrotor, rotor actuators (limits, lag, battery thrust loss), the PX4-like
+/// inner loop in place of Eq. (20), and the cable attached below the quad CM.
+struct LabConfig {
+  bool mocap = false;
+  plant::sensors::MotionCaptureConfig mocap_config;
+  bool imu = false;
+  plant::sensors::ImuConfig imu_config;
+  bool actuators = false;
+  plant::actuators::RotorActuatorsConfig actuators_config;
+  bool px4 = false;
+  control::Px4AttitudeConfig px4_config;
+  /// d_j = [0, 0, below_cm_m] in F_j (FRD: +z is down) for every quad; 0 keeps
+  /// each [[quadrotor]].attachment_m.
+  double attachment_below_cm_m = 0.0;
+};
+
+/// [mocap], [imu], [actuators], [px4] and [attachment], all off.
+toml::table DefaultLabTables();
+
+/// Parses the lab tables. `scenario` gives the plant (d_j ≠ 0 is refused on
+/// the Kane model), `controller_period_s` the rate the PX4 period must divide.
+/// Appends every problem to `problems`.
+LabConfig ParseLab(const toml::table& table, const ScenarioConfig& scenario,
+                   double controller_period_s, std::vector<std::string>* problems);
+
+/// The scenario with the lab's cable attachment applied to the true plant.
+ScenarioConfig WithLabAttachment(const ScenarioConfig& scenario, const LabConfig& lab);
+
+}  // namespace slung::experiments

@@ -1,0 +1,95 @@
+#include "imu.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "sensor_noise.h"
+#include "slung_load_signals.h"
+#include "text_format.h"
+
+namespace slung::plant::sensors {
+
+namespace {
+void Check(const char* field, double value, bool strictly_positive) {
+  if (!std::isfinite(value) || value < 0.0 || (strictly_positive && value == 0.0)) {
+    throw std::invalid_argument(std::string("Imu: ") + field + " = " + FormatNumber(value) +
+                                "; it must be finite and " + (strictly_positive ? "> 0" : ">= 0"));
+  }
+}
+}  // namespace
+
+ImuLaw::ImuLaw(int num_quads, ImuConfig config) : n_(num_quads), config_(config) {
+  Check("period_s", config_.period_s, true);
+  Check("gyro_std_radps", config_.gyro_std_radps, false);
+  Check("gyro_bias_walk_radps_per_sqrt_s", config_.gyro_bias_walk_radps_per_sqrt_s, false);
+  Check("accel_std_mps2", config_.accel_std_mps2, false);
+  Check("accel_bias_walk_mps2_per_sqrt_s", config_.accel_bias_walk_mps2_per_sqrt_s, false);
+}
+
+Eigen::VectorXd ImuLaw::Measure(const Eigen::VectorXd& truth, const Eigen::VectorXd& bias,
+                                std::uint64_t k) const {
+  const int m = 6 * n_;
+  Eigen::VectorXd y = truth + bias;
+  for (int c = 0; c < m; ++c) {
+    const double sigma = c < 3 * n_ ? config_.gyro_std_radps : config_.accel_std_mps2;
+    if (sigma > 0.0) y(c) += sigma * CounterNormal(config_.seed, kImuStreams + c, k);
+  }
+  return y;
+}
+
+Eigen::VectorXd ImuLaw::StepBias(const Eigen::VectorXd& bias, std::uint64_t k) const {
+  const int m = 6 * n_;
+  const double root_T = std::sqrt(config_.period_s);
+  Eigen::VectorXd b = bias;
+  for (int c = 0; c < m; ++c) {
+    const double sigma = c < 3 * n_ ? config_.gyro_bias_walk_radps_per_sqrt_s
+                                    : config_.accel_bias_walk_mps2_per_sqrt_s;
+    if (sigma > 0.0) b(c) += sigma * root_T * CounterNormal(config_.seed, kImuStreams + m + c, k);
+  }
+  return b;
+}
+
+Imu::Imu(std::string name, int num_quads, ImuConfig config)
+    : LeafSystem(std::move(name)), n_(num_quads), law_(num_quads, config) {
+  namespace s = plant::signals;
+  const int m = 6 * n_, h = 3 * n_;
+  DeclareInputPort("quad_angular_velocity", s::QuadAngularVelocity(n_));
+  DeclareInputPort("quad_specific_force", s::QuadSpecificForce(n_));
+  auto measured = [this, m](int input, int at, int size) {
+    return [this, input, at, size, m](const Context& c, Eigen::VectorXd* y) {
+      const Eigen::VectorXd& out = c.get_discrete_state(kOutputGroup);
+      *y = out(2 * m) > 0.0 ? Eigen::VectorXd(out.segment(at, size)) : EvalInput(c, input);
+    };
+  };
+  DeclareOutputPort("quad_angular_velocity", s::QuadAngularVelocity(n_), measured(0, 0, h));
+  DeclareOutputPort("quad_specific_force", s::QuadSpecificForce(n_), measured(1, h, h));
+  auto bias = [m](int at, int size) {
+    return [m, at, size](const Context& c, Eigen::VectorXd* y) {
+      *y = c.get_discrete_state(kOutputGroup).segment(m + at, size);
+    };
+  };
+  DeclareOutputPort("gyro_bias", SignalInfo{{n_, 3}, "rad/s", s::kQuadFrame, "gyro bias b_g,j"},
+                    bias(0, h), Feedthrough::kStateOnly);
+  DeclareOutputPort("accel_bias", SignalInfo{{n_, 3}, "m/s^2", s::kQuadFrame, "accelerometer bias b_a,j"},
+                    bias(h, h), Feedthrough::kStateOnly);
+  DeclareDiscreteState(Eigen::VectorXd::Zero(m));
+  DeclareDiscreteState(Eigen::VectorXd::Zero(2 * m + 1));
+  DeclarePeriodicDiscreteUpdate(
+      config.period_s, 0.0, [this](const Context& c, DiscreteValues* next) { Update(c, next); },
+      "IMU sample: noise and bias random walk");
+}
+
+void Imu::Update(const Context& context, DiscreteValues* next) const {
+  const int m = 6 * n_;
+  const auto k = static_cast<std::uint64_t>(std::llround(context.get_time() / law_.config().period_s));
+  Eigen::VectorXd truth(m);
+  truth << EvalInput(context, 0), EvalInput(context, 1);
+  const Eigen::VectorXd& b = context.get_discrete_state(kBiasGroup);
+  Eigen::VectorXd& out = (*next)[kOutputGroup];
+  out.head(m) = law_.Measure(truth, b, k);
+  out.segment(m, m) = b;
+  out(2 * m) = 1.0;
+  (*next)[kBiasGroup] = law_.StepBias(b, k);
+}
+
+}  // namespace slung::plant::sensors

@@ -1,0 +1,97 @@
+#!/usr/bin/python3
+"""Draws and tabulates the Sec. VI ablation run by scripts/sec6-ablation.
+
+usage: /usr/bin/python3 scripts/plot_ablation.py RUN_DIR FIGURE.png
+
+RUN_DIR holds variants.txt (lines `name|setting`) and NAME.sec6-attitude.h5,
+NAME.sec6-position.h5 per variant. From the true payload state (/plant):
+  - test B: max over t >= 10 s of the x/y distance of x_p from x_t = (0, 0);
+  - test A: the 2 % settling time of x_p,x after the 0.9 m step at 10 s (the
+    last exit from |x_p,x - 0.6| <= 18 mm), and its change from `ideal`.
+Prints the README's Markdown table (ranked by the B deviation) and writes a
+figure: (a) the B x/y deviation over time per variant, (b) the max
+deviations (log scale), (c) the A settling-time changes.
+"""
+import os
+import sys
+
+import h5py
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+STEP_S = 10.0
+
+
+def load(path):
+    f = h5py.File(path, "r")
+    status = f.attrs["status"]
+    status = status.decode() if isinstance(status, bytes) else str(status)
+    return f["/plant/t"][()], f["/plant/payload_position"][()], status
+
+
+def xy_deviation(path):
+    t, x, status = load(path)
+    d = np.linalg.norm(x[:, :2], axis=1)
+    return t, d, float(np.max(d[t >= STEP_S])), status
+
+
+def settling_time(path):
+    t, x, status = load(path)
+    outside = np.where((t >= STEP_S) & (np.abs(x[:, 0] - 0.6) > 0.02 * 0.9))[0]
+    if outside.size == 0:
+        return 0.0, status
+    if outside[-1] + 1 >= t.size:
+        return float("nan"), status
+    return float(t[outside[-1] + 1] - STEP_S), status
+
+
+def main():
+    if len(sys.argv) != 3:
+        sys.exit(__doc__)
+    run_dir, figure = sys.argv[1], sys.argv[2]
+    variants = [line.rstrip("\n").split("|", 1)
+                for line in open(os.path.join(run_dir, "variants.txt")) if line.strip()]
+    rows = []
+    fig, ax = plt.subplots(1, 3, figsize=(16, 5))
+    for name, setting in variants:
+        t, d, max_d, status_b = xy_deviation(os.path.join(run_dir, f"{name}.sec6-attitude.h5"))
+        ts, status_a = settling_time(os.path.join(run_dir, f"{name}.sec6-position.h5"))
+        for status in (status_b, status_a):
+            if status != "ok":
+                print(f"warning: {name}: status '{status}'", file=sys.stderr)
+        rows.append({"name": name, "setting": setting, "max_d": max_d, "ts": ts})
+        ax[0].semilogy(t, np.maximum(d, 1e-9), label=name)
+    ideal_ts = next(r["ts"] for r in rows if r["name"] == "ideal")
+    for r in rows:
+        r["dts"] = r["ts"] - ideal_ts
+    ax[0].axhline(0.3, color="k", ls="--", label="paper, B: 0.3 m")
+    ax[0].axvline(STEP_S, color="grey", ls=":")
+    ax[0].set(xlabel="t (s)", ylabel="|x_p,xy - x_t,xy| (m)", title="(a) test B: payload x/y deviation")
+    ax[0].legend(fontsize=7, ncol=2)
+    names = [r["name"] for r in rows]
+    ax[1].barh(names, [max(r["max_d"], 1e-9) for r in rows], log=True)
+    ax[1].axvline(0.3, color="k", ls="--")
+    ax[1].set(xlabel="max x/y deviation after the step (m)", title="(b) test B, each model alone")
+    ax[2].barh(names, [r["dts"] for r in rows])
+    ax[2].set(xlabel="change in 2 % settling time (s)", title=f"(c) test A (ideal: {ideal_ts:.1f} s)")
+    for a in ax[1:]:
+        a.invert_yaxis()
+    fig.tight_layout()
+    os.makedirs(os.path.dirname(figure) or ".", exist_ok=True)
+    fig.savefig(figure, dpi=110)
+    print(figure)
+    print("| effect | setting | max x/y deviation in B | change in settling time in A |")
+    print("|---|---|---|---|")
+    for r in sorted(rows, key=lambda r: -r["max_d"]):
+        dev = f"{r['max_d'] * 1000:.3g} mm"
+        dts = "—" if r["name"] == "ideal" else f"{r['dts']:+.2f} s"
+        if r["name"] == "ideal":
+            dts = f"(settles {r['ts']:.1f} s after the step)"
+        print(f"| {r['name']} | {r['setting']} | {dev} | {dts} |")
+
+
+if __name__ == "__main__":
+    main()

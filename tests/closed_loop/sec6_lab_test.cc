@@ -1,0 +1,129 @@
+// The Sec. VI flight tests with the lab models on (motion capture, IMU,
+// rotor actuators, PX4-like inner loop) at their defaults: they still settle;
+// the UDE still finds an unmodelled 200 g; the Kane model refuses d_j != 0;
+// the HDF5 file holds the models' outputs, saturation flags included.
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "hdf5_reader.h"
+#include "scenario_runner.h"
+
+namespace slung::experiments::testing {
+namespace {
+
+constexpr double kStep_s = 10.0;
+constexpr double kDeg = M_PI / 180.0;
+
+const std::vector<std::string> kAllModels = {"mocap.enabled=true", "imu.enabled=true",
+                                             "actuators.enabled=true", "px4.enabled=true"};
+
+std::vector<std::string> With(std::vector<std::string> sets, const std::vector<std::string>& more) {
+  sets.insert(sets.end(), more.begin(), more.end());
+  return sets;
+}
+
+// The true payload state at t_final (from the plant, not from the sensors).
+struct Truth {
+  Eigen::Vector3d position_m;
+  double yaw_rad;
+  Eigen::Vector3d delta_T_hat_N;
+};
+
+Truth RunToEnd(const toml::table& config) {
+  std::vector<std::string> problems;
+  const ScenarioConfig scenario = ParseScenario(config, &problems);
+  const ClosedLoopConfig closed_loop = ParseClosedLoop(config, scenario, &problems);
+  for (const auto& p : problems) ADD_FAILURE() << p;
+  ClosedLoopDiagram loop = BuildClosedLoopDiagram(scenario, closed_loop, nullptr);
+  Simulator simulator(*loop.diagram, scenario.simulator);
+  SetInitialState(scenario, *loop.diagram, *loop.plant, &simulator.get_mutable_context());
+  const SimulatorStatus status = simulator.AdvanceTo(scenario.t_final_s);
+  EXPECT_TRUE(status.succeeded()) << status.ToString();
+  const Context& root = simulator.get_context();
+  const Context& pc = loop.diagram->GetSubsystemContext(*loop.plant, root);
+  const Context& ec = loop.diagram->GetSubsystemContext(*loop.estimator, root);
+  const Eigen::VectorXd R = loop.plant->GetOutputPort("payload_rotation").Eval(pc);
+  return {loop.plant->GetOutputPort("payload_position").Eval(pc), std::atan2(R(3), R(0)),
+          loop.estimator->GetOutputPort("delta_T_hat").Eval(ec)};
+}
+
+// A: 15 s after the 0.9 m step the true payload is within 2 cm of x_t.
+TEST(Sec6LabTest, PositionStepSettlesWithAllModelsOnSimbody) {
+  const Truth end = RunToEnd(Config("sec6-position", With(kAllModels, {"t_final_s=25"})));
+  const double error_m = (end.position_m - Eigen::Vector3d(0.6, 0.0, -1.0)).norm();
+  ::testing::Test::RecordProperty("position_error_m", std::to_string(error_m));
+  EXPECT_LT(error_m, 0.02);
+}
+
+// B: 15 s after the -20 -> +20 deg step the yaw is within 1 deg of the ideal
+// loop's (the outer loop's k_r,z = 0.15 leaves about 5 deg of the step at
+// that time in both), and the payload stays near x_t.
+TEST(Sec6LabTest, AttitudeStepSettlesWithAllModelsOnSimbody) {
+  const Truth ideal = RunToEnd(Config("sec6-attitude", {"plant=\"kane\"", "t_final_s=25"}));
+  const Truth lab = RunToEnd(Config("sec6-attitude", With(kAllModels, {"t_final_s=25"})));
+  ::testing::Test::RecordProperty("yaw_deg", std::to_string(lab.yaw_rad / kDeg));
+  ::testing::Test::RecordProperty("ideal_yaw_deg", std::to_string(ideal.yaw_rad / kDeg));
+  EXPECT_LT(std::abs(lab.yaw_rad - ideal.yaw_rad), 1.0 * kDeg);
+  EXPECT_LT((lab.position_m - Eigen::Vector3d(0.0, 0.0, -1.0)).norm(), 0.02);
+}
+
+// C: with the thrust loss off, Delta_T_hat,z reaches 0.2 g to within 5%
+// (lambda_T = 0.1 1/s: 35 s is 3.5 time constants, 97% of the step).
+TEST(Sec6LabTest, UdeFindsTheUnmodelledMassWithAllModelsOn) {
+  const Truth end = RunToEnd(Config("sec6-uncertain-position",
+                                    With(kAllModels, {"plant=\"kane\"", "t_final_s=35",
+                                                      "actuators.thrust_loss_per_s=0"})));
+  const double weight_N = 0.2 * 9.81;
+  ::testing::Test::RecordProperty("delta_T_hat_z_N", std::to_string(end.delta_T_hat_N.z()));
+  EXPECT_NEAR(end.delta_T_hat_N.z(), weight_N, 0.05 * weight_N);
+}
+
+TEST(Sec6LabTest, KaneRefusesCableAttachmentBelowTheCm) {
+  const Experiment* e = ExperimentRegistry::Global().Find("sec6-attitude");
+  ConfigBuilder builder(e->DefaultConfig());
+  builder.Set("plant=\"kane\"");
+  builder.Set("attachment.below_cm_m=0.05");
+  const std::vector<std::string> problems = e->Validate(builder.config());
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_NE(problems[0].find("attachment.below_cm_m"), std::string::npos) << problems[0];
+  EXPECT_NE(problems[0].find("= 0.05 m needs plant = \"simbody\": the reduced (Kane) model ties each "
+                             "cable to the quad CM and cannot represent d_j != 0"),
+            std::string::npos)
+      << problems[0];
+}
+
+// The models' outputs land in the HDF5 file; a thrust limit just above the
+// hover share saturates after the position step, and the flags say so.
+TEST(Sec6LabTest, LabModelsAndSaturationAreLogged) {
+  const auto dir = std::filesystem::temp_directory_path() / ("slung_lab_" + std::to_string(getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string out = (dir / "lab.h5").string();
+  std::string command = std::string(SLUNG_EXECUTABLE) +
+                        " run sec6-position --force --t-final 10.5 --out " + out +
+                        " --set plant=\"kane\" --set actuators.max_thrust_N=20.5";
+  for (const auto& s : kAllModels) command += " --set " + s;
+  ASSERT_EQ(std::system((command + " 2>/dev/null").c_str()), 0) << command;
+  const Hdf5Reader file(out);
+  const std::vector<double> saturated = file.ReadDoubles("/actuators/thrust_saturated");
+  const std::vector<double> thrust = file.ReadDoubles("/actuators/thrust");
+  double flags = 0.0, max_thrust = 0.0;
+  for (double s : saturated) flags += s;
+  for (double f : thrust) max_thrust = std::max(max_thrust, f);
+  EXPECT_GT(flags, 0.0);
+  EXPECT_LE(max_thrust, 20.5 + 1e-9);
+  for (const char* path : {"/mocap/payload_position", "/mocap/dropped", "/imu/gyro_bias",
+                           "/imu/quad_angular_velocity", "/actuators/torque_saturated",
+                           "/px4_attitude/rate_setpoint", "/px4_attitude/torque"}) {
+    EXPECT_FALSE(file.ReadDoubles(path).empty()) << path;
+  }
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace slung::experiments::testing
