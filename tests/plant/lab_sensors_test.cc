@@ -6,6 +6,7 @@
 #include <functional>
 #include <memory>
 #include <stdexcept>
+#include <vector>
 
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
@@ -60,36 +61,52 @@ MotionCaptureConfig NoisyMocap() {
   return c;
 }
 
+// One pass over the samples: each measurement is drawn once and feeds every
+// quantity's statistics.
 TEST(MotionCaptureTest, NoiseMeanAndStdOnEveryQuantity) {
   const MotionCaptureLaw law(kQuads, NoisyMocap());
   const Eigen::VectorXd truth = MocapTruth(law, 0.0);
   const auto c = law.config();
-  auto channel = [&](int index) {
-    return [&, index](std::uint64_t k) { return law.Measure(truth, k)(index) - truth(index); };
+  using RowMajor = Eigen::Matrix<double, 3, 3, Eigen::RowMajor>;
+  const int quad3 = 18 + 4 * kQuads + 4 * 2;
+  struct Quantity {
+    const char* what;
+    double sigma;
+    std::function<double(const Eigen::VectorXd&)> error;
+    double sum = 0.0, sum2 = 0.0;
   };
-  ExpectGaussian(Measure(channel(1)), c.position_std_m, "payload y");
-  ExpectGaussian(Measure(channel(5)), c.velocity_std_mps, "payload v_z");
-  ExpectGaussian(Measure(channel(16)), c.rate_std_radps, "payload w_y");
-  ExpectGaussian(Measure(channel(18 + 3)), c.position_std_m, "cable tip r_2,y");
-  ExpectGaussian(Measure(channel(18 + 2 * kQuads)), c.velocity_std_mps, "cable tip velocity v_1,x");
-  // Attitude: the rotation vector of R_true^T R_measured, per axis.
-  ExpectGaussian(Measure([&](std::uint64_t k) {
-                   const Eigen::VectorXd m = law.Measure(truth, k);
-                   const Eigen::Matrix3d R = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(m.data() + 6);
-                   const Eigen::AngleAxisd aa(R);
-                   return (aa.angle() * aa.axis()).z();
-                 }),
-                 c.attitude_std_rad, "payload attitude z");
-  ExpectGaussian(Measure([&](std::uint64_t k) {
-                   const Eigen::VectorXd m = law.Measure(truth, k);
-                   const int at = 18 + 4 * kQuads + 4 * 2;
-                   const Eigen::Quaterniond q(m(at), m(at + 1), m(at + 2), m(at + 3));
-                   const Eigen::AngleAxisd aa(q);
-                   return (aa.angle() * aa.axis()).x();
-                 }),
-                 c.attitude_std_rad, "quad 3 attitude x");
-  const Stats drops = Measure([&](std::uint64_t k) { return law.Dropped(k) ? 1.0 : 0.0; });
-  EXPECT_NEAR(drops.mean, c.dropout_probability, 0.05 * c.dropout_probability);
+  std::vector<Quantity> quantities = {
+      {"payload y", c.position_std_m, [](const Eigen::VectorXd& m) { return m(1); }},
+      {"payload v_z", c.velocity_std_mps, [](const Eigen::VectorXd& m) { return m(5); }},
+      {"payload w_y", c.rate_std_radps, [](const Eigen::VectorXd& m) { return m(16); }},
+      {"cable tip r_2,y", c.position_std_m, [](const Eigen::VectorXd& m) { return m(18 + 3); }},
+      {"cable tip velocity v_1,x", c.velocity_std_mps,
+       [](const Eigen::VectorXd& m) { return m(18 + 2 * kQuads); }},
+      // Attitude: the rotation vector of R_true^T R_measured (R_true = I), per axis.
+      {"payload attitude z", c.attitude_std_rad,
+       [](const Eigen::VectorXd& m) {
+         const Eigen::AngleAxisd aa(Eigen::Matrix3d(Eigen::Map<const RowMajor>(m.data() + 6)));
+         return (aa.angle() * aa.axis()).z();
+       }},
+      {"quad 3 attitude x", c.attitude_std_rad, [quad3](const Eigen::VectorXd& m) {
+         const Eigen::AngleAxisd aa(Eigen::Quaterniond(m(quad3), m(quad3 + 1), m(quad3 + 2), m(quad3 + 3)));
+         return (aa.angle() * aa.axis()).x();
+       }}};
+  int drops = 0;
+  for (int k = 0; k < kSamples; ++k) {
+    const Eigen::VectorXd m = law.Measure(truth, k);
+    for (auto& q : quantities) {
+      const double e = q.error(m);
+      q.sum += e;
+      q.sum2 += e * e;
+    }
+    drops += law.Dropped(k) ? 1 : 0;
+  }
+  for (const auto& q : quantities) {
+    const double mean = q.sum / kSamples;
+    ExpectGaussian({mean, std::sqrt(q.sum2 / kSamples - mean * mean)}, q.sigma, q.what);
+  }
+  EXPECT_NEAR(static_cast<double>(drops) / kSamples, c.dropout_probability, 0.05 * c.dropout_probability);
 }
 
 // Runs the block's periodic update at t_k = kT with payload x = k, the way the
