@@ -95,7 +95,7 @@ void ParseActuators(const ConfigReader& r, const ScenarioConfig& scenario, LabCo
   a.time_constant_s = r.NonNegative("time_constant_s", a.time_constant_s, "s (0 = no lag)");
   a.thrust_loss_per_s = r.NonNegative("thrust_loss_per_s", a.thrust_loss_per_s, "1/s (0 = off)");
   const auto& d = scenario.description;
-  for (int j = 0; j < d.num_quads(); ++j) {
+  for (int j = 0; j < d.num_quads() && lab->actuators; ++j) {
     const double hover_N = (d.quads[j].mass_kg + d.payload_mass_kg / d.num_quads()) * d.gravity_mps2;
     if (a.max_thrust_N < hover_N || a.min_thrust_N > hover_N) {
       r.Problem("max_thrust_N", "= " + FormatNumber(a.max_thrust_N) + " N with min_thrust_N = " +

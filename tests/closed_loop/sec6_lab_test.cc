@@ -87,18 +87,36 @@ TEST(Sec6LabTest, UdeFindsTheUnmodelledMassWithAllModelsOn) {
   EXPECT_NEAR(end.delta_T_hat_N.z(), weight_N, 0.05 * weight_N);
 }
 
-TEST(Sec6LabTest, KaneRefusesCableAttachmentBelowTheCm) {
-  const Experiment* e = ExperimentRegistry::Global().Find("sec6-attitude");
+std::vector<std::string> Problems(const std::vector<std::string>& sets) {
+  const Experiment* e = ExperimentRegistry::Global().Find("sec6-position");
   ConfigBuilder builder(e->DefaultConfig());
-  builder.Set("plant=\"kane\"");
-  builder.Set("attachment.below_cm_m=0.05");
-  const std::vector<std::string> problems = e->Validate(builder.config());
+  for (const auto& s : sets) builder.Set(s);
+  return e->Validate(builder.config());
+}
+
+TEST(Sec6LabTest, KaneRefusesCableAttachmentBelowTheCm) {
+  const std::vector<std::string> problems = Problems({"plant=\"kane\"", "attachment.below_cm_m=0.05"});
   ASSERT_EQ(problems.size(), 1u);
   EXPECT_NE(problems[0].find("attachment.below_cm_m"), std::string::npos) << problems[0];
   EXPECT_NE(problems[0].find("= 0.05 m needs plant = \"simbody\": the reduced (Kane) model ties each "
                              "cable to the quad CM and cannot represent d_j != 0"),
             std::string::npos)
       << problems[0];
+}
+
+TEST(Sec6LabTest, LabKeysAreValidatedNamingKeyValueAndFix) {
+  EXPECT_EQ(Problems({"mocap.latency_samples=-2"}),
+            std::vector<std::string>{
+                "mocap.latency_samples: = -2 must be in [0, 1000] (whole samples of period_s)"});
+  EXPECT_EQ(Problems({"px4.enabled=true", "px4.period_s=0.003"}),
+            std::vector<std::string>{"px4.period_s: = 0.003 s must divide controller.period_s = "
+                                     "0.02 s (e.g. 0.004 for 0.02)"});
+  EXPECT_EQ(Problems({"actuators.enabled=true", "actuators.max_thrust_N=15"}),
+            std::vector<std::string>{
+                "actuators.max_thrust_N: = 15 N with min_thrust_N = 0 N excludes quadrotor 1's "
+                "hover share 20.2413 N; give min_thrust_N < hover share < max_thrust_N"});
+  // Off: the limits are not checked against the plant.
+  EXPECT_TRUE(Problems({"actuators.max_thrust_N=15"}).empty());
 }
 
 // The models' outputs land in the HDF5 file; a thrust limit just above the
