@@ -26,6 +26,10 @@ namespace slung::experiments {
 /// Substitution: the paper's quadrotors track their attitude with PX4; here
 /// the Eq. (20) tracker at 500 Hz does, as in Sec. V. Quad yaw ψ_j = 0, as in
 /// `sec5` (README "Findings").
+///
+/// The lab's motion capture, IMU, rotor actuators, PX4-like inner loop and
+/// cable attachment below the quad CM are available as the off-by-default
+/// [mocap], [imu], [actuators], [px4] and [attachment] tables (LabConfig).
 class Sec6Experiment final : public ClosedLoopExperiment {
  public:
   enum class Scenario { kPosition, kAttitude, kUncertainPosition, kUncertainAttitude };
