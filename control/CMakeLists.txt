@@ -14,6 +14,7 @@ add_library(slung_control
   attitude_tracker.cc
   stability/theorem1.cc
   stability/theorem1_report.cc
+  px4_attitude_controller.cc
 )
 target_include_directories(slung_control PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(slung_control PUBLIC slung_systems slung_plant Eigen3::Eigen)
