@@ -264,6 +264,7 @@ st::Theorem1Report CheckGains(const toml::table& config, std::vector<std::string
   for (const auto& p : all) {
     if (p.compare(0, kEq11Prefix.size(), kEq11Prefix) != 0) problems->push_back(p);
   }
+  if (!problems->empty()) return {};  // a refused configuration is not evaluated
   const auto& g = closed_loop.controller.gains;
   const double spread = std::max({AxisSpread(g.K0_Nspm), AxisSpread(g.k_v_per_s), AxisSpread(g.k_r_per_s)});
   st::Theorem1Report report = st::EvaluateTheorem1(MakeInputs(scenario, closed_loop, stability, 0));

@@ -57,7 +57,8 @@ CLI::App* AddCheckGainsCommand(CLI::App& app, CheckGainsOptions* options);
 int RunCheckGains(const CheckGainsOptions& options, std::ostream& out, std::ostream& err);
 
 /// Theorem 1 for an effective configuration. Configuration problems (other
-/// than Eq. (11), which become rows) are appended to `problems`.
+/// than Eq. (11), which become rows) are appended to `problems`; when there
+/// are any, nothing is evaluated and the report is empty.
 control::stability::Theorem1Report CheckGains(const toml::table& config,
                                               std::vector<std::string>* problems);
 
