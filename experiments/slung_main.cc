@@ -313,7 +313,7 @@ int SlungMain(int argc, char** argv) {
   CLI::App app{"slung: cooperative slung-load transport simulations"};
   app.require_subcommand(1);
   app.footer(
-      "Exit codes: 0 ok, 1 compare tolerance exceeded, 3 numerical failure, 64 usage, 65 bad configuration, 66 missing input "
+      "Exit codes: 0 ok, 1 compare tolerance exceeded or check-gains condition failed, 3 numerical failure, 64 usage, 65 bad configuration, 66 missing input "
       "file, 73 output exists (use --force), 74 I/O error, 130/143 interrupted by SIGINT/SIGTERM.");
 
   app.add_subcommand("list", "List the experiments");
