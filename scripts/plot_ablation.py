@@ -8,7 +8,9 @@ NAME.sec6-position.h5 per variant. From the true payload state (/plant):
   - test B: max over t >= 10 s of the x/y distance of x_p from x_t = (0, 0);
   - test A: the 2 % settling time of x_p,x after the 0.9 m step at 10 s (the
     last exit from |x_p,x - 0.6| <= 18 mm), and its change from `ideal`.
-Prints the README's Markdown table (ranked by the B deviation) and writes a
+A run that did not finish (status not "ok") is reported as diverging, with
+the first time a cable went slack. Prints the README's Markdown table
+(ranked by the B deviation) and writes a
 figure: (a) the B x/y deviation over time per variant, (b) the max
 deviations (log scale), (c) the A settling-time changes.
 """
@@ -30,6 +32,18 @@ def load(path):
     status = f.attrs["status"]
     status = status.decode() if isinstance(status, bytes) else str(status)
     return f["/plant/t"][()], f["/plant/payload_position"][()], status
+
+
+def divergence(path):
+    """None for a finished run; else (first time a cable is slack, last time)."""
+    f = h5py.File(path, "r")
+    status = f.attrs["status"]
+    status = status.decode() if isinstance(status, bytes) else str(status)
+    if status == "ok":
+        return None
+    t = f["/plant/t"][()]
+    slack = np.where(np.min(f["/plant/cable_taut"][()], axis=1) < 0.5)[0]
+    return (float(t[slack[0]]) if slack.size else float("nan"), float(t[-1]))
 
 
 def xy_deviation(path):
@@ -58,12 +72,17 @@ def main():
     fig, ax = plt.subplots(1, 3, figsize=(16, 5))
     for name, setting in variants:
         t, d, max_d, status_b = xy_deviation(os.path.join(run_dir, f"{name}.sec6-attitude.h5"))
-        ts, status_a = settling_time(os.path.join(run_dir, f"{name}.sec6-position.h5"))
+        path_a = os.path.join(run_dir, f"{name}.sec6-position.h5")
+        ts, status_a = settling_time(path_a)
+        div_b = divergence(os.path.join(run_dir, f"{name}.sec6-attitude.h5"))
+        div_a = divergence(path_a)
         for status in (status_b, status_a):
             if status != "ok":
                 print(f"warning: {name}: status '{status}'", file=sys.stderr)
-        rows.append({"name": name, "setting": setting, "max_d": max_d, "ts": ts})
-        ax[0].semilogy(t, np.maximum(d, 1e-9), label=name)
+        rows.append({"name": name, "setting": setting, "max_d": max_d, "ts": ts,
+                     "div_b": div_b, "div_a": div_a})
+        keep = t <= (div_b[0] if div_b else t[-1])
+        ax[0].semilogy(t[keep], np.maximum(d[keep], 1e-9), label=name + (" (diverges)" if div_b else ""))
     ideal_ts = next(r["ts"] for r in rows if r["name"] == "ideal")
     for r in rows:
         r["dts"] = r["ts"] - ideal_ts
@@ -71,11 +90,12 @@ def main():
     ax[0].axvline(STEP_S, color="grey", ls=":")
     ax[0].set(xlabel="t (s)", ylabel="|x_p,xy - x_t,xy| (m)", title="(a) test B: payload x/y deviation")
     ax[0].legend(fontsize=7, ncol=2)
-    names = [r["name"] for r in rows]
-    ax[1].barh(names, [max(r["max_d"], 1e-9) for r in rows], log=True)
+    stable = [r for r in rows if not r["div_b"]]
+    ax[1].barh([r["name"] for r in stable], [max(r["max_d"], 1e-9) for r in stable], log=True)
     ax[1].axvline(0.3, color="k", ls="--")
-    ax[1].set(xlabel="max x/y deviation after the step (m)", title="(b) test B, each model alone")
-    ax[2].barh(names, [r["dts"] for r in rows])
+    ax[1].set(xlabel="max x/y deviation after the step (m)", title="(b) test B (diverging runs left out)")
+    settled = [r for r in rows if not r["div_a"]]
+    ax[2].barh([r["name"] for r in settled], [r["dts"] for r in settled])
     ax[2].set(xlabel="change in 2 % settling time (s)", title=f"(c) test A (ideal: {ideal_ts:.1f} s)")
     for a in ax[1:]:
         a.invert_yaxis()
@@ -85,9 +105,12 @@ def main():
     print(figure)
     print("| effect | setting | max x/y deviation in B | change in settling time in A |")
     print("|---|---|---|---|")
-    for r in sorted(rows, key=lambda r: -r["max_d"]):
-        dev = f"{r['max_d'] * 1000:.3g} mm"
-        dts = "—" if r["name"] == "ideal" else f"{r['dts']:+.2f} s"
+    def diverged(div):
+        return f"diverges: a cable goes slack at t = {div[0]:.1f} s (run stopped at {div[1]:.1f} s)"
+
+    for r in sorted(rows, key=lambda r: (r["div_b"] is not None, -r["max_d"])):
+        dev = diverged(r["div_b"]) if r["div_b"] else f"{r['max_d'] * 1000:.3g} mm"
+        dts = diverged(r["div_a"]) if r["div_a"] else f"{r['dts']:+.2f} s"
         if r["name"] == "ideal":
             dts = f"(settles {r['ts']:.1f} s after the step)"
         print(f"| {r['name']} | {r['setting']} | {dev} | {dts} |")
