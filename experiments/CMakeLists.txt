@@ -24,6 +24,7 @@ add_library(slung_experiments OBJECT
   sec5_experiment.cc
   sec6_experiment.cc
   run_diagnostics.cc
+  stop_signals.cc
 )
 target_include_directories(slung_experiments PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # toml++ disables std::to_chars for floats on GCC (old GCC lacked it; GCC 12 has

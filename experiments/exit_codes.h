@@ -11,8 +11,10 @@ constexpr int kUsage = 64;            ///< EX_USAGE: bad command line.
 constexpr int kDataError = 65;        ///< EX_DATAERR: bad configuration value or key.
 constexpr int kNoInput = 66;          ///< EX_NOINPUT: a --config or inspected file is missing.
 constexpr int kSoftware = 70;         ///< EX_SOFTWARE: internal error (a bug).
+constexpr int kOutOfMemory = 71;      ///< EX_OSERR: out of memory; status "failed: OUT_OF_MEMORY".
 constexpr int kCannotCreate = 73;     ///< EX_CANTCREAT: the output exists (use --force).
 constexpr int kIoError = 74;          ///< EX_IOERR: the output cannot be written.
+constexpr int kSigHup = 129;          ///< 128 + SIGHUP.
 constexpr int kSigInt = 130;          ///< 128 + SIGINT.
 constexpr int kSigTerm = 143;         ///< 128 + SIGTERM.
 }  // namespace exit_code

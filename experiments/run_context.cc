@@ -4,6 +4,8 @@
 #include <cstdio>
 
 #include "exit_codes.h"
+#include "hdf5_error.h"
+#include "text_format.h"
 
 namespace slung::experiments {
 
@@ -23,16 +25,59 @@ void RunContext::ReportProgress(double time_s, double t_final_s) {
   reported_ = true;
   last_report_ = now;
   char line[160];
-  std::snprintf(line, sizeof(line), "[slung] t = %.3f / %.3f s (%5.1f %%), wall %.1f s\n", time_s,
-                t_final_s, t_final_s > 0 ? 100.0 * time_s / t_final_s : 100.0, wall_s);
+  // %g beyond 1e9 s: a fixed-point t_final_s = 1e308 would print 309 digits.
+  const char* format = t_final_s < 1e9 ? "[slung] t = %.3f / %.3f s (%5.1f %%), wall %.1f s\n"
+                                       : "[slung] t = %.6g / %.6g s (%5.1f %%), wall %.1f s\n";
+  std::snprintf(line, sizeof(line), format, time_s, t_final_s,
+                t_final_s > 0 ? 100.0 * time_s / t_final_s : 100.0, wall_s);
   *options_.progress << line << std::flush;
 }
 
+int RunContext::RunGuarded(const std::function<int()>& run) {
+  try {
+    return run();
+  } catch (const std::bad_alloc&) {
+    status_ = "failed: OUT_OF_MEMORY";
+    return exit_code::kOutOfMemory;
+  } catch (const Hdf5Error& e) {
+    const bool write = file_ && !file_->write_error().empty();
+    status_ = "failed: I/O error: " + (write ? file_->write_error() : std::string(e.what()));
+    return exit_code::kIoError;
+  } catch (const std::invalid_argument& e) {
+    status_ = std::string("failed: ") + e.what();
+    return exit_code::kDataError;
+  } catch (const std::exception& e) {
+    status_ = std::string("failed: internal error: ") + e.what();
+    return exit_code::kSoftware;
+  }
+}
+
 int RunContext::Simulate(Simulator* simulator, double t_final_s) {
+  if (stop_requested()) {
+    status_ = "interrupted";
+    const int signal = options_.stop_signal != nullptr ? options_.stop_signal->load() : 0;
+    return signal > 0 ? 128 + signal : exit_code::kSigInt;
+  }
+  if (file_) file_->Flush();  // the skeleton: a readable file before the first step
+  pending_status_.clear();
   simulator->set_stop_flag(options_.stop_flag);
   simulator->set_monitor([this, t_final_s](const Context& context, std::string* reason) {
     ReportProgress(context.get_time(), t_final_s);
-    if (file_) file_->MaybeFlush();
+    try {
+      if (file_) file_->MaybeFlush();
+    } catch (const Hdf5Error& e) {
+      pending_status_ = std::string("failed: I/O error: ") + e.what();
+      pending_code_ = exit_code::kIoError;
+      *reason = e.what();
+      return false;
+    }
+    if (options_.max_wall_s > 0.0 && ElapsedWallTime() > options_.max_wall_s) {
+      pending_status_ = "failed: WALL_LIMIT";
+      pending_code_ = exit_code::kNumericalFailure;
+      *reason = "the wall-time limit --max-wall-s " + FormatNumber(options_.max_wall_s) +
+                " s was reached at t = " + FormatNumber(context.get_time()) + " s";
+      return false;
+    }
     for (auto& monitor : monitors_) {
       if (!monitor(context, reason)) return false;
     }
@@ -55,6 +100,16 @@ int RunContext::Simulate(Simulator* simulator, double t_final_s) {
     case SimulatorStatus::Outcome::kFailed:
       status_ = result.ToString();
       code = exit_code::kNumericalFailure;
+      if (!pending_status_.empty()) {
+        status_ = pending_status_;
+        code = pending_code_;
+        if (options_.progress != nullptr) *options_.progress << "slung: " << result.message << "\n";
+      } else if (file_ && !file_->write_error().empty()) {
+        status_ = "failed: I/O error: " + file_->write_error();
+        code = exit_code::kIoError;
+      } else if (result.flag_name == "MONITOR" && result.message.rfind("DIVERGED: ", 0) == 0) {
+        status_ = "failed: " + result.message;
+      }
       break;
   }
   if (options_.timing && options_.report != nullptr) {

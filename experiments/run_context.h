@@ -2,6 +2,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <functional>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -28,6 +29,9 @@ class RunContext {
     /// The signal that set the stop flag (0 if none), for the exit code 128 + n.
     const std::atomic<int>* stop_signal = nullptr;
     bool timing = false;
+    /// Wall-time limit, s (0 = none): the run ends with status
+    /// "failed: WALL_LIMIT" and exit 3 once it has taken longer.
+    double max_wall_s = 0.0;
     std::ostream* progress = &std::cerr;
     std::ostream* report = &std::cout;
   };
@@ -46,10 +50,20 @@ class RunContext {
   /// RunDiagnostics); a monitor returning false fails the run with its reason.
   void AddMonitor(Simulator::Monitor monitor) { monitors_.push_back(std::move(monitor)); }
 
-  /// Advances `simulator` to `t_final_s` as described above; returns
-  /// 0 (reached t_final_s), 3 (numerical failure, status "failed: …") or
+  /// Advances `simulator` to `t_final_s` as described above, after flushing
+  /// the file's skeleton (every dataset created, no rows) so that even a run
+  /// stopped at once leaves a readable file. Returns 0 (reached t_final_s),
+  /// 3 (numerical failure, "failed: …"; a monitor reason starting with
+  /// "DIVERGED: " gives "failed: DIVERGED: …"; the wall limit gives
+  /// "failed: WALL_LIMIT"), 74 (a write failed, "failed: I/O error: …") or
   /// 128 + signal (stopped, status "interrupted").
   int Simulate(Simulator* simulator, double t_final_s);
+
+  /// Runs `run` (an Experiment::Run) and turns what it throws into a status
+  /// and an exit code: std::bad_alloc → "failed: OUT_OF_MEMORY" (71), a
+  /// write failure → "failed: I/O error: …" (74), std::invalid_argument →
+  /// "failed: …" (65), anything else → "failed: internal error: …" (70).
+  int RunGuarded(const std::function<int()>& run);
 
   /// Prints progress when at least 1 s passed since the last report and 2 s
   /// since the run started.
@@ -63,6 +77,8 @@ class RunContext {
   Options options_;
   std::string status_ = "ok";
   std::vector<Simulator::Monitor> monitors_;
+  std::string pending_status_;  ///< set by a check that stopped the run.
+  int pending_code_ = 0;
   std::chrono::steady_clock::time_point start_;
   std::chrono::steady_clock::time_point last_report_;
   bool reported_ = false;

@@ -1,8 +1,6 @@
 #include "slung_main.h"
 
-#include <atomic>
 #include <cmath>
-#include <csignal>
 #include <cstdint>
 #include <filesystem>
 #include <iostream>
@@ -20,44 +18,11 @@
 #include "hdf5_inspector.h"
 #include "plant_comparison.h"
 #include "run_context.h"
+#include "stop_signals.h"
 
 namespace slung::experiments {
 
 namespace {
-
-std::atomic<bool> g_stop_requested{false};
-std::atomic<int> g_stop_signal{0};
-static_assert(std::atomic<bool>::is_always_lock_free, "the stop flag must be signal-safe");
-static_assert(std::atomic<int>::is_always_lock_free, "the stop signal must be signal-safe");
-
-extern "C" void HandleStopSignal(int signal) {
-  g_stop_signal.store(signal);
-  g_stop_requested.store(true);
-}
-
-// Installs SIGINT/SIGTERM handlers for its lifetime; a second signal gets the
-// default action (SA_RESETHAND), so a stuck run can still be killed.
-class StopSignalScope {
- public:
-  StopSignalScope() {
-    struct sigaction action {};
-    action.sa_handler = HandleStopSignal;
-    sigemptyset(&action.sa_mask);
-    action.sa_flags = SA_RESETHAND;
-    sigaction(SIGINT, &action, &old_int_);
-    sigaction(SIGTERM, &action, &old_term_);
-  }
-  ~StopSignalScope() {
-    sigaction(SIGINT, &old_int_, nullptr);
-    sigaction(SIGTERM, &old_term_, nullptr);
-  }
-  StopSignalScope(const StopSignalScope&) = delete;
-  StopSignalScope& operator=(const StopSignalScope&) = delete;
-
- private:
-  struct sigaction old_int_ {};
-  struct sigaction old_term_ {};
-};
 
 std::string ShellQuote(const std::string& arg) {
   if (!arg.empty() && arg.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
@@ -130,17 +95,21 @@ int BuildConfig(const ConfigOptions& options, const Experiment** experiment, tom
   return exit_code::kOk;
 }
 
-// Refuses an existing output (without --force) or a missing directory.
+// Refuses an existing output (without --force), a target that is not a
+// regular file, or a missing directory, before anything runs.
 int CheckOutput(const std::string& out, bool force) {
   std::error_code ec;
-  const std::string partial = out + ".partial";
-  if (!force) {
-    for (const std::string& p : {out, partial}) {
-      if (std::filesystem::exists(p, ec)) {
-        std::cerr << "slung: output '" << p
-                  << "' already exists; pass --force to overwrite it or choose another --out\n";
-        return exit_code::kCannotCreate;
-      }
+  const std::string partial = Hdf5File::PartialPathFor(out);
+  for (const std::string& p : {out, partial}) {
+    if (const std::string kind = Hdf5File::NonRegularKind(p); !kind.empty()) {
+      std::cerr << "slung: output '" << p << "' is " << kind
+                << "; slung replaces only regular files: choose another --out\n";
+      return exit_code::kCannotCreate;
+    }
+    if (!force && std::filesystem::exists(p, ec)) {
+      std::cerr << "slung: output '" << p
+                << "' already exists; pass --force to overwrite it or choose another --out\n";
+      return exit_code::kCannotCreate;
     }
   }
   const std::filesystem::path parent = std::filesystem::path(out).parent_path();
@@ -154,7 +123,8 @@ int CheckOutput(const std::string& out, bool force) {
 
 // Runs a validated configuration into `out`.
 int RunConfig(const Experiment* experiment, const toml::table& config, const std::string& out,
-              bool force, bool timing, const std::string& command_line) {
+              bool force, bool timing, const std::string& command_line, double max_wall_s = 0.0) {
+  if (StopSignals::requested()) return StopSignals::ExitCode();  // stopped before any file
   std::shared_ptr<Hdf5File> file;
   try {
     file = std::make_shared<Hdf5File>(out, force);
@@ -164,39 +134,28 @@ int RunConfig(const Experiment* experiment, const toml::table& config, const std
       file->SetAttribute("seed", *seed);
     }
     file->WriteText("/config", ToTomlText(config));
+    file->Flush();
+  } catch (const Hdf5FileBusy& e) {
+    std::cerr << "slung: " << e.what() << "\n";
+    return exit_code::kCannotCreate;
   } catch (const std::exception& e) {
     std::cerr << "slung: cannot write '" << out << "': " << e.what() << "\n";
     return exit_code::kIoError;
   }
 
-  g_stop_requested.store(false);
-  g_stop_signal.store(0);
   RunContext::Options run_options;
-  run_options.stop_flag = &g_stop_requested;
-  run_options.stop_signal = &g_stop_signal;
+  run_options.stop_flag = StopSignals::flag();
+  run_options.stop_signal = StopSignals::signal();
   run_options.timing = timing;
+  run_options.max_wall_s = max_wall_s;
   RunContext context(file, run_options);
-  int code = exit_code::kOk;
-  {
-    StopSignalScope signals;
-    try {
-      code = experiment->Run(config, context);
-    } catch (const std::invalid_argument& e) {
-      context.set_status(std::string("failed: ") + e.what());
-      code = exit_code::kDataError;
-    } catch (const Hdf5Error& e) {
-      context.set_status(std::string("failed: ") + e.what());
-      code = exit_code::kIoError;
-    } catch (const std::exception& e) {
-      context.set_status(std::string("failed: internal error: ") + e.what());
-      code = exit_code::kSoftware;
-    }
-  }
+  int code = context.RunGuarded([&] { return experiment->Run(config, context); });
   try {
     file->Close(context.status());
   } catch (const std::exception& e) {
+    std::cerr << "slung: " << context.status() << "\n";
     std::cerr << "slung: cannot finish '" << out << "': " << e.what() << "\n";
-    return exit_code::kIoError;
+    return code == exit_code::kOk || code == exit_code::kNumericalFailure ? exit_code::kIoError : code;
   }
   if (code != exit_code::kOk) {
     std::cerr << "slung: " << context.status() << "\n";
@@ -206,12 +165,13 @@ int RunConfig(const Experiment* experiment, const toml::table& config, const std
 }
 
 int RunExperiment(const ConfigOptions& options, const std::string& out, bool force, bool timing,
-                  const std::string& command_line) {
+                  const std::string& command_line, double max_wall_s) {
+  StopSignals::Install();
   const Experiment* experiment = nullptr;
   toml::table config;
   if (int code = BuildConfig(options, &experiment, &config); code != exit_code::kOk) return code;
   if (int code = CheckOutput(out, force); code != exit_code::kOk) return code;
-  return RunConfig(experiment, config, out, force, timing, command_line);
+  return RunConfig(experiment, config, out, force, timing, command_line, max_wall_s);
 }
 
 struct CompareTolerances {
@@ -226,6 +186,7 @@ struct CompareTolerances {
 // and writes both trajectories and their deviations into `out`.
 int Compare(const ConfigOptions& options, const std::string& out, bool force, bool timing,
             const CompareTolerances& tol, const std::string& command_line) {
+  StopSignals::Install();
   const Experiment* experiment = nullptr;
   toml::table config;
   if (int code = BuildConfig(options, &experiment, &config); code != exit_code::kOk) return code;
@@ -287,8 +248,8 @@ int Inspect(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) {
     std::string hint;
-    if (std::filesystem::exists(path + ".partial", ec)) {
-      hint = "; '" + path + ".partial' exists (an incomplete run): inspect that";
+    if (const std::string partial = Hdf5File::PartialPathFor(path); std::filesystem::exists(partial, ec)) {
+      hint = "; '" + partial + "' exists (an incomplete run): inspect that";
     }
     std::cerr << "slung: file '" << path << "' does not exist" << hint << "\n";
     return exit_code::kNoInput;
@@ -313,7 +274,8 @@ int SlungMain(int argc, char** argv) {
   app.require_subcommand(1);
   app.footer(
       "Exit codes: 0 ok, 1 compare tolerance exceeded, 3 numerical failure, 64 usage, 65 bad configuration, 66 missing input "
-      "file, 73 output exists (use --force), 74 I/O error, 130/143 interrupted by SIGINT/SIGTERM.");
+      "file, 70 internal error, 71 out of memory, 73 output exists (use --force), 74 I/O error, "
+      "129/130/143 interrupted by SIGHUP/SIGINT/SIGTERM.");
 
   app.add_subcommand("list", "List the experiments");
 
@@ -334,6 +296,10 @@ int SlungMain(int argc, char** argv) {
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   run->add_flag("--force", force, "Overwrite an existing output");
   run->add_flag("--timing", timing, "Print simulator statistics as key: value lines");
+  double max_wall_s = 0.0;
+  run->add_option("--max-wall-s", max_wall_s,
+                  "Stop after this much wall time, s: status 'failed: WALL_LIMIT', exit 3")
+      ->check(CLI::Range(1e-3, 1e9));
 
   ConfigOptions compare_options;
   std::string compare_out;
@@ -390,7 +356,7 @@ int SlungMain(int argc, char** argv) {
     std::cout << ToTomlText(config);
     return exit_code::kOk;
   }
-  if (app.got_subcommand(run)) return RunExperiment(run_options, out, force, timing, command_line);
+  if (app.got_subcommand(run)) return RunExperiment(run_options, out, force, timing, command_line, max_wall_s);
   if (app.got_subcommand(compare)) {
     return Compare(compare_options, compare_out, compare_force, compare_timing, tolerances, command_line);
   }

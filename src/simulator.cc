@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <new>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
@@ -434,6 +435,8 @@ SimulatorStatus Simulator::AdvanceTo(double boundary_time_s) {
       }
       if (!check_after_step(&status)) return finish(status);
     }
+  } catch (const std::bad_alloc&) {
+    throw;  // out of memory is not a numerical failure: the caller reports it
   } catch (const std::exception& e) {
     status.outcome = SimulatorStatus::Outcome::kFailed;
     status.flag_name = "EXCEPTION";

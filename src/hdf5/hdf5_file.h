@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cstdint>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -12,10 +13,21 @@
 
 namespace slung {
 
+/// Another process is writing the same output (its `.partial` is locked).
+class Hdf5FileBusy : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 /// A crash-safe HDF5 trajectory file.
 ///
-/// The file is written as `<path>.partial` and renamed to `<path>` only by
-/// Close(), after the root attribute `status` is written. A run that crashes
+/// The file is written as `<path>.partial` (PartialPathFor: a shorter name
+/// when that would exceed NAME_MAX) and renamed to `<path>` only by Close(),
+/// after the root attribute `status` is written. The `.partial` is created
+/// exclusively and held under flock(LOCK_EX) for the file's lifetime, so two
+/// runs never write one file; Close() refuses to rename when the `.partial`
+/// was removed or replaced meanwhile. Only a regular file (or nothing) is ever
+/// replaced: a device, FIFO, directory or symbolic link at `<path>` is refused. A run that crashes
 /// or is killed therefore never leaves a file under the final name; whatever
 /// was flushed stays readable in the `.partial` file (`slung inspect` reports
 /// it). Buffered rows and HDF5 metadata are flushed (H5Fflush) at least every
@@ -36,11 +48,20 @@ class Hdf5File {
   /// when `<path>` or `<path>.partial` exists (nothing on disk is touched).
   /// Throws Hdf5Error when the file cannot be created (e.g. the directory is
   /// missing or not writable).
+  /// Throws Hdf5FileBusy when another process holds the `.partial`, and
+  /// std::invalid_argument when `<path>` or the `.partial` is not a regular file.
   explicit Hdf5File(std::string path, bool overwrite = false);
   /// Closes handles without renaming: an unclosed file stays `.partial`.
   ~Hdf5File();
   Hdf5File(const Hdf5File&) = delete;
   Hdf5File& operator=(const Hdf5File&) = delete;
+
+  /// `<path>.partial`, or, when its file name would exceed NAME_MAX, the
+  /// first 200 characters of the name, a hash of the whole name and `.partial`.
+  static std::string PartialPathFor(const std::string& path);
+  /// "" when `path` is absent or a regular file; otherwise what it is
+  /// ("a directory", "a character device", "a FIFO", …).
+  static std::string NonRegularKind(const std::string& path);
 
   const std::string& path() const { return path_; }
   const std::string& partial_path() const { return partial_path_; }
@@ -63,23 +84,40 @@ class Hdf5File {
   Hdf5TimeSeries& CreateTimeSeries(const std::string& dataset_path, const SignalInfo& info,
                                    const std::string& time_path);
 
-  /// Writes all buffered rows and flushes HDF5 to disk.
+  /// Writes all buffered rows and flushes HDF5 to disk. A write failure
+  /// throws Hdf5Error naming the file and the errno, and is remembered.
   void Flush();
+  /// The first write failure seen ("" when none): later failures of the
+  /// same file are consequences of it.
+  const std::string& write_error() const { return write_error_; }
   /// Flush() when at least flush_interval_s of wall time passed since the last one.
   void MaybeFlush();
   void set_flush_interval_s(double seconds) { flush_interval_s_ = seconds; }
   long num_flushes() const { return num_flushes_; }
 
   /// Writes `status`, flushes, closes and renames `<path>.partial` → `<path>`.
-  /// Throws Hdf5Error (file stays `.partial`) on failure. Idempotent: a
-  /// second call does nothing.
+  /// After a write failure (now or earlier) it keeps what reached the disk,
+  /// writes status "failed: I/O error: …" and renames when that still fits
+  /// (Flush refuses writes that would not leave room for it), and throws
+  /// Hdf5Error naming the file, the errno and where the data are. Other
+  /// failures throw with the file left `.partial`. Idempotent.
   void Close(const std::string& status);
 
  private:
   void CheckOpen(const std::string& what) const;
+  void OpenLocked(bool overwrite);
+  void Preflight(std::size_t raw_bytes);
+  void Abandon();
+  void RepairEndOfFile() const;
+  bool WriteStatusAfterFailure(const std::string& status);
+  [[noreturn]] void CloseAfterWriteFailure();
+  void RecordWriteError(const std::string& what, int error_number);
+  [[noreturn]] void ThrowWriteError(const std::string& what, int error_number);
 
   std::string path_;
   std::string partial_path_;
+  int lock_fd_ = -1;
+  std::string write_error_;
   Hdf5Handle file_;
   std::vector<std::unique_ptr<Hdf5TimeSeries>> series_;
   double flush_interval_s_ = 1.0;

@@ -1,6 +1,7 @@
 #include "hdf5_time_series.h"
 
 #include <algorithm>
+#include <cerrno>
 #include <stdexcept>
 
 #include "hdf5_attributes.h"
@@ -37,8 +38,13 @@ Hdf5TimeSeries::Hdf5TimeSeries(hid_t file, std::string path, SignalInfo info, st
   CheckHdf5(H5Pset_deflate(dcpl.get(), 4), "H5Pset_deflate(" + path_ + ")");
   Hdf5Handle lcpl(H5Pcreate(H5P_LINK_CREATE), H5Pclose, "H5Pcreate(link create)");
   CheckHdf5(H5Pset_create_intermediate_group(lcpl.get(), 1), "H5Pset_create_intermediate_group");
+  // No chunk cache: every H5Dwrite reaches the file at once, so the bytes
+  // awaiting a write are exactly those buffered here (see set_write_guard).
+  Hdf5Handle dapl(H5Pcreate(H5P_DATASET_ACCESS), H5Pclose, "H5Pcreate(dataset access)");
+  CheckHdf5(H5Pset_chunk_cache(dapl.get(), H5D_CHUNK_CACHE_NSLOTS_DEFAULT, 0, 1.0),
+            "H5Pset_chunk_cache(" + path_ + ")");
   dataset_ = Hdf5Handle(H5Dcreate2(file, path_.c_str(), H5T_IEEE_F64LE, space.get(), lcpl.get(),
-                                   dcpl.get(), H5P_DEFAULT),
+                                   dcpl.get(), dapl.get()),
                         H5Dclose, "H5Dcreate2(" + path_ + ")");
   WriteStringAttribute(dataset_.get(), "units", info_.units);
   WriteStringAttribute(dataset_.get(), "frame", info_.frame);
@@ -52,11 +58,19 @@ void Hdf5TimeSeries::Append(const double* row) {
     throw std::logic_error("Hdf5TimeSeries '" + path_ + "': Append after the file was closed");
   }
   buffer_.insert(buffer_.end(), row, row + row_size_);
-  if (buffered_rows() >= chunk_rows_) Flush();
+  if (buffered_rows() < chunk_rows_) return;
+  errno = 0;
+  try {
+    Flush();
+  } catch (const Hdf5Error& e) {
+    if (on_write_error_) on_write_error_(e.what(), errno);
+    throw;
+  }
 }
 
 void Hdf5TimeSeries::Flush() {
   if (!dataset_ || buffer_.empty()) return;
+  if (guard_) guard_(buffered_bytes());
   const std::int64_t n = buffered_rows();
   std::vector<hsize_t> new_dims{static_cast<hsize_t>(written_rows_ + n)};
   std::vector<hsize_t> start{static_cast<hsize_t>(written_rows_)};

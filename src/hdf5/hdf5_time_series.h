@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -41,10 +42,31 @@ class Hdf5TimeSeries {
 
   /// Writes buffered rows to the file (not an H5Fflush).
   void Flush();
+
+  /// Called with the failing operation and errno when a write inside Append
+  /// fails (before the Hdf5Error propagates), so the owning file learns of it.
+  /// Called with the raw bytes about to be written before every write, so
+  /// the owning file can refuse (throw) a write that would not fit.
+  /// Drops the buffered rows and closes the dataset without writing (after a
+  /// write failure).
+  void Discard() {
+    buffer_.clear();
+    dataset_.reset();
+  }
+
+  void set_write_guard(std::function<void(std::size_t)> guard) { guard_ = std::move(guard); }
+  /// Bytes buffered and not yet written.
+  std::size_t buffered_bytes() const { return buffer_.size() * sizeof(double); }
+
+  void set_write_error_handler(std::function<void(const std::string&, int)> handler) {
+    on_write_error_ = std::move(handler);
+  }
   /// Flushes and releases the dataset; later Appends throw.
   void Close();
 
  private:
+  std::function<void(const std::string&, int)> on_write_error_;
+  std::function<void(std::size_t)> guard_;
   std::int64_t buffered_rows() const {
     return static_cast<std::int64_t>(buffer_.size()) / row_size_;
   }
