@@ -6,6 +6,7 @@
 add_library(slung_experiments OBJECT
   experiment_registry.cc
   config_builder.cc
+  toml_bounds.cc
   run_context.cc
   slung_main.cc
   simbody_pendulum.cc
@@ -25,6 +26,8 @@ add_library(slung_experiments OBJECT
   sec6_experiment.cc
   run_diagnostics.cc
   stop_signals.cc
+  monitor_limits.cc
+  sanity_monitor.cc
 )
 target_include_directories(slung_experiments PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # toml++ disables std::to_chars for floats on GCC (old GCC lacked it; GCC 12 has

@@ -7,6 +7,11 @@
 #include <iterator>
 #include <sstream>
 
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "toml_bounds.h"
+
 namespace slung::experiments {
 
 namespace {
@@ -22,6 +27,13 @@ std::string Where(const std::string& source, const toml::node& node, bool lines)
   const auto& begin = node.source().begin;
   if (!lines || begin.line == 0) return source;
   return source + ":" + std::to_string(begin.line);
+}
+
+// A value quoted in a message: long values are cut, so one bad --set cannot
+// produce a message of megabytes.
+std::string Short(const std::string& text) {
+  constexpr std::size_t kMax = 120;
+  return text.size() <= kMax ? text : text.substr(0, kMax) + " ... (" + std::to_string(text.size()) + " characters)";
 }
 
 std::string Article(const std::string& noun) {
@@ -118,19 +130,32 @@ std::vector<std::string> LeafKeyPaths(const toml::table& table, const std::strin
 ConfigBuilder::ConfigBuilder(toml::table defaults) : config_(std::move(defaults)) {}
 
 void ConfigBuilder::MergeFile(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) {
+  // stat, not lstat: a symbolic link or /dev/fd/N (process substitution) names its target.
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) {
     throw ConfigFileNotFound("config file '" + path + "' does not exist; check the --config path");
+  }
+  if (S_ISDIR(st.st_mode)) {
+    throw ConfigFileNotFound("config file '" + path + "' is a directory; give a TOML file");
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
-    errors_.push_back(path + ": cannot be read (permissions?); check the --config path");
-    return;
+    throw ConfigFileNotFound("config file '" + path + "' cannot be read (" +
+                             (::access(path.c_str(), R_OK) != 0 ? "permission denied" : "open failed") +
+                             "); check its permissions");
   }
-  MergeText(std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>()), path);
+  // Read at most one byte past the limit (a FIFO or a device may never end).
+  std::string text(kMaxConfigBytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  MergeText(text, path);
 }
 
 void ConfigBuilder::MergeText(const std::string& text, const std::string& source) {
+  if (const std::string problem = CheckTomlBounds(text); !problem.empty()) {
+    errors_.push_back(source + ":" + problem);
+    return;
+  }
   for (std::size_t i = 0; i < text.size(); ++i) {
     const auto byte = static_cast<unsigned char>(text[i]);
     if (byte != 0 && byte < 0x80) continue;
@@ -170,10 +195,10 @@ void ConfigBuilder::MergeInto(toml::table& target, const toml::table& overrides,
       continue;
     }
     if (!Compatible(*existing, value)) {
-      errors_.push_back(Where(source, value, lines) + ": key '" + path + "' = " + TomlValueText(value) +
+      errors_.push_back(Where(source, value, lines) + ": key '" + path + "' = " + Short(TomlValueText(value)) +
                         " is " + Article(TomlTypeName(value.type())) + "; expected " +
                         Article(TomlTypeName(existing->type())) + " like the default " + path + " = " +
-                        TomlValueText(*existing));
+                        Short(TomlValueText(*existing)));
       continue;
     }
     if (auto* sub = existing->as_table()) {
@@ -184,10 +209,17 @@ void ConfigBuilder::MergeInto(toml::table& target, const toml::table& overrides,
       const auto* like = existing->as_array();
       if (!like->empty()) {
         bool ok = true;
+        int reported = 0;
         for (size_t i = 0; i < array->size(); ++i) {
+          if (!Compatible(*like->get(0), *array->get(i)) && ++reported > 3) {
+            errors_.push_back(Where(source, value, lines) + ": key '" + path +
+                              "': more elements of the wrong type follow");
+            ok = false;
+            break;
+          }
           if (!Compatible(*like->get(0), *array->get(i))) {
             errors_.push_back(Where(source, value, lines) + ": key '" + path + "[" +
-                              std::to_string(i + 1) + "]' = " + TomlValueText(*array->get(i)) +
+                              std::to_string(i + 1) + "]' = " + Short(TomlValueText(*array->get(i))) +
                               " is " + Article(TomlTypeName(array->get(i)->type())) +
                               "; expected " + Article(TomlTypeName(like->get(0)->type())));
             ok = false;
@@ -259,6 +291,20 @@ void ConfigBuilder::Set(const std::string& assignment, const std::string& source
     const auto byte = static_cast<unsigned char>(c);
     if (byte == 0 || byte >= 0x80) {
       errors_.push_back(where + ": non-ASCII text is not allowed in --set; use ASCII");
+      return;
+    }
+  }
+  if (const std::string problem = CheckTomlBounds(assignment); !problem.empty()) {
+    errors_.push_back(where + ": " + problem.substr(problem.find(' ') + 1));
+    return;
+  }
+  const std::string digits = text.substr(text[0] == '-' || text[0] == '+' ? 1 : 0);
+  if (!digits.empty() && digits.size() < 40 && digits.find_first_not_of("0123456789_") == std::string::npos) {
+    try {
+      (void)toml::parse("value = " + text);
+    } catch (const toml::parse_error&) {
+      errors_.push_back(where + ": " + text + " is outside the 64-bit integer range (at most " +
+                        "9223372036854775807); give a smaller integer");
       return;
     }
   }

@@ -4,6 +4,7 @@
 #include "experiment_registry.h"
 #include "run_context.h"
 #include "run_diagnostics.h"
+#include "sanity_monitor.h"
 #include "simulator.h"
 #include "slung_load_diagram.h"
 #include "slung_load_signals.h"
@@ -44,6 +45,7 @@ int HoverPerturbedExperiment::Run(const toml::table& config, RunContext& context
   const auto& d = scenario.description;
   const int n = d.num_quads();
 
+  WarnIfLargeOutput(scenario, std::cerr);
   DiagramBuilder builder;
   Hdf5LoggerBuilder logs(context.file());
   const SlungLoadParts parts = AddSlungLoadParts(scenario, &builder, &logs);
@@ -64,6 +66,8 @@ int HoverPerturbedExperiment::Run(const toml::table& config, RunContext& context
   SetInitialState(scenario, *diagram, *parts.plant, &simulator.get_mutable_context());
   RunDiagnostics diagnostics(*diagram, *parts.plant, nullptr, context.file());
   context.AddMonitor([&](const Context& c, std::string* reason) { return diagnostics.Check(c, reason); });
+  SanityMonitor sanity(*diagram, *parts.plant, scenario.monitors, &simulator);
+  context.AddMonitor([&](const Context& c, std::string* reason) { return sanity.Check(c, reason); });
   return context.Simulate(&simulator, scenario.t_final_s);
 }
 

@@ -6,6 +6,30 @@
 
 namespace slung::experiments {
 
+RunSizeEstimate EstimateRunSize(int num_quads, double t_final_s, double log_period_s) {
+  RunSizeEstimate e;
+  e.rows = std::floor(t_final_s / log_period_s) + 1.0;
+  e.values_per_row = 37.0 + 32.0 * num_quads;  // /plant + /disturbance + time axes
+  e.file_bytes = e.rows * e.values_per_row * 8.0;
+  e.memory_bytes = 50e6 + 0.35e6 * num_quads;
+  return e;
+}
+
+std::string RunSizeEstimate::Describe() const {
+  return FormatNumber(rows) + " rows x " + FormatNumber(values_per_row) + " values (about " +
+         FormatNumber(std::round(file_bytes / 1e6)) + " MB uncompressed, " +
+         FormatNumber(std::round(memory_bytes / 1e6)) + " MB of memory)";
+}
+
+void WarnIfLargeOutput(const ScenarioConfig& scenario, std::ostream& out) {
+  const RunSizeEstimate e = EstimateRunSize(scenario.description.num_quads(), scenario.t_final_s,
+                                            scenario.log_period_s);
+  if (e.file_bytes > kWarnLoggedBytes) {
+    out << "slung: warning: this run logs " << e.Describe()
+        << "; raise log_period_s for a smaller file\n";
+  }
+}
+
 toml::array TomlArray(const Eigen::VectorXd& v) {
   toml::array a;
   for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(v(i));
@@ -94,6 +118,7 @@ toml::table DefaultScenarioTable(bool with_disturbances) {
                        {"gust_force_N", TomlArray(p.gust_force_I_N)},
                        {"gust_on_s", p.gust_on_s},
                        {"gust_off_s", p.gust_off_s}});
+  t.insert("monitors", DefaultMonitorsTable());
   t.insert("noise", toml::table{{"mode", with_disturbances ? "force" : "off"},
                                 {"force_std_N", 0.1},
                                 {"power_m2ps4_per_Hz", 1e-6},
@@ -234,6 +259,20 @@ ScenarioConfig ParseScenario(const toml::table& table, std::vector<std::string>*
   c.noise_force_std_N = noise.NonNegative("force_std_N", c.noise_force_std_N, "N");
   c.noise_power_m2ps4_per_Hz = noise.NonNegative("power_m2ps4_per_Hz", c.noise_power_m2ps4_per_Hz, "(m/s^2)^2/Hz");
   c.noise_sample_period_s = noise.Period("sample_period_s", c.noise_sample_period_s);
+  c.monitors = ParseMonitors(root.Table("monitors"));
+
+  const RunSizeEstimate size = EstimateRunSize(n, c.t_final_s, c.log_period_s);
+  if (n > kMaxQuadrotors) {
+    root.Problem("quadrotor", std::to_string(n) + " [[quadrotor]] tables; at most " +
+                                  std::to_string(kMaxQuadrotors) + " are supported (this run would need " +
+                                  size.Describe() + ")");
+  }
+  if (size.rows * size.values_per_row > kMaxLoggedValues) {
+    root.Problem("log_period_s", "= " + FormatNumber(c.log_period_s) + " s with t_final_s = " +
+                                     FormatNumber(c.t_final_s) + " s logs " + size.Describe() +
+                                     "; at most " + FormatNumber(kMaxLoggedValues) +
+                                     " values are allowed: raise log_period_s or shorten t_final_s");
+  }
   return c;
 }
 

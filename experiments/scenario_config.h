@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -8,6 +9,7 @@
 
 #include "config_reader.h"
 #include "disturbance_source.h"
+#include "monitor_limits.h"
 #include "simulator_config.h"
 #include "slung_load_description.h"
 
@@ -35,10 +37,30 @@ struct ScenarioConfig {
   double t_final_s = 100.0;
   double log_period_s = 0.01;
   SimulatorConfig simulator;
+  MonitorLimits monitors;
 
   /// Per-channel noise σ (3 payload + 3 per quad), N, for the chosen mode.
   Eigen::VectorXd NoiseStdDev() const;
 };
+
+/// Size bounds, refused at validation: runs beyond them would exhaust
+/// memory or disk long before they produced anything useful.
+constexpr int kMaxQuadrotors = 64;
+constexpr double kMaxLoggedValues = 1e9;        ///< rows x values per row of /plant (8 GB raw).
+constexpr double kWarnLoggedBytes = 256e6;      ///< a warning on stderr above this raw size.
+
+/// Rough output size of a scenario: /plant and /disturbance rows x values.
+struct RunSizeEstimate {
+  double rows = 0.0;
+  double values_per_row = 0.0;
+  double file_bytes = 0.0;    ///< uncompressed float64 (the file is usually 2-5x smaller).
+  double memory_bytes = 0.0;  ///< about 50 MB plus 0.35 MB per quadrotor (Simbody plant).
+  std::string Describe() const;
+};
+RunSizeEstimate EstimateRunSize(int num_quads, double t_final_s, double log_period_s);
+
+/// Prints a warning on `out` when the scenario will write more than kWarnLoggedBytes.
+void WarnIfLargeOutput(const ScenarioConfig& scenario, std::ostream& out);
 
 /// A TOML array of the vector's components (for default tables).
 toml::array TomlArray(const Eigen::VectorXd& v);
