@@ -40,15 +40,15 @@ double SanityMonitor::InputPower(const Context& pc) const {
 }
 
 bool SanityMonitor::CheckStall(double t, std::string* reason) {
-  const long steps = simulator_ != nullptr ? simulator_->statistics().steps : 0;
-  if (limits_.stall_window_s > 0.0 && limits_.min_mean_step_s > 0.0 && simulator_ != nullptr) {
+  const long steps = ++checks_;
+  if (limits_.stall_window_s > 0.0 && limits_.min_mean_step_s > 0.0) {
     if (t - window_t_ >= limits_.stall_window_s) {
       window_t_ = t;
       window_steps_ = steps;
     }
     const long taken = steps - window_steps_;
     if (taken >= kStallMinSteps && (t - window_t_) / static_cast<double>(taken) < limits_.min_mean_step_s) {
-      *reason = Diverged("stall: the mean step over the last " + std::to_string(taken) + " steps is " +
+      *reason = Diverged("stall: the mean step over the last " + std::to_string(taken) + " steps and events is " +
                              FormatNumber((t - window_t_) / static_cast<double>(taken)) + " s < " +
                              FormatNumber(limits_.min_mean_step_s) + " s",
                          t, "min_mean_step_s");
@@ -85,7 +85,7 @@ bool SanityMonitor::Check(const Context& root, std::string* reason) {
     energy0_J_ = energy;
     last_t_ = window_t_ = wall_window_t_ = t;
     last_power_W_ = power;
-    window_steps_ = simulator_ != nullptr ? simulator_->statistics().steps : 0;
+    window_steps_ = checks_;
     wall_window_start_ = std::chrono::steady_clock::now();
   }
   work_J_ += 0.5 * (last_power_W_ + power) * (t - last_t_);

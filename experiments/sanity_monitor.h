@@ -20,12 +20,12 @@ namespace slung::experiments {
 ///   between checks) and P_in = Σ_j (f_L,j + Δ_j)·v_qj + τ_j·ω_j + Δ_t·v_p + Δ_r·ω_p;
 /// - a cable vector L_j (anchor → quad, F_I, z down) with L_j,z > 0 for
 ///   longer than below_horizontal_grace_s;
-/// - stall: a mean step below min_mean_step_s within a stall_window_s window
-///   of simulated time, or simulated/wall time below min_realtime_factor over
+/// - stall: a mean interval between checks (steps and events) below
+///   min_mean_step_s within a stall_window_s window of simulated time, or simulated/wall time below min_realtime_factor over
 ///   a realtime_window_s window of wall time.
 class SanityMonitor {
  public:
-  /// `simulator` supplies the step count for the stall check (may be null).
+  /// `simulator` is the one this monitor watches (may be null).
   SanityMonitor(const Diagram& diagram, const plant::SlungLoadPlantBase& plant,
                 const MonitorLimits& limits, const Simulator* simulator);
 
@@ -45,6 +45,7 @@ class SanityMonitor {
   double below_since_s_ = -1.0;
   double window_t_ = 0.0;
   long window_steps_ = 0;
+  long checks_ = 0;  ///< calls of Check: one per step or event.
   std::chrono::steady_clock::time_point wall_window_start_;
   double wall_window_t_ = 0.0;
 };

@@ -140,6 +140,13 @@ int RunConfig(const Experiment* experiment, const toml::table& config, const std
     return exit_code::kCannotCreate;
   } catch (const std::exception& e) {
     std::cerr << "slung: cannot write '" << out << "': " << e.what() << "\n";
+    if (file && !file->write_error().empty()) {
+      try {
+        file->Close("");  // keeps the skeleton readable with status "failed: I/O error: …"
+      } catch (const std::exception& c) {
+        std::cerr << "slung: " << c.what() << "\n";
+      }
+    }
     return exit_code::kIoError;
   }
 

@@ -95,6 +95,8 @@ Hdf5File::Hdf5File(std::string path, bool overwrite)
   SetAttribute("slung_version", std::string(SLUNG_VERSION));
   SetAttribute("git_sha", std::string(SLUNG_GIT_SHA));
   SetAttribute("git_dirty", static_cast<std::int64_t>(SLUNG_GIT_DIRTY));
+  // A valid (tiny) file on disk from the start: what a later failure salvages.
+  if (H5Fflush(file_.get(), H5F_SCOPE_GLOBAL) < 0) ThrowWriteError("H5Fflush(" + partial_path_ + ")", errno);
   last_flush_ = std::chrono::steady_clock::now();
 }
 

@@ -42,3 +42,12 @@ target_link_libraries(integrator_failure_test PRIVATE slung_hdf5 GTest::gtest_ma
 target_compile_definitions(integrator_failure_test PRIVATE SLUNG_BINARY="$<TARGET_FILE:slung>")
 add_dependencies(integrator_failure_test slung)
 gtest_discover_tests(integrator_failure_test)
+
+# Faults: special files, write failures, signals, runaway runs, size, hostile
+# TOML, concurrent writers, late errors (each test runs many `slung` children).
+add_executable(fault_test fault_test.cc)
+target_include_directories(fault_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/framework)
+target_link_libraries(fault_test PRIVATE slung_experiments GTest::gtest_main)
+target_compile_definitions(fault_test PRIVATE SLUNG_EXECUTABLE="$<TARGET_FILE:slung>")
+add_dependencies(fault_test slung)
+gtest_discover_tests(fault_test PROPERTIES LABELS integration)
