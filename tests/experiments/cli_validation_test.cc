@@ -332,7 +332,7 @@ const std::vector<Row>& Rows() {
       // Files.
       {"MissingConfigFile", Hover({"--config", "{DIR}/absent.toml"}), "", 66,
        "absent.toml' does not exist; check the --config path"},
-      {"ConfigPathIsDirectory", Hover({"--config", "{DIR}"}), "", 66, "does not exist"},
+      {"ConfigPathIsDirectory", Hover({"--config", "{DIR}"}), "", 66, "is a directory; give a TOML file"},
       {"OutputDirectoryMissing",
        {"run", "hover-perturbed", "--out", "{DIR}/no/such/dir/run.h5", "--t-final", "0.01"}, "",
        74, "output directory '{DIR}/no/such/dir' does not exist"},

@@ -107,7 +107,10 @@ TEST(IntegratorFailureTest, KaneCableAtHorizontalFailsWithStatus) {
 TEST(IntegratorFailureTest, SimbodyBlowUpFailsWithStatus) {
   TempDir dir("integrator_failure_simbody");
   const std::string out = dir.File("simbody.h5");
-  const Failure f = RunFailing(out, "--set plant=simbody --set open_loop.thrust_factor=1e6");
+  const Failure f = RunFailing(out, "--set plant=simbody --set open_loop.thrust_factor=1e6"
+                                   // the sanity monitors would stop it first (FaultTest)
+                                   " --set monitors.tension_weight_multiple=0 --set monitors.max_payload_speed_mps=0"
+                                   " --set monitors.max_payload_spin_radps=0 --set monitors.max_energy_excess_J=0");
   EXPECT_EQ(f.exit_code, 3) << f.log;
   ASSERT_TRUE(fs::exists(out)) << f.log;
   EXPECT_FALSE(fs::exists(out + ".partial"));
