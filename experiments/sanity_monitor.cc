@@ -24,9 +24,8 @@ SanityMonitor::SanityMonitor(const Diagram& diagram, const plant::SlungLoadPlant
   fleet_weight_N_ = mass_kg * d.gravity_mps2;
 }
 
-double SanityMonitor::InputPower(const Context& pc) const {
+double SanityMonitor::InputPower(const Context& pc, const plant::SlungLoadState& s) const {
   const plant::SlungLoadInput in = plant_.EvalInputs(pc);
-  const plant::SlungLoadState s = plant_.GetState(pc);
   std::vector<Eigen::Vector3d> p_I, v_I;
   plant_.CalcQuadKinematics(pc, &p_I, &v_I);
   double power = in.disturbance_force_I_N.dot(s.v_IP_I_mps) +
@@ -77,8 +76,9 @@ bool SanityMonitor::CheckStall(double t, std::string* reason) {
 bool SanityMonitor::Check(const Context& root, std::string* reason) {
   const double t = root.get_time();
   const Context& pc = diagram_.GetSubsystemContext(plant_, root);
+  const plant::SlungLoadState s = plant_.GetState(pc);
   const bool energy_on = limits_.max_energy_excess_J > 0.0;
-  const double power = energy_on ? InputPower(pc) : 0.0;
+  const double power = energy_on ? InputPower(pc, s) : 0.0;
   const double energy = energy_on ? plant_.CalcEnergy(pc) : 0.0;
   if (!started_) {
     started_ = true;
@@ -110,7 +110,6 @@ bool SanityMonitor::Check(const Context& root, std::string* reason) {
       return false;
     }
   }
-  const plant::SlungLoadState s = plant_.GetState(pc);
   if (limits_.max_payload_speed_mps > 0.0 && s.v_IP_I_mps.norm() > limits_.max_payload_speed_mps) {
     *reason = Diverged("payload speed " + FormatNumber(s.v_IP_I_mps.norm()) + " m/s > " +
                            FormatNumber(limits_.max_payload_speed_mps) + " m/s",

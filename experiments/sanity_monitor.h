@@ -32,7 +32,7 @@ class SanityMonitor {
   bool Check(const Context& root, std::string* reason);
 
  private:
-  double InputPower(const Context& plant_context) const;
+  double InputPower(const Context& plant_context, const plant::SlungLoadState& state) const;
   bool CheckStall(double t, std::string* reason);
 
   const Diagram& diagram_;
