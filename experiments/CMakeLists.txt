@@ -6,6 +6,7 @@ add_library(slung_experiments
   experiment_registry.cc
   builtin_experiments.cc
   config_builder.cc
+  toml_bounds.cc
   run_context.cc
   slung_main.cc
   simbody_pendulum.cc
@@ -38,6 +39,9 @@ add_library(slung_experiments
   campaign/campaign_engines.cc
   campaign/campaign_summary.cc
   campaign/campaign_command.cc
+  stop_signals.cc
+  monitor_limits.cc
+  sanity_monitor.cc
 )
 target_include_directories(slung_experiments PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/viewer)
 # toml++ disables std::to_chars for floats on GCC (old GCC lacked it; GCC 12 has

@@ -90,3 +90,11 @@ target_compile_definitions(campaign_slurm_test PRIVATE SLUNG_BINARY="$<TARGET_FI
                                                        SLUNG_SCRIPTS="${PROJECT_SOURCE_DIR}/scripts")
 add_dependencies(campaign_slurm_test slung)
 gtest_discover_tests(campaign_slurm_test PROPERTIES LABELS integration)
+# Faults: special files, write failures, signals, runaway runs, size, hostile
+# TOML, concurrent writers, late errors (each test runs many `slung` children).
+add_executable(fault_test fault_test.cc)
+target_include_directories(fault_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/framework)
+target_link_libraries(fault_test PRIVATE slung_experiments GTest::gtest_main)
+target_compile_definitions(fault_test PRIVATE SLUNG_EXECUTABLE="$<TARGET_FILE:slung>")
+add_dependencies(fault_test slung)
+gtest_discover_tests(fault_test PROPERTIES LABELS integration)
