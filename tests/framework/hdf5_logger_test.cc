@@ -76,8 +76,9 @@ TEST(Hdf5LoggerTest, SelectionKeepsListedSignalsAndDecimates) {
   const std::vector<double> t = reader.ReadDoubles("/a/t");
   ASSERT_EQ(t.size(), 11u);
   EXPECT_NEAR(t[3], 0.3, 1e-15);
-  EXPECT_DOUBLE_EQ(Hdf5LoggerBuilder::Selection{{"*"}, 0.0}.Period(0.002), 0.002);
-  EXPECT_DOUBLE_EQ(Hdf5LoggerBuilder::Selection{{"*"}, 0.005}.Period(0.002), 0.006);
+  const Hdf5LoggerBuilder::Selection own{{"*"}, 0.0}, coarse{{"*"}, 0.005};
+  EXPECT_DOUBLE_EQ(own.Period(0.002), 0.002);
+  EXPECT_DOUBLE_EQ(coarse.Period(0.002), 0.006);
 }
 
 // Two groups with their own periods get their own time datasets and row counts.
