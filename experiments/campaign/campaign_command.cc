@@ -100,8 +100,10 @@ int PrepareDirectory(const std::string& text, bool force, const Layout& layout) 
   return exit_code::kOk;
 }
 
-// Writes each run's config (and .invalid) and returns the runs still to run.
-std::vector<std::int64_t> PlanRuns(const CampaignSpec& spec, const Layout& layout, bool retry_failed) {
+// Writes each run's config (and .invalid) and returns the runs still to run;
+// with `clean`, removes their stale files.
+std::vector<std::int64_t> PlanRuns(const CampaignSpec& spec, const Layout& layout, bool retry_failed,
+                                   bool clean) {
   std::vector<std::int64_t> pending;
   const toml::table base = spec.BaseConfig();
   for (std::int64_t run = 0; run < spec.total_runs(); ++run) {
@@ -122,9 +124,11 @@ std::vector<std::int64_t> PlanRuns(const CampaignSpec& spec, const Layout& layou
     const RunStatus status = ReadRunStatus(layout, run);
     if (status.state == RunStatus::State::kOk) continue;
     if (status.state == RunStatus::State::kFailed && !retry_failed) continue;
-    std::error_code ec;
-    std::filesystem::remove(layout.H5(run), ec);
-    std::filesystem::remove(layout.H5(run) + ".partial", ec);
+    if (clean) {  // a stale file of a run to run again
+      std::error_code ec;
+      std::filesystem::remove(layout.H5(run), ec);
+      std::filesystem::remove(layout.H5(run) + ".partial", ec);
+    }
     pending.push_back(run);
   }
   return pending;
@@ -198,7 +202,7 @@ int CampaignCommand::Run() const {
   int code = exit_code::kOk;
   {
     CampaignSignalScope signals;
-    const std::vector<std::int64_t> pending = PlanRuns(spec, layout, o.retry_failed);
+    const std::vector<std::int64_t> pending = PlanRuns(spec, layout, o.retry_failed, !engine.dry_run);
     const std::int64_t done = spec.total_runs() - static_cast<std::int64_t>(pending.size());
     std::cerr << "slung campaign: " << spec.total_runs() << " runs, " << done << " done, " << pending.size()
               << " to run (engine " << engine.engine << ")\n";
