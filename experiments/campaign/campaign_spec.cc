@@ -87,6 +87,61 @@ bool Range(const toml::node& node, int size, const std::string& field, const Var
   return true;
 }
 
+void ParseNormal(const toml::node& node, int size, const std::string& name, const VaryChecker& check, Vary* v) {
+  v->kind = Vary::Kind::kNormal;
+  const toml::table* t = node.as_table();
+  if (t == nullptr || !t->contains("mean") || !t->contains("std") || t->size() != 2) {
+    check.Problem(name, "= " + TomlValueText(node) + " is not { mean = m, std = s }");
+    return;
+  }
+  if (!Numbers(*t->get("mean"), &v->mean) || !Numbers(*t->get("std"), &v->std)) {
+    check.Problem(name, "mean and std must be numbers or arrays of numbers");
+    return;
+  }
+  for (const auto* field : {"mean", "std"}) {
+    const auto& x = std::string(field) == "mean" ? v->mean : v->std;
+    if (x.size() != 1 && static_cast<int>(x.size()) != size) {
+      check.Problem(name + "." + field, "has " + std::to_string(x.size()) + " elements; the key has " +
+                                            std::to_string(size));
+      return;
+    }
+  }
+  for (double s : v->std) {
+    if (!(s >= 0.0)) {
+      check.Problem(name + ".std", "= " + TomlValueText(*t->get("std")) + "; a standard deviation must be >= 0");
+      return;
+    }
+  }
+}
+
+void ParseDirection(const toml::node& node, int size, const std::string& name, const VaryChecker& check,
+                    Vary* v) {
+  v->kind = Vary::Kind::kDirection;
+  const toml::table* t = node.as_table();
+  if (size % 3 != 0) {
+    check.Problem(name, "needs a 3-vector key or an array of 3-vectors; the key has " +
+                            std::to_string(size) + " elements");
+    return;
+  }
+  if (t == nullptr || (t->contains("scale") == t->contains("norm"))) {
+    check.Problem(name, "= " + TomlValueText(node) + "; give { scale = [lo, hi] } or { norm = [lo, hi] }");
+    return;
+  }
+  for (auto&& [k, value] : *t) {
+    const std::string key(k.str());
+    if (key != "scale" && key != "norm" && key != "horizontal") {
+      check.Problem(name + "." + key, "is not a direction field; fields: scale, norm, horizontal");
+    }
+  }
+  v->relative = t->contains("scale");
+  v->horizontal = (*t)["horizontal"].value<bool>().value_or(false);
+  const std::string field = v->relative ? "scale" : "norm";
+  if (Range(*t->get(field), 1, name + "." + field, check, &v->low, &v->high) &&
+      (v->low.size() != 1 || v->low[0] < 0.0)) {
+    check.Problem(name + "." + field, "must be two numbers 0 <= low <= high");
+  }
+}
+
 void ParseDistribution(const toml::table& entry, const std::string& name, const toml::node& base_value,
                        const VaryChecker& check, Vary* v) {
   const toml::node& node = *entry.get(name);
@@ -106,55 +161,9 @@ void ParseDistribution(const toml::table& entry, const std::string& name, const 
       check.Problem(name, "must be two numbers [low, high]");
     }
   } else if (name == "normal") {
-    v->kind = Vary::Kind::kNormal;
-    const toml::table* t = node.as_table();
-    if (t == nullptr || !t->contains("mean") || !t->contains("std") || t->size() != 2) {
-      check.Problem(name, "= " + TomlValueText(node) + " is not { mean = m, std = s }");
-      return;
-    }
-    if (!Numbers(*t->get("mean"), &v->mean) || !Numbers(*t->get("std"), &v->std)) {
-      check.Problem(name, "mean and std must be numbers or arrays of numbers");
-      return;
-    }
-    for (const auto* field : {"mean", "std"}) {
-      const auto& x = std::string(field) == "mean" ? v->mean : v->std;
-      if (x.size() != 1 && static_cast<int>(x.size()) != size) {
-        check.Problem(name + "." + field, "has " + std::to_string(x.size()) + " elements; the key has " +
-                                              std::to_string(size));
-        return;
-      }
-    }
-    for (double s : v->std) {
-      if (!(s >= 0.0)) {
-        check.Problem(name + ".std", "= " + TomlValueText(*t->get("std")) + "; a standard deviation must be >= 0");
-        return;
-      }
-    }
+    ParseNormal(node, size, name, check, v);
   } else if (name == "direction") {
-    v->kind = Vary::Kind::kDirection;
-    const toml::table* t = node.as_table();
-    if (size % 3 != 0) {
-      check.Problem(name, "needs a 3-vector key or an array of 3-vectors; the key has " +
-                              std::to_string(size) + " elements");
-      return;
-    }
-    if (t == nullptr || (t->contains("scale") == t->contains("norm"))) {
-      check.Problem(name, "= " + TomlValueText(node) + "; give { scale = [lo, hi] } or { norm = [lo, hi] }");
-      return;
-    }
-    for (auto&& [k, value] : *t) {
-      const std::string key(k.str());
-      if (key != "scale" && key != "norm" && key != "horizontal") {
-        check.Problem(name + "." + key, "is not a direction field; fields: scale, norm, horizontal");
-      }
-    }
-    v->relative = t->contains("scale");
-    v->horizontal = (*t)["horizontal"].value<bool>().value_or(false);
-    const std::string field = v->relative ? "scale" : "norm";
-    if (Range(*t->get(field), 1, name + "." + field, check, &v->low, &v->high) &&
-        (v->low.size() != 1 || v->low[0] < 0.0)) {
-      check.Problem(name + "." + field, "must be two numbers 0 <= low <= high");
-    }
+    ParseDirection(node, size, name, check, v);
   } else {
     v->kind = name == "choice" ? Vary::Kind::kChoice : Vary::Kind::kGrid;
     const toml::array* values = node.as_array();
@@ -168,8 +177,8 @@ void ParseDistribution(const toml::table& entry, const std::string& name, const 
       const toml::node& value = *values->get(i);
       const bool same = value.type() == base_value.type() ||
                         (base_value.is_floating_point() && value.is_integer());
-      const bool same_length = !base_value.is_array() ||
-                               value.as_array()->size() == base_value.as_array()->size();
+      const bool same_length = !base_value.is_array() || (value.is_array() && value.as_array()->size() ==
+                                                                                  base_value.as_array()->size());
       if (!same || !same_length) {
         check.Problem(name + "[" + std::to_string(i + 1) + "]",
                       "= " + TomlValueText(value) + " does not match the key's value " +

@@ -78,6 +78,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadSpec{"UnknownBaseKey", "[base]\npayload.mas = 1.0\n", "unknown key 'payload.mas'"},
         BadSpec{"ChoiceOfWrongType", "[[vary]]\nkey = \"payload.mass_kg\"\nchoice = [\"heavy\"]\n",
                 "vary[1] (payload.mass_kg).choice[1]: = \"heavy\" does not match the key's value"},
+        BadSpec{"GridScalarForArrayKey", "[[vary]]\nkey = \"disturbance.gust_force_N\"\ngrid = [1.0]\n",
+                "vary[1] (disturbance.gust_force_N).grid[1]: = 1.0 does not match the key's value"},
         BadSpec{"DirectionOnScalar", "[[vary]]\nkey = \"payload.mass_kg\"\ndirection = { scale = [0, 2] }\n",
                 "vary[1] (payload.mass_kg).direction: needs a 3-vector key"},
         BadSpec{"UniformNotAPair", "[[vary]]\nkey = \"payload.mass_kg\"\nuniform = [1]\n",
