@@ -24,19 +24,11 @@
 #include "slung/version.h"
 #include "stop_signals.h"
 
+#include "text_format.h"
+
 namespace slung::experiments {
 
 namespace {
-
-std::string ShellQuote(const std::string& arg) {
-  if (!arg.empty() && arg.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
-                                            "0123456789_-+=./:,@%") == std::string::npos) {
-    return arg;
-  }
-  std::string quoted = "'";
-  for (char c : arg) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return quoted + "'";
-}
 
 struct ConfigOptions {
   std::string experiment;

@@ -20,4 +20,16 @@ inline std::string FormatVector(const Eigen::Vector3d& v) {
   return "[" + FormatNumber(v.x()) + ", " + FormatNumber(v.y()) + ", " + FormatNumber(v.z()) + "]";
 }
 
+/// `arg` quoted for a POSIX shell: unchanged when it holds only safe
+/// characters, else in single quotes (an embedded ' becomes '\'').
+inline std::string ShellQuote(const std::string& arg) {
+  if (!arg.empty() && arg.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                            "0123456789_-+=./:,@%") == std::string::npos) {
+    return arg;
+  }
+  std::string quoted = "'";
+  for (char c : arg) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return quoted + "'";
+}
+
 }  // namespace slung

@@ -18,19 +18,11 @@
 #include <sstream>
 #include <thread>
 
+#include "text_format.h"
+
 namespace slung::experiments::campaign {
 
 namespace {
-
-std::string Quote(const std::string& arg) {
-  if (!arg.empty() && arg.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
-                                            "0123456789_-+=./:,@%") == std::string::npos) {
-    return arg;
-  }
-  std::string quoted = "'";
-  for (char c : arg) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return quoted + "'";
-}
 
 int StopSignal(const EngineOptions& options) {
   return options.stop_signal != nullptr ? options.stop_signal->load() : 0;
@@ -107,7 +99,7 @@ void WritePending(const std::string& path, const std::vector<std::int64_t>& pend
 bool RunSupportsMaxWall(const std::string& slung) {
   static int cached = -1;
   if (cached >= 0) return cached == 1;
-  const std::string command = Quote(slung) + " run --help 2>&1";
+  const std::string command = ShellQuote(slung) + " run --help 2>&1";
   std::string help;
   if (FILE* pipe = popen(command.c_str(), "r")) {
     char buffer[4096];
@@ -193,12 +185,12 @@ int RunLocal(const Layout& layout, const std::vector<std::int64_t>& pending, con
 int RunParallel(const Layout& layout, const std::vector<std::int64_t>& pending, const EngineOptions& options) {
   if (pending.empty()) return 0;
   WritePending(layout.Pending(), pending);
-  std::string command = Quote(options.slung) + " run " + Quote(options.experiment) + " --config " +
-                        Quote(layout.Runs()) + "/{}.toml --out " + Quote(layout.Runs()) + "/{}.h5";
+  std::string command = ShellQuote(options.slung) + " run " + ShellQuote(options.experiment) + " --config " +
+                        ShellQuote(layout.Runs()) + "/{}.toml --out " + ShellQuote(layout.Runs()) + "/{}.h5";
   if (options.time_limit_min > 0.0 && RunSupportsMaxWall(options.slung)) {
     command += " --max-wall-s " + std::to_string(options.time_limit_min * 60.0);
   }
-  command += " > " + Quote(layout.Runs()) + "/{}.log 2>&1";
+  command += " > " + ShellQuote(layout.Runs()) + "/{}.log 2>&1";
   std::vector<std::string> argv = {"parallel", "--will-cite", "--halt", "never", "--joblog",
                                    layout.dir + "/joblog"};
   if (options.jobs > 0) {
@@ -242,9 +234,9 @@ std::string SlurmScript(const Layout& layout, std::size_t tasks, const EngineOpt
   if (options.time_limit_min > 0.0 && RunSupportsMaxWall(options.slung)) {
     max_wall = " --max-wall-s " + std::to_string(options.time_limit_min * 60.0);
   }
-  s << "run=$(sed -n \"$((SLURM_ARRAY_TASK_ID + 1))p\" " << Quote(slurm + "/pending.txt") << ")\n"
-    << "exec " << Quote(options.slung) << " run " << Quote(options.experiment) << " --config "
-    << Quote(layout.Runs()) << "/\"$run\".toml --out " << Quote(layout.Runs()) << "/\"$run\".h5" << max_wall
+  s << "run=$(sed -n \"$((SLURM_ARRAY_TASK_ID + 1))p\" " << ShellQuote(slurm + "/pending.txt") << ")\n"
+    << "exec " << ShellQuote(options.slung) << " run " << ShellQuote(options.experiment) << " --config "
+    << ShellQuote(layout.Runs()) << "/\"$run\".toml --out " << ShellQuote(layout.Runs()) << "/\"$run\".h5" << max_wall
     << "\n";
   return s.str();
 }
