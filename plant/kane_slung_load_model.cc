@@ -7,8 +7,9 @@
 #include <sstream>
 #include <stdexcept>
 
-#include <Eigen/Cholesky>
 #include <Eigen/Geometry>
+
+#include "arrowhead_solve.h"
 
 namespace slung::plant {
 
@@ -77,11 +78,10 @@ struct KaneSlungLoadModel::Workspace {
   };
   explicit Workspace(int n)
       : quad(n),
-        M(6 + 2 * n, 6 + 2 * n),
+        M(n),
         h(6 + 2 * n),
         Q(6 + 2 * n),
         udot(6 + 2 * n),
-        ldlt(6 + 2 * n),
         a_q_I(n),
         alpha_q_B(n),
         lambda(n),
@@ -89,9 +89,8 @@ struct KaneSlungLoadModel::Workspace {
   Eigen::Matrix3d R_IP;
   Eigen::Vector3d w_P;
   std::vector<Quad> quad;
-  Eigen::MatrixXd M;
+  ArrowheadMatrix M;  // blocks of the mass matrix
   Eigen::VectorXd h, Q, udot;
-  Eigen::LDLT<Eigen::MatrixXd> ldlt;
   std::vector<Eigen::Vector3d> a_q_I;      // v̇_qj
   std::vector<Eigen::Vector3d> alpha_q_B;  // ω̇_j
   std::vector<double> lambda;              // λ_j, 1/s² (force λ_j L_j)
@@ -247,26 +246,24 @@ void KaneSlungLoadModel::CalcKinematics(const Eigen::VectorXd& x, Workspace* ws)
 
 void KaneSlungLoadModel::AssembleMassMatrix(Workspace* ws) const {
   const int n = num_quads();
-  Eigen::MatrixXd& M = ws->M;
-  M.setZero();
+  ArrowheadMatrix& M = ws->M;
+  Eigen::Matrix<double, 6, 6>& A = M.A;
   const double m_p = description().payload_mass_kg;
-  M.block<3, 3>(0, 0).diagonal().setConstant(m_p);
-  M.block<3, 3>(3, 3) = description().payload_inertia_P_kgm2;
+  A.setZero();
+  A.topLeftCorner<3, 3>().diagonal().setConstant(m_p);
+  A.bottomRightCorner<3, 3>() = description().payload_inertia_P_kgm2;
   for (int j = 0; j < n; ++j) {
     const double m = description().quads[j].mass_kg;
     const Workspace::Quad& q = ws->quad[j];
-    const int k = 6 + 2 * j;
     // m_j W_jᵀW_j, W_j = [1, −R t^×, B_j].
-    M.block<3, 3>(0, 0).diagonal().array() += m;
-    M.block<3, 3>(0, 3) -= m * q.Rtx;
-    M.block<3, 2>(0, k) = m * q.B;
-    M.block<3, 3>(3, 3) += m * q.Rtx.transpose() * q.Rtx;
-    M.block<3, 2>(3, k) = -m * q.Rtx.transpose() * q.B;
-    M.block<2, 2>(k, k) = m * q.B.transpose() * q.B;
+    A.topLeftCorner<3, 3>().diagonal().array() += m;
+    A.topRightCorner<3, 3>() -= m * q.Rtx;
+    A.bottomRightCorner<3, 3>().noalias() += m * q.Rtx.transpose() * q.Rtx;
+    M.C[j].topRows<3>() = m * q.B;
+    M.C[j].bottomRows<3>().noalias() = -m * q.Rtx.transpose() * q.B;
+    M.D[j].noalias() = m * q.B.transpose() * q.B;
   }
-  for (int c = 0; c < M.cols(); ++c) {
-    for (int r = c + 1; r < M.rows(); ++r) M(r, c) = M(c, r);
-  }
+  A.bottomLeftCorner<3, 3>() = A.topRightCorner<3, 3>().transpose();
 }
 
 void KaneSlungLoadModel::AssembleVelocityProducts(Workspace* ws) const {
@@ -310,9 +307,8 @@ void KaneSlungLoadModel::CalcDynamics(const Eigen::VectorXd& x, const PackedInpu
   AssembleMassMatrix(ws);
   AssembleVelocityProducts(ws);
   AssembleGeneralizedForces(x, in, ws);
-  ws->ldlt.compute(ws->M);
   ws->udot = ws->Q - ws->h;
-  ws->ldlt.solveInPlace(ws->udot);
+  SolveArrowhead(ws->M, ws->udot);
   const Eigen::Vector3d a_p = ws->udot.head<3>();
   const Eigen::Vector3d alpha_p = ws->udot.segment<3>(3);
   for (int j = 0; j < n; ++j) {
@@ -375,7 +371,7 @@ Eigen::MatrixXd KaneSlungLoadModel::CalcMassMatrix(const SlungLoadState& state) 
   Workspace ws(num_quads());
   CalcKinematics(StateToVector(state), &ws);
   AssembleMassMatrix(&ws);
-  return ws.M;
+  return ws.M.ToDense();
 }
 
 Eigen::VectorXd KaneSlungLoadModel::CalcVelocityProducts(const SlungLoadState& state) const {

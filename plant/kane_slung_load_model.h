@@ -23,7 +23,9 @@ namespace slung::plant {
 ///   M = m_p W_pᵀW_p + blkdiag(0, J_p, 0) + Σ_j m_j W_jᵀW_j (symmetric positive definite),
 ///   a_c,j = R_IP ω_p×(ω_p×t_j) + Ḃ_j v_j, h = Σ_j m_j W_jᵀ a_c,j + [0; ω_p×J_pω_p; 0],
 ///   Q = [m_p g_I + Δ_t; Δ_r; 0] + Σ_j W_jᵀ F_j, F_j = m_j g_I + f_L,j + Δ_j, f_L,j = −f_j R_Ij e3.
-/// M is factored with an LDLT. Quad CM accelerations: v̇_qj = W_j u̇ + a_c,j.
+/// M is an arrowhead matrix (payload block plus one 2×2 block per cable tip,
+/// coupled only through the payload) and is solved in O(N) by its Schur
+/// complement (SolveArrowhead). Quad CM accelerations: v̇_qj = W_j u̇ + a_c,j.
 /// Cable force from the quad's Newton equation m_j v̇_qj = F_j − λ_j L_j:
 ///   λ_j = L_jᵀ(F_j − m_j v̇_qj)/l_j², tension_j = λ_j l_j.
 /// Quad attitude (decoupled because the cable acts at the CM):

@@ -11,3 +11,7 @@ gtest_discover_tests(simbody_slung_load_plant_test)
 add_executable(plant_fidelity_test plant_fidelity_test.cc)
 target_link_libraries(plant_fidelity_test PRIVATE slung_plant GTest::gtest_main)
 gtest_discover_tests(plant_fidelity_test)
+
+add_executable(arrowhead_solve_test arrowhead_solve_test.cc)
+target_link_libraries(arrowhead_solve_test PRIVATE slung_plant GTest::gtest_main)
+gtest_discover_tests(arrowhead_solve_test)
