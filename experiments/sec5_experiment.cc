@@ -23,9 +23,12 @@ toml::table Sec5Experiment::DefaultConfig() const {
   (*t["controller"].as_table()).insert_or_assign("quad_yaw", "zero");
   // The discrete loops restart the integrator every 2 ms: a one-step method
   // restarts for free, where BDF falls back to order 1 (10x the cost here).
-  // 1 ms steps at most: the attitude loop runs at 500 Hz.
+  // Steps of at most the attitude loop's 2 ms period: its updates restart the
+  // integrator every 2 ms anyway, so this is one step per period, and error
+  // control still splits a step that misses the accuracy. Halving the cap
+  // doubles the steps for a change below 1e-10 m (README "Performance").
   (*t["simulator"].as_table()).insert_or_assign("integration_scheme", "arkode_erk");
-  (*t["simulator"].as_table()).insert_or_assign("max_step_size", 0.001);
+  (*t["simulator"].as_table()).insert_or_assign("max_step_size", 0.002);
   (*t["simulator"].as_table()).insert_or_assign("accuracy", 1e-6);
   return t;
 }

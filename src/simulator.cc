@@ -36,6 +36,7 @@ struct Simulator::Impl {
     Context* context;
     int offset;  // into the flat continuous state
     int size;
+    Eigen::VectorXd xdot;  // derivative scratch, allocated once
   };
   struct EventRef {
     int leaf;
@@ -147,7 +148,7 @@ SimulatorStatus Simulator::AdvanceTo(double boundary_time_s) {
     for (int i = 0; i < static_cast<int>(leaves.size()); ++i) {
       const auto [sys, ctx] = leaves[i];
       const int n = sys->num_continuous_states();
-      m.leaves.push_back({sys, ctx, m.num_states, n});
+      m.leaves.push_back({sys, ctx, m.num_states, n, Eigen::VectorXd(n)});
       m.num_states += n;
       if (n > 0 && sys->has_state_projection()) m.has_projection = true;
       for (const auto& e : sys->periodic_events()) {
@@ -225,9 +226,9 @@ SimulatorStatus Simulator::AdvanceTo(double boundary_time_s) {
   problem.rhs = [&](double t, const double* x, double* xdot) -> int {
     try {
       scatter(t, x);
-      Eigen::VectorXd d;
-      for (const auto& leaf : m.leaves) {
+      for (auto& leaf : m.leaves) {
         if (leaf.size == 0) continue;
+        Eigen::VectorXd& d = leaf.xdot;
         leaf.system->CalcTimeDerivatives(*leaf.context, &d);
         if (!d.allFinite()) {
           m.rhs_error = "non-finite derivative of system '" + leaf.system->name() + "'";
