@@ -25,8 +25,8 @@ toml::table Sec5Experiment::DefaultConfig() const {
   // restarts for free, where BDF falls back to order 1 (10x the cost here).
   // Steps of at most the attitude loop's 2 ms period: its updates restart the
   // integrator every 2 ms anyway, so this is one step per period, and error
-  // control still splits a step that misses the accuracy. Halving the cap
-  // doubles the steps for a change below 1e-10 m (README "Performance").
+  // control still splits a step that misses the accuracy. A 1 ms cap doubles
+  // the steps and moves the payload by ~1e-7 m (README "Performance").
   (*t["simulator"].as_table()).insert_or_assign("integration_scheme", "arkode_erk");
   (*t["simulator"].as_table()).insert_or_assign("max_step_size", 0.002);
   (*t["simulator"].as_table()).insert_or_assign("accuracy", 1e-6);
