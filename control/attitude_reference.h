@@ -11,7 +11,7 @@ struct AttitudeReference {
   bool tilt_saturated = false;                           ///< n_z was limited to the tilt cone.
 };
 
-/// Desired quadrotor attitude from the virtual force, Eq. (19) (NOTES §9):
+/// Desired quadrotor attitude from the virtual force, Eq. (19) (docs/equations.md §9):
 ///   f_j = ‖f_v,j‖, n_z = −f_v,j/f_j,
 ///   ñ_x = [cψ, sψ, −(cψ n_z,x + sψ n_z,y)/n_z,z], n_x = ñ_x/‖ñ_x‖, n_y = n_z × n_x,
 ///   R_Ij,d = [n_x n_y n_z],

@@ -4,7 +4,7 @@
 
 namespace slung::control {
 
-/// Kinematics of one taut cable of the reduced model (NOTES §2, errata #1, #5):
+/// Kinematics of one taut cable of the reduced model (docs/equations.md §2, errata #1, #5):
 ///   L = [r; −s], s = sqrt(l² − rᵀr) (cable points up in NED, F_I),
 ///   B = [1₂; rᵀ/s] (3×2), L̇ = B v,
 ///   Ḃ μ = e3 (vᵀμ/s + (rᵀv)(rᵀμ)/s³) for any μ ∈ R²,

@@ -7,7 +7,7 @@
 
 namespace slung::control {
 
-/// The configuration requirement of the controller, Eq. (11)–(13) (NOTES §5).
+/// The configuration requirement of the controller, Eq. (11)–(13) (docs/equations.md §5).
 /// Given the cable anchors t_j (F_P, m) and weights a_j:
 ///   Σ a_j t_j = 0,  Σ a_j = 1,  a_j > 0,  D = Σ a_j t_j^× t_j^×,  rank D = 3,
 ///   E_j = t_j^× D⁻¹, so that Σ a_j E_j = 0 and Σ a_j t_j^× E_j = 1.

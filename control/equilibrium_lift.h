@@ -16,7 +16,7 @@ struct EquilibriumLift {
   std::vector<Eigen::Vector2d> r_d_I_m;  ///< r̂_j,d: equilibrium cable tip (x, y).
 };
 
-/// Equilibrium lift, Eq. (18) (NOTES §8, correct as printed):
+/// Equilibrium lift, Eq. (18) (docs/equations.md §8, correct as printed):
 ///   f̂_d,j = −a_j (m_p g_I + Δ̂_T + R_IP E_j Δ̂_R),
 ///   f̂_t,j = −m_j g_I + f̂_d,j − Δ̂_⊥j,
 ///   r̂_j,d = l_j (f̂_d,j)_xy / ‖f̂_d,j‖   (0 when ‖f̂_d,j‖ = 0).

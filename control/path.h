@@ -10,7 +10,7 @@
 
 namespace slung::control {
 
-/// Options of a Path (NOTES §11 interpretations, as switches).
+/// Options of a Path (docs/equations.md §11 interpretations, as switches).
 struct PathOptions {
   /// Include the arc's v̇_d in ζ̂̇ (exact derivative, default) or drop it (the
   /// paper's literal Eq. (14)).
@@ -21,13 +21,13 @@ struct PathOptions {
   std::vector<double> leave_time_s;
 };
 
-/// A piecewise reference path (Sec. II.D, V; NOTES §4, §11) with its
+/// A piecewise reference path (Sec. II.D, V; docs/equations.md §4, §11) with its
 /// switching rule and payload attitude schedule.
 ///
 /// Entry points: a line's waypoint, a point's target, and for an arc the foot
 /// of the perpendicular from its centre onto the preceding line (the tangent
 /// point T1 of Sec. V); an arc must follow a line unless it is first.
-/// Switching (interpretation, NOTES §11): segment i is left when the payload
+/// Switching (interpretation, docs/equations.md §11): segment i is left when the payload
 /// crosses the plane through segment i+1's entry point e_{i+1} whose normal is
 /// segment i's direction of travel there, i.e. when
 ///   TangentAt_i(e_{i+1})ᵀ (x_p − e_{i+1}) ≥ 0,
@@ -66,7 +66,7 @@ class Path {
   std::vector<Eigen::Vector3d> entry_;
 };
 
-/// The path of Sec. V (Table 3, NOTES §11): L1 from P1 = [0, 3, −10] along +x,
+/// The path of Sec. V (Table 3, docs/equations.md §11): L1 from P1 = [0, 3, −10] along +x,
 /// the arc about [85, 23, −10] with R = 20 m, L2 from P2 = [105, 23, −10]
 /// along +y, L3 from P3 = [105, 83, −10] along n_3 = [−0.98, −0.20, −0.10]
 /// normalized; all at 3 m/s. Payload yaw 0 on L1, arc, L2 and 90° on L3.

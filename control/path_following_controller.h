@@ -13,12 +13,12 @@ namespace slung::control {
 
 /// Options of the outer loop.
 struct PathFollowingControllerConfig {
-  double period_s = 0.01;  ///< T_s of the outer loop (NOTES §11: 100 Hz).
+  double period_s = 0.01;  ///< T_s of the outer loop (docs/equations.md §11: 100 Hz).
   double offset_s = 0.0;   ///< first update time.
   PathFollowingGains gains;
   /// a_j; empty means 1/N.
   std::vector<double> weights;
-  /// Quad yaw ψ_j in Eq. (19) (interpretation, NOTES §11): the payload yaw
+  /// Quad yaw ψ_j in Eq. (19) (interpretation, docs/equations.md §11): the payload yaw
   /// command ψ_d (default) or 0.
   enum class QuadYaw { kPayloadYaw, kZero };
   QuadYaw quad_yaw = QuadYaw::kPayloadYaw;

@@ -8,7 +8,7 @@
 namespace slung::control {
 
 /// Gains of the virtual control force, Eq. (14)–(15). Defaults: Table 2.
-/// K_0, k_v and k_r are per-axis (diagonal) gains, NOTES §12: K_0 and k_v act
+/// K_0, k_v and k_r are per-axis (diagonal) gains, docs/equations.md §12: K_0 and k_v act
 /// on F_I axes, k_r on F_P axes of e_r. The paper's scalar gains are the
 /// uniform case.
 struct PathFollowingGains {
@@ -25,7 +25,7 @@ struct PathFollowingGains {
 
   /// Table 2 (simulation).
   static PathFollowingGains Table2() { return PathFollowingGains{}; }
-  /// Table 2 with the flight-test overrides of Sec. VI (NOTES §12, erratum #21):
+  /// Table 2 with the flight-test overrides of Sec. VI (docs/equations.md §12, erratum #21):
   /// k_v = diag(0.24, 0.24, 0.7), K_0 = diag(6, 6, 9), k_r = diag(0.055, 0.055, 0.15).
   static PathFollowingGains FlightTest();
 

@@ -113,6 +113,8 @@ Eigen::Vector3d PathSegment::TangentAt(const Eigen::Vector3d& x_I_m) const {
   return Eigen::Vector3d::Zero();
 }
 
+// Eq. (9): e_p = (1 − n nᵀ)(x_p − p), e_v = v_p − v_d on a line; the arc and point forms of
+// docs/equations.md §11-§12.
 PathReference PathSegment::Evaluate(const Eigen::Vector3d& x_p, const Eigen::Vector3d& v_p,
                                     bool include_arc_acceleration) const {
   PathReference ref;

@@ -6,7 +6,7 @@
 
 namespace slung::control {
 
-/// Path errors and their rates at one instant (NOTES §4, §11, §12), all F_I.
+/// Path errors and their rates at one instant (docs/equations.md §4, §11, §12), all F_I.
 struct PathReference {
   Eigen::Vector3d e_p = Eigen::Vector3d::Zero();      ///< position error e_p, m.
   Eigen::Vector3d e_v = Eigen::Vector3d::Zero();      ///< velocity error e_v = v_p − v_d, m/s.
@@ -18,7 +18,7 @@ struct PathReference {
 /// One segment of the reference path, in F_I (NED):
 /// - Line (Sec. II.D): waypoint p, unit direction n, speed w ≥ 0.
 ///     e_p = (1 − n nᵀ)(x_p − p), v_d = w n, ė_p = (1 − n nᵀ) v_p, v̇_d = 0.
-/// - Arc (Sec. V, NOTES §11, erratum #20): centre x_c, radius R > 0, speed w_c ≥ 0,
+/// - Arc (Sec. V, docs/equations.md §11, erratum #20): centre x_c, radius R > 0, speed w_c ≥ 0,
 ///   horizontal radial direction n_r = ρ_h/‖ρ_h‖ (ρ = x_p − x_c, ρ_h = [ρ_x, ρ_y, 0]),
 ///   tangent n_c = e3 × n_r (counter-clockwise seen from below, i.e. +x → +y),
 ///     e_p = (‖ρ_h‖ − R) n_r + ρ_z e3,  v_d = w_c n_c,
@@ -51,7 +51,7 @@ class PathSegment {
 
   /// Errors and rates at payload position x_p and velocity v_p. With
   /// `include_arc_acceleration` false the arc's v̇_d is reported as 0 (the
-  /// paper's literal Eq. (14), NOTES §11).
+  /// paper's literal Eq. (14), docs/equations.md §11).
   PathReference Evaluate(const Eigen::Vector3d& x_p_I_m, const Eigen::Vector3d& v_p_I_mps,
                          bool include_arc_acceleration = true) const;
 

@@ -7,7 +7,7 @@
 namespace slung::control {
 
 /// The payload and cable state the controller and the estimator sample from
-/// the plant's outputs (NOTES §2, "From measurements").
+/// the plant's outputs (docs/equations.md §2, "From measurements").
 struct SlungLoadMeasurement {
   Eigen::Vector3d p_IP_I_m = Eigen::Vector3d::Zero();      ///< x_p, F_I.
   Eigen::Vector3d v_IP_I_mps = Eigen::Vector3d::Zero();    ///< v_p, F_I.

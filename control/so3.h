@@ -15,7 +15,7 @@ Eigen::Vector3d Vee(const Eigen::Matrix3d& S);
 /// so that R = exp(Skew(LogSO3(R))).
 Eigen::Vector3d LogSO3(const Eigen::Matrix3d& R);
 
-/// R = Rz(ψ) Ry(θ) Rx(φ) (ZYX Euler angles, NOTES §0).
+/// R = Rz(ψ) Ry(θ) Rx(φ) (ZYX Euler angles, docs/equations.md §0).
 Eigen::Matrix3d RotationZYX(double yaw_rad, double pitch_rad, double roll_rad);
 
 /// ZYX yaw of a rotation matrix, atan2(R10, R00).

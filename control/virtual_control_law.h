@@ -23,7 +23,7 @@ struct VirtualControlResult {
   Eigen::Vector3d F2_dot = Eigen::Vector3d::Zero();   ///< F̂̇_2, 1/s², F_P.
 };
 
-/// The virtual control force of Eq. (14)–(15) (NOTES §7), evaluated from the
+/// The virtual control force of Eq. (14)–(15) (docs/equations.md §7), evaluated from the
 /// measured state, the path reference, the filter states F̂_1, F̂_2 and the
 /// estimates Δ̂_T, Δ̂_R, Δ̂_⊥j. Gains K_0, k_v (F_I) and k_r (F_P) are diagonal.
 ///   e_r = ½ vee(R_dᵀR − RᵀR_d), ė_r = ½(tr(RᵀR_d) 1 − RᵀR_d) ω_p (R_d held),
@@ -57,7 +57,7 @@ class VirtualControlLaw {
 
   /// e_r = ½ vee(R_dᵀR − RᵀR_d), Eq. (10).
   static Eigen::Vector3d AttitudeError(const Eigen::Matrix3d& R, const Eigen::Matrix3d& R_d);
-  /// ė_r for constant R_d (NOTES §4).
+  /// ė_r for constant R_d (docs/equations.md §4).
   static Eigen::Vector3d AttitudeErrorRate(const Eigen::Matrix3d& R, const Eigen::Matrix3d& R_d,
                                            const Eigen::Vector3d& w_P_radps);
 

@@ -36,6 +36,8 @@ DisturbanceTruth::DisturbanceTruth(std::string name, plant::SlungLoadDescription
       });
 }
 
+// Eq. (7): Δ_T = Δ_t + Σ Δ_∥j (F_I), Δ_R = Δ_r + Σ t_j^× R_PI Δ_∥j (F_P), with
+// Δ_∥j = L_jL_jᵀΔ_j/l²; Eq. (8) is the dynamics written with these lumped terms.
 EffectiveDisturbances DisturbanceTruth::Calc(const plant::SlungLoadDescription& description,
                                              const Eigen::Matrix3d& R_IP,
                                              const std::vector<Eigen::Vector2d>& r,

@@ -17,7 +17,7 @@ struct EffectiveDisturbances {
   std::vector<Eigen::Vector3d> delta_perp_I_N;             ///< Δ_⊥j, F_I.
 };
 
-/// True effective disturbances, Eq. (7) (NOTES §3), for logging beside the
+/// True effective disturbances, Eq. (7) (docs/equations.md §3), for logging beside the
 /// estimates:
 ///   P⊥j = 1 − L_jL_jᵀ/l_j², Δ_∥j = L_jL_jᵀΔ_j/l_j², Δ_⊥j = P⊥jΔ_j,
 ///   Δ_T = Δ_t + Σ Δ_∥j (F_I),  Δ_R = Δ_r + Σ t_j^× R_PI Δ_∥j (F_P),

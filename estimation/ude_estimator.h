@@ -10,16 +10,16 @@ namespace slung::estimation {
 
 /// Options of the estimator block.
 struct UdeEstimatorConfig {
-  double period_s = 0.01;  ///< T_s (NOTES §6, §11).
+  double period_s = 0.01;  ///< T_s (docs/equations.md §6, §11).
   double offset_s = 0.0;
   UdeGains gains;
-  /// Use the accelerometer form of Eq. (16) (NOTES §6) for Δ̂_j; adds the
+  /// Use the accelerometer form of Eq. (16) (docs/equations.md §6) for Δ̂_j; adds the
   /// input `quad_specific_force`.
   bool use_imu = false;
 };
 
 /// The UDE disturbance estimator, Eq. (16)–(17) (see UdeEstimatorLaw for the
-/// equations, NOTES §6 steps 1–5).
+/// equations, docs/equations.md §6 steps 1–5).
 ///
 /// Discrete-time system, period T_s. At each update t_k it samples its inputs
 /// and: at the first update sets z from the measured state so that every

@@ -24,7 +24,7 @@ struct UdeEstimates {
 };
 
 /// The UDE disturbance estimators, Eq. (16)–(17), in the acceleration-free
-/// z-forms of NOTES §6 (errata #5–#8), discretized by forward Euler with step
+/// z-forms of docs/equations.md §6 (errata #5–#8), discretized by forward Euler with step
 /// T_s. With p = m_p v_p + Σ m_j v_qj (linear momentum), h = J_p ω_p + Σ m_j
 /// t_j^× R_PI v_qj (angular momentum about the payload CM, F_P), k(x) =
 /// ω_p×J_pω_p + Σ m_j t_j^×(ω_p^× R_PI v_qj), v_qj = v_p + R_IP(ω_p×t_j) + B_j v_j
@@ -37,7 +37,7 @@ struct UdeEstimates {
 /// These are exactly Δ̂̇_T = −λ_T(Δ̃_T + ΣΔ̃_⊥j), Δ̂̇_R = −λ_R(Δ̃_R + Σt_j^×R_PIΔ̃_⊥j),
 /// Δ̂̇_j = −κ P⊥j Δ̃_j in continuous time. Initialize() sets z so that all
 /// estimates are 0 at the initial state (erratum #7).
-/// IMU alternative (NOTES §6): z_j holds Δ̂_j itself (initially 0) and
+/// IMU alternative (docs/equations.md §6): z_j holds Δ̂_j itself (initially 0) and
 ///   Δ̂_j += T_s κ P⊥j(m_j R_Ij a_s,j − f_L,j − Δ̂_j), a_s,j the specific force in F_j.
 /// The masses, inertia, anchors, cable lengths and g are those of `model`.
 class UdeEstimatorLaw {

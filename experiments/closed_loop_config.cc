@@ -177,7 +177,7 @@ ClosedLoopConfig ParseClosedLoop(const toml::table& table, const ScenarioConfig&
     s.CheckKnownKeys({"type", "point_m", "direction", "radius_m", "speed_mps", "payload_yaw_deg",
                       "leave_time_s"});
     // Absent: the plane-crossing rule. Given: leave at that time (needed by
-    // point segments that are not last, NOTES §12).
+    // point segments that are not last, docs/equations.md §12).
     double leave_s = std::numeric_limits<double>::infinity();
     if (s.Has("leave_time_s")) {
       leave_s = s.Positive("leave_time_s", leave_s, "s");

@@ -29,7 +29,7 @@ struct ClosedLoopConfig {
 };
 
 /// [controller], [estimator], [attitude], [controller_model] and [path] with
-/// Sec. V defaults (Table 2 gains, Table 3 path per NOTES.md §11), and the lab
+/// Sec. V defaults (Table 2 gains, Table 3 path per docs/equations.md §11), and the lab
 /// tables of DefaultLabTables (all off).
 toml::table DefaultClosedLoopTable();
 

@@ -10,7 +10,7 @@ namespace slung::experiments {
 
 DisturbanceProfile DisturbanceProfile::Table4(int num_quads) {
   DisturbanceProfile p;
-  p.payload_force_I_N = {0.2, -0.1, 0.3};  // NOTES.md erratum #16: N, not m.
+  p.payload_force_I_N = {0.2, -0.1, 0.3};  // docs/equations.md erratum 16: N, not m.
   p.payload_torque_P_Nm = {-0.3, 0.25, 0.2};
   const Eigen::Vector3d quad[3] = {{0.1, 0.2, 0.3}, {-0.1, -0.1, 0.25}, {-0.3, 0.3, -0.15}};
   for (int j = 0; j < num_quads; ++j) {

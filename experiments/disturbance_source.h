@@ -8,7 +8,7 @@
 
 namespace slung::experiments {
 
-/// External disturbances of the paper's Table 4 (NOTES.md §11), in the form
+/// External disturbances of the paper's Table 4 (docs/equations.md §11), in the form
 /// used by the plant's disturbance inputs.
 struct DisturbanceProfile {
   /// Constant parts: Δ_t (F_I), Δ_r (F_P), Δ_j (F_I, one per quadrotor).

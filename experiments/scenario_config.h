@@ -16,7 +16,7 @@
 
 namespace slung::experiments {
 
-/// How the band-limited white-noise disturbance is scaled (NOTES.md §11).
+/// How the band-limited white-noise disturbance is scaled (docs/equations.md §11).
 enum class NoiseMode {
   kOff,
   kForce,     ///< σ_F per axis in N on Δ_t and every Δ_j (default σ_F = 0.1 N: the paper's 3σ ≈ 0.3 N).
@@ -71,7 +71,7 @@ void WarnIfLargeOutput(const ScenarioConfig& scenario, std::ostream& out);
 toml::array TomlArray(const Eigen::VectorXd& v);
 
 /// The default TOML of a scenario: Table 1 plant, three quadrotors, Table 4
-/// disturbances (when `with_disturbances`), NOTES.md §11 initial state.
+/// disturbances (when `with_disturbances`), docs/equations.md §11 initial state.
 toml::table DefaultScenarioTable(bool with_disturbances);
 
 /// Parses and validates a scenario table (defaults already merged). Appends

@@ -18,7 +18,7 @@ toml::table Sec5Experiment::DefaultConfig() const {
   toml::table t = DefaultScenarioTable(/*with_disturbances=*/true);
   for (auto&& [k, v] : DefaultClosedLoopTable()) t.insert(k, v);
   t.insert_or_assign("t_final_s", 100.0);
-  // NOTES.md §11 suggests ψ_j = ψ_d; with the paper's raw numerical
+  // docs/equations.md §11 suggests ψ_j = ψ_d; with the paper's raw numerical
   // derivatives the 90° step at P3 then commands ω_d = (π/2)/T_s = 157 rad/s
   // and a ~3000 N·m torque spike, and the run diverges (a cable passes the
   // horizontal at t ≈ 59 s). ψ_j = 0 keeps every quad's yaw constant; the

@@ -5,11 +5,11 @@
 namespace slung::experiments {
 
 /// `sec5`: the paper's Sec. V simulation. Three quadrotors (Table 1, J_j per
-/// NOTES.md), Table 2 gains, the Table 3 path (L1, arc, L2, L3 with a 90° yaw
+/// docs/equations.md erratum 17), Table 2 gains, the Table 3 path (L1, arc, L2, L3 with a 90° yaw
 /// step at P3), Table 4 disturbances (constants, sinusoids 38-48 s, 5 N gust
 /// 68-73 s, band-limited white noise), payload starting at [5, 5, −3] m with
 /// 10° roll. 100 Hz outer loop and estimator, 500 Hz attitude loop, Simbody
-/// plant by default. Every interpretation of NOTES.md is a config key.
+/// plant by default. Every interpretation of docs/equations.md is a config key.
 class Sec5Experiment final : public ClosedLoopExperiment {
  public:
   std::string name() const override { return "sec5"; }

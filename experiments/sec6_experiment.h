@@ -6,7 +6,7 @@
 
 namespace slung::experiments {
 
-/// The flight tests of the paper's Sec. VI, simulated (NOTES.md §12):
+/// The flight tests of the paper's Sec. VI, simulated (docs/equations.md §12):
 /// point stabilization, e_p = x_p − x_t with v_d = 0, of the Table 1 payload
 /// carried by three quadrotors at 1 m height (payload CM at z = −1 m, NED).
 /// The outer loop and the UDE run at 50 Hz with the flight-test gains

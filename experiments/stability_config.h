@@ -10,7 +10,7 @@
 namespace slung::experiments {
 
 /// The `[stability]` table: the analysis-only constants of Theorem 1 that the
-/// paper's tables do not give (NOTES.md §10). Only `slung check-gains` reads
+/// paper's tables do not give (docs/equations.md §10). Only `slung check-gains` reads
 /// them; the simulation ignores this table (it is validated with the rest).
 ///
 /// | key | default | check | meaning |

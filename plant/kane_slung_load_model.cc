@@ -214,6 +214,8 @@ KaneSlungLoadModel::PackedInput KaneSlungLoadModel::Pack(const SlungLoadInput& i
   return p;
 }
 
+// Eq. (1): L_j = [r_j; −s_j], L̇_j = B_j v_j with B_j = [1₂; r_jᵀ/s_j] (erratum 1), and
+// the quad velocities v_qj = W_j u (docs/equations.md §2).
 void KaneSlungLoadModel::CalcKinematics(const Eigen::VectorXd& x, Workspace* ws) const {
   const int n = num_quads();
   ws->R_IP = RotationOf(x.segment<4>(payload_quaternion_index()));
@@ -244,6 +246,8 @@ void KaneSlungLoadModel::CalcKinematics(const Eigen::VectorXd& x, Workspace* ws)
   }
 }
 
+// Eq. (4): M = m_p W_pᵀW_p + blkdiag(0, J_p, 0) + Σ m_j W_jᵀW_j (erratum 2), kept as its
+// arrowhead blocks: the payload block and one 2×2 block per cable.
 void KaneSlungLoadModel::AssembleMassMatrix(Workspace* ws) const {
   const int n = num_quads();
   ArrowheadMatrix& M = ws->M;
@@ -266,6 +270,7 @@ void KaneSlungLoadModel::AssembleMassMatrix(Workspace* ws) const {
   A.bottomLeftCorner<3, 3>() = A.topRightCorner<3, 3>().transpose();
 }
 
+// Eq. (5): h = C(x, u) u from a_c,j = R_IP ω_p×(ω_p×t_j) + Ḃ_j v_j (erratum 3).
 void KaneSlungLoadModel::AssembleVelocityProducts(Workspace* ws) const {
   const int n = num_quads();
   Eigen::VectorXd& h = ws->h;
@@ -281,6 +286,8 @@ void KaneSlungLoadModel::AssembleVelocityProducts(Workspace* ws) const {
   }
 }
 
+// Eq. (6): Q = G + F + Δ, the generalized forces of gravity, lift and disturbances
+// (erratum 4: not printed; appendix A2).
 void KaneSlungLoadModel::AssembleGeneralizedForces(const Eigen::VectorXd& x,
                                                    const PackedInput& in, Workspace* ws) const {
   const int n = num_quads();
@@ -300,6 +307,8 @@ void KaneSlungLoadModel::AssembleGeneralizedForces(const Eigen::VectorXd& x,
   }
 }
 
+// Eq. (2)-(3): M u̇ + h = Q for the payload and cables, and J_j ω̇_j + ω_j × J_j ω_j = τ_j
+// for each quadrotor.
 void KaneSlungLoadModel::CalcDynamics(const Eigen::VectorXd& x, const PackedInput& in,
                                       Workspace* ws) const {
   const int n = num_quads();

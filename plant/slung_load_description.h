@@ -44,7 +44,7 @@ struct SlungLoadDescription {
   std::vector<std::string> Validate() const;
 };
 
-/// Table 1 of the paper with NOTES.md's J_j = diag(0.1, 0.1, 0.2).
+/// Table 1 of the paper with J_j = diag(0.1, 0.1, 0.2).
 SlungLoadDescription Table1Description();
 
 /// A state both plants can be put in: payload pose and twist, cable tip

@@ -17,7 +17,7 @@ void CheckSec5(const std::string& plant) {
   ASSERT_TRUE(run.status.succeeded()) << run.status.ToString();
   const double t_arc = SwitchTime(run, 1);
   const double t_p3 = SwitchTime(run, 3);
-  // Switching times follow from 3 m/s along the Sec. V path (NOTES.md §11).
+  // Switching times follow from 3 m/s along the Sec. V path (docs/equations.md §11).
   EXPECT_NEAR(t_arc, 28.2, 0.5);
   EXPECT_NEAR(t_p3, 58.7, 0.5);
   auto norm = [&](size_t k) { return run.e_p_m[k].norm(); };

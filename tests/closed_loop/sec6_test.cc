@@ -1,4 +1,4 @@
-// The paper's Sec. VI flight tests, simulated (NOTES.md §12): point
+// The paper's Sec. VI flight tests, simulated (docs/equations.md §12): point
 // stabilization after a position or payload-yaw step, with and without an
 // unmodelled 200 g object on the payload.
 

@@ -31,7 +31,7 @@ void ExpectIdentities(const ControlConfiguration& c, double tol) {
   EXPECT_LT((sum_atE - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff(), tol);
 }
 
-// Table 1 gives D = diag(−0.58857, −0.58861, −1.17718) (NOTES §5) and Eq. (13) holds.
+// Table 1 gives D = diag(−0.58857, −0.58861, −1.17718) (docs/equations.md §5) and Eq. (13) holds.
 TEST(ControlConfiguration, Table1MatchesNotesAndSatisfiesEq13) {
   const ControlConfiguration c(Table1Anchors());
   for (int j = 0; j < 3; ++j) EXPECT_DOUBLE_EQ(c.a(j), 1.0 / 3.0);

@@ -40,7 +40,7 @@ TEST(PathSegment, LineErrors) {
   EXPECT_EQ(r.v_d_dot.norm(), 0.0);
 }
 
-// On the arc e_p = (‖ρ_h‖ − R) n_r + ρ_z e3 and v_d = w_c e3 × n_r (NOTES §11).
+// On the arc e_p = (‖ρ_h‖ − R) n_r + ρ_z e3 and v_d = w_c e3 × n_r (docs/equations.md §11).
 TEST(PathSegment, ArcErrors) {
   const PathSegment s = PathSegment::Arc({85, 23, -10}, 20.0, 3.0);
   const PathReference r = s.Evaluate({85, 0, -9}, {0, 0, 0});

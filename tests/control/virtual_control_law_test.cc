@@ -16,7 +16,7 @@ std::vector<Eigen::Vector3d> Anchors(const plant::SlungLoadDescription& d) {
   return t;
 }
 
-// Table 4's constant disturbances reduced with vertical cables (NOTES §8).
+// Table 4's constant disturbances reduced with vertical cables (docs/equations.md §8).
 const Eigen::Vector3d kDeltaT(0.2, -0.1, 0.7);
 const Eigen::Vector3d kDeltaR(-0.67584, -0.02125, 0.2);
 
@@ -38,7 +38,7 @@ TEST(EquilibriumLift, ZeroDisturbanceIsVerticalAndCarriesTheWeight) {
   EXPECT_LT((total - Eigen::Vector3d(0, 0, -weight)).norm(), 1e-12);
 }
 
-// f̂_d balances the payload: Σ f̂_d = −(m_p g + Δ̂_T), Σ t^× R_PI f̂_d = −Δ̂_R; ‖f̂_d‖ as in NOTES §8.
+// f̂_d balances the payload: Σ f̂_d = −(m_p g + Δ̂_T), Σ t^× R_PI f̂_d = −Δ̂_R; ‖f̂_d‖ as in docs/equations.md §8.
 TEST(EquilibriumLift, BalancesPayloadForceAndMoment) {
   const plant::SlungLoadDescription d = plant::Table1Description();
   const ControlConfiguration c(Anchors(d));
@@ -117,7 +117,7 @@ TEST(VirtualControlLaw, LateralOffsetIsRestored) {
   EXPECT_NEAR(total.x(), 0.0, 1e-12);
 }
 
-// ė_r from NOTES §4 agrees with a finite difference of e_r along Ṙ = R ω^×.
+// ė_r from docs/equations.md §4 agrees with a finite difference of e_r along Ṙ = R ω^×.
 TEST(VirtualControlLaw, AttitudeErrorRateMatchesFiniteDifference) {
   const Eigen::Matrix3d R_d = RotationZYX(M_PI / 2, 0, 0);
   const Eigen::Matrix3d R0 = RotationZYX(0.3, 0.2, -0.4);

@@ -10,7 +10,7 @@ namespace slung::estimation {
 namespace {
 
 // Table 4's constant disturbances with vertical cables and a level payload give
-// Δ_T = [0.2, −0.1, 0.7] N and Δ_R = [−0.676, −0.021, 0.2] N·m (NOTES §8).
+// Δ_T = [0.2, −0.1, 0.7] N and Δ_R = [−0.676, −0.021, 0.2] N·m (docs/equations.md §8).
 TEST(DisturbanceTruth, Table4ConstantPartMatchesNotes) {
   const plant::SlungLoadDescription d = plant::Table1Description();
   const EffectiveDisturbances e = DisturbanceTruth::Calc(

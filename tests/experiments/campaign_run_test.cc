@@ -145,6 +145,32 @@ TEST(CampaignRunTest, InvalidSampleBecomesInvalidRun) {
   EXPECT_EQ(rows[2].rfind("1,invalid,invalid: payload.mass_kg = -1 kg; it must be finite and > 0,", 0), 0u) << rows[2];
 }
 
+// A run the sanity monitors stop, and one over its wall-time limit, are
+// `failed` results whose summary row names why.
+TEST(CampaignRunTest, DivergedAndWallLimitRunsAreNamedInTheSummary) {
+  TempDir dir("campaign_monitors");
+  const std::string spec = dir.File("spec.toml");
+  std::ofstream(spec) << "experiment = \"sec5\"\nruns = 1\nseed = 1\n[base]\nplant = \"kane\"\nt_final_s = 4.0\n"
+                         "[[vary]]\nkey = \"monitors.max_payload_speed_mps\"\ngrid = [0.2, 50.0]\n";
+  int code = 0;
+  std::string out = Campaign({"run", spec, "--out", dir.File("c")}, &code);
+  ASSERT_EQ(code, 0) << out;
+  std::vector<std::string> rows = Lines(dir.File("c/summary.csv"));
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(rows[1].rfind("0,failed,", 0), 0u) << rows[1];
+  EXPECT_NE(rows[1].find("failed: DIVERGED: "), std::string::npos) << rows[1];
+  EXPECT_NE(rows[1].find("monitors.max_payload_speed_mps"), std::string::npos) << rows[1];
+  EXPECT_EQ(rows[2].rfind("1,ok,,", 0), 0u) << rows[2];
+
+  const std::string slow = dir.File("slow.toml");
+  std::ofstream(slow) << "experiment = \"sec5\"\nruns = 1\nseed = 1\n[base]\nplant = \"kane\"\nt_final_s = 100.0\n";
+  out = Campaign({"run", slow, "--out", dir.File("w"), "--time-limit", "0.002"}, &code);
+  ASSERT_EQ(code, 0) << out;
+  rows = Lines(dir.File("w/summary.csv"));
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[1].rfind("0,failed,failed: WALL_LIMIT,", 0), 0u) << rows[1];
+}
+
 // GNU parallel gives the same files as the local engine.
 TEST(CampaignRunTest, ParallelEngineMatchesLocal) {
   TempDir dir("campaign_parallel");

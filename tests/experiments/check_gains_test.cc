@@ -149,7 +149,7 @@ TEST(CheckGainsTest, HandCaseHoldsExitZero) {
 
 TEST(CheckGainsTest, Tables1And2FailOnlyHKjWhateverTheBounds) {
   const auto v = Values(Evaluate("sec5", {}));
-  // NOTES.md §10: Eq. (26) left sides for Table 4's constant disturbances, and the minima.
+  // docs/equations.md §10: Eq. (26) left sides for Table 4's constant disturbances, and the minima.
   EXPECT_NEAR(v.at("Eq. (26) j = 1"), 6.8847, 1e-4);
   EXPECT_NEAR(v.at("Eq. (26) j = 2"), 7.4072, 1e-4);
   EXPECT_NEAR(v.at("Eq. (26) j = 3"), 6.3041, 1e-4);

@@ -248,7 +248,7 @@ TEST(AdderTest, Sums) {
 
 // --------------------------------------------------------- BandLimitedWhiteNoise
 
-// Simulink's noise power P and sample time Ts give σ = sqrt(P/Ts) (NOTES §11: 0.01).
+// Simulink's noise power P and sample time Ts give σ = sqrt(P/Ts) (docs/equations.md §11: 0.01).
 TEST(BandLimitedWhiteNoiseTest, SimulinkConversion) {
   EXPECT_NEAR(BandLimitedWhiteNoise::StdDevFromSimulinkNoisePower(1e-6, 0.01), 0.01, 1e-15);
   EXPECT_NEAR(BandLimitedWhiteNoise::StdDevFromSimulinkNoisePower(1e-4, 0.01), 0.1, 1e-15);
