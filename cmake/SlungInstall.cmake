@@ -43,6 +43,17 @@ function(slung_export_library target export_name layer source_dir)
   install(FILES ${headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/slung/${layer})
 endfunction()
 
+# Installs the headers of `subdir` of a layer's `source_dir` under
+# include/slung/<layer>/<subdir>/. Headers include each other flat ("imu.h") or
+# relative to the layer ("stability/theorem1.h"), so the folder joins the
+# target's installed include path as well.
+function(slung_export_subdir target layer source_dir subdir)
+  set_property(TARGET ${target} APPEND PROPERTY INTERFACE_INCLUDE_DIRECTORIES
+               "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/slung/${layer}/${subdir}>")
+  file(GLOB headers CONFIGURE_DEPENDS ${source_dir}/${subdir}/*.h)
+  install(FILES ${headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/slung/${layer}/${subdir})
+endfunction()
+
 # SUNDIALS stays inside libslung_sundials.so: only ode_integrator.h (no
 # SUNDIALS types) is installed, and the SUNDIALS archives it links are private.
 slung_export_library(slung_sundials sundials sundials ${PROJECT_SOURCE_DIR}/src/sundials
@@ -54,6 +65,11 @@ slung_export_library(slung_plant plant plant ${PROJECT_SOURCE_DIR}/plant)
 slung_export_library(slung_control control control ${PROJECT_SOURCE_DIR}/control)
 slung_export_library(slung_estimation estimation estimation ${PROJECT_SOURCE_DIR}/estimation)
 slung_export_library(slung_experiments experiments experiments ${PROJECT_SOURCE_DIR}/experiments)
+slung_export_subdir(slung_plant plant ${PROJECT_SOURCE_DIR}/plant sensors)
+slung_export_subdir(slung_plant plant ${PROJECT_SOURCE_DIR}/plant actuators)
+slung_export_subdir(slung_control control ${PROJECT_SOURCE_DIR}/control stability)
+slung_export_subdir(slung_experiments experiments ${PROJECT_SOURCE_DIR}/experiments viewer)
+slung_export_subdir(slung_experiments experiments ${PROJECT_SOURCE_DIR}/experiments campaign)
 
 install(TARGETS slung_sundials slung_systems slung_primitives slung_hdf5 slung_plant
                 slung_control slung_estimation slung_experiments

@@ -174,8 +174,10 @@ void Hdf5File::Preflight(std::size_t raw_bytes) {
   haddr_t eoa = 0;
   const std::uint64_t size = static_cast<std::uint64_t>(st.st_size);
   const std::uint64_t end = H5Fget_eoa(file_.get(), &eoa) >= 0 ? std::max<std::uint64_t>(size, eoa) : size;
+  // Rows written since the last flush may still sit in HDF5's chunk cache.
   // Shuffle + deflate never grow a chunk by more than a few bytes per 1 KiB.
-  const std::uint64_t needed = end - size + raw_bytes + raw_bytes / 16 + kMetadataMargin;
+  const std::uint64_t raw = raw_bytes + unflushed_raw_bytes_;
+  const std::uint64_t needed = end - size + raw + raw / 16 + kMetadataMargin;
   rlimit limit {};
   if (::getrlimit(RLIMIT_FSIZE, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY &&
       size + needed > limit.rlim_cur) {
@@ -336,7 +338,10 @@ Hdf5TimeSeries& Hdf5File::CreateTimeSeries(const std::string& dataset_path, cons
                                            const std::string& time_path) {
   CheckOpen("CreateTimeSeries(" + dataset_path + ")");
   series_.push_back(std::make_unique<Hdf5TimeSeries>(file_.get(), dataset_path, info, time_path));
-  series_.back()->set_write_guard([this](std::size_t bytes) { Preflight(bytes); });
+  series_.back()->set_write_guard([this](std::size_t bytes) {
+    Preflight(bytes);
+    unflushed_raw_bytes_ += bytes;
+  });
   series_.back()->set_write_error_handler(
       [this](const std::string& what, int error_number) { RecordWriteError(what, error_number); });
   return *series_.back();
@@ -355,6 +360,7 @@ void Hdf5File::Flush() {
   if (H5Fflush(file_.get(), H5F_SCOPE_GLOBAL) < 0) {
     ThrowWriteError("H5Fflush(" + partial_path_ + ")", errno);
   }
+  unflushed_raw_bytes_ = 0;
   last_flush_ = std::chrono::steady_clock::now();
   ++num_flushes_;
 }

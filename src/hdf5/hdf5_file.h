@@ -125,6 +125,7 @@ class Hdf5File {
   std::string partial_path_;
   int lock_fd_ = -1;
   std::string write_error_;
+  std::uint64_t unflushed_raw_bytes_ = 0;  ///< raw bytes written since the last flush
   Hdf5Handle file_;
   std::vector<std::unique_ptr<Hdf5TimeSeries>> series_;
   double flush_interval_s_ = 1.0;

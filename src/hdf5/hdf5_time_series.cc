@@ -38,13 +38,12 @@ Hdf5TimeSeries::Hdf5TimeSeries(hid_t file, std::string path, SignalInfo info, st
   CheckHdf5(H5Pset_deflate(dcpl.get(), 4), "H5Pset_deflate(" + path_ + ")");
   Hdf5Handle lcpl(H5Pcreate(H5P_LINK_CREATE), H5Pclose, "H5Pcreate(link create)");
   CheckHdf5(H5Pset_create_intermediate_group(lcpl.get(), 1), "H5Pset_create_intermediate_group");
-  // No chunk cache: every H5Dwrite reaches the file at once, so the bytes
-  // awaiting a write are exactly those buffered here (see set_write_guard).
-  Hdf5Handle dapl(H5Pcreate(H5P_DATASET_ACCESS), H5Pclose, "H5Pcreate(dataset access)");
-  CheckHdf5(H5Pset_chunk_cache(dapl.get(), H5D_CHUNK_CACHE_NSLOTS_DEFAULT, 0, 1.0),
-            "H5Pset_chunk_cache(" + path_ + ")");
+  // The default chunk cache keeps rewritten chunks in memory until the file's
+  // flush, which writes them together with the chunk index. Without it every
+  // partial-chunk write reallocates the chunk on disk, and a kill between
+  // flushes can leave the on-disk index pointing at space already reused.
   dataset_ = Hdf5Handle(H5Dcreate2(file, path_.c_str(), H5T_IEEE_F64LE, space.get(), lcpl.get(),
-                                   dcpl.get(), dapl.get()),
+                                   dcpl.get(), H5P_DEFAULT),
                         H5Dclose, "H5Dcreate2(" + path_ + ")");
   WriteStringAttribute(dataset_.get(), "units", info_.units);
   WriteStringAttribute(dataset_.get(), "frame", info_.frame);
