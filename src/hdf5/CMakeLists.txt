@@ -4,6 +4,7 @@ add_library(slung_hdf5
   hdf5_attributes.cc
   hdf5_time_series.cc
   hdf5_file.cc
+  hdf5_file_recovery.cc
   hdf5_reader.cc
   hdf5_inspector.cc
   hdf5_logger.cc
