@@ -36,7 +36,9 @@ struct UdeEstimates {
 ///   z_R += T_s λ_R[k(x) − Δ̂_R − Σ t_j^× R_PI(m_j g_I + f_L,j + Δ̂_⊥j)].
 /// These are exactly Δ̂̇_T = −λ_T(Δ̃_T + ΣΔ̃_⊥j), Δ̂̇_R = −λ_R(Δ̃_R + Σt_j^×R_PIΔ̃_⊥j),
 /// Δ̂̇_j = −κ P⊥j Δ̃_j in continuous time. Initialize() sets z so that all
-/// estimates are 0 at the initial state (erratum #7).
+/// estimates are 0 at the initial state (erratum #7). The per-cable estimator is
+/// Eq. (35)–(36) with B_j read as P⊥j and the weight's sign of (16) (errata #5–#6); the
+/// z_R form integrates the R_PI B_j v_j term of Eq. (48) by parts (erratum #8).
 /// IMU alternative (docs/equations.md §6): z_j holds Δ̂_j itself (initially 0) and
 ///   Δ̂_j += T_s κ P⊥j(m_j R_Ij a_s,j − f_L,j − Δ̂_j), a_s,j the specific force in F_j.
 /// The masses, inertia, anchors, cable lengths and g are those of `model`.

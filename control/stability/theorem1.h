@@ -21,6 +21,9 @@ namespace slung::control::stability {
 ///    Ξ_1 = λ_1 + k_r1 k_F1, Ξ_2 = λ_2 + k_r2 k_F2,
 ///    G_r,j = ‖f_d,j‖ (cos θ_d − C_r sin θ_d)/(l a_j), and
 ///    δ_R = sup_j ‖a_j E_j Δ_R‖/‖f_d,j‖ (erratum 11).
+///  - Eq. (22)–(25), (27)–(28) are the proof's auxiliary filters F_1, F_2, the desired
+///    lifts f_d,j (with Δ_T for the printed D_T, erratum 13) and the Lyapunov functions
+///    V_1 … V_4; the tool evaluates the conditions they lead to, not the functions.
 ///  - Eq. (26): V_2,j is positive definite when
 ///    ‖f_d,j‖/(2 a_j l) > max{Ξ_1² m_p/k_F1, Ξ_2² σ_j²/k_F2}. Each right-hand
 ///    term is minimised by k_F1 = λ_1/k_r1 and k_F2 = λ_2/k_r2, where it is

@@ -10,3 +10,7 @@ set_tests_properties(regression_bitwise_datasets PROPERTIES LABELS integration T
 # Size rules: no source file over 400 lines, no function over 80 (scripts/check-sizes).
 add_test(NAME source_sizes_within_limits
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check-sizes)
+
+# Every equation docs/equations.md lists is cited in the code (scripts/check-equations).
+add_test(NAME equations_cited_in_code
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check-equations)
