@@ -1,5 +1,5 @@
 // Closed loop on both plants holding a point under Table 4's constant
-// disturbances (issue 4, test 5): path and attitude errors vanish, and the
+// disturbances: path and attitude errors vanish, and the
 // UDE estimates converge to the true effective disturbances.
 
 #include <gtest/gtest.h>

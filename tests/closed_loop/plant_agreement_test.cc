@@ -1,4 +1,4 @@
-// Whole-trajectory checks of the two plants (issue 3, tests 2-4): the Simbody
+// Whole-trajectory checks of the two plants: the Simbody
 // plant and the Kane reduced model agree on `hover-perturbed`; the change in
 // mechanical energy equals the work of thrust, torque and disturbances; a
 // cable that goes slack and re-tensions conserves linear momentum and loses

@@ -1,5 +1,5 @@
 // The paper's Sec. V experiment on both plants: the run finishes and the path
-// error meets the figures the paper reports qualitatively (issue 4, test 6).
+// error meets the figures the paper reports qualitatively.
 
 #include <cmath>
 
