@@ -9,7 +9,7 @@ target_link_libraries(simulator_test PRIVATE slung_primitives GTest::gtest_main)
 gtest_discover_tests(simulator_test)
 
 add_executable(sundials_test sundials_test.cc)
-target_link_libraries(sundials_test PRIVATE slung_sundials GTest::gtest_main)
+target_link_libraries(sundials_test PRIVATE slung_sundials GTest::gmock GTest::gtest_main)
 gtest_discover_tests(sundials_test)
 
 add_executable(simbody_sundials_coexistence_test simbody_sundials_coexistence_test.cc)
@@ -20,10 +20,10 @@ gtest_discover_tests(simbody_sundials_coexistence_test)
 
 # slung_hdf5 tests (HDF5 files, logger; h5py cross-check through /usr/bin/python3).
 add_executable(hdf5_file_test hdf5_file_test.cc)
-target_link_libraries(hdf5_file_test PRIVATE slung_hdf5 GTest::gtest_main)
+target_link_libraries(hdf5_file_test PRIVATE slung_hdf5 GTest::gmock GTest::gtest_main)
 target_compile_definitions(hdf5_file_test PRIVATE
   SLUNG_TEST_PROJECT_VERSION="${PROJECT_VERSION}" SLUNG_TEST_GIT_SHA="${SLUNG_GIT_SHA}")
 gtest_discover_tests(hdf5_file_test)
 add_executable(hdf5_logger_test hdf5_logger_test.cc)
-target_link_libraries(hdf5_logger_test PRIVATE slung_hdf5 slung_primitives GTest::gtest_main)
+target_link_libraries(hdf5_logger_test PRIVATE slung_hdf5 slung_primitives GTest::gmock GTest::gtest_main)
 gtest_discover_tests(hdf5_logger_test)

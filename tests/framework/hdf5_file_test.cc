@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "hdf5_file.h"
@@ -88,7 +89,8 @@ TEST(Hdf5FileTest, RefusesExistingOutputUnlessOverwrite) {
   const std::string path = dir.File("run.h5");
   for (const std::string& existing : {path, path + ".partial"}) {
     { std::ofstream(existing) << "precious"; }
-    EXPECT_THROW(Hdf5File file(path), std::invalid_argument);
+    EXPECT_THAT([&] { Hdf5File file(path); },
+                ::testing::ThrowsMessage<std::invalid_argument>(::testing::HasSubstr("' already exists; choose another name or allow overwriting")));
     std::ifstream in(existing);
     std::string content;
     in >> content;
@@ -104,7 +106,8 @@ TEST(Hdf5FileTest, RefusesExistingOutputUnlessOverwrite) {
 // A missing directory makes creation fail with Hdf5Error.
 TEST(Hdf5FileTest, UnwritableLocationThrowsHdf5Error) {
   TempDir dir("hdf5_nodir");
-  EXPECT_THROW(Hdf5File file(dir.File("missing/run.h5")), Hdf5Error);
+  EXPECT_THAT([&] { Hdf5File file(dir.File("missing/run.h5")); },
+              ::testing::ThrowsMessage<Hdf5Error>(::testing::HasSubstr("cannot create HDF5 file '")));
 }
 
 // A file never closed stays .partial and holds the flushed rows; the inspector says so.

@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "constant_vector_source.h"
@@ -150,12 +151,14 @@ TEST(Hdf5LoggerTest, RejectsInconsistentGroups) {
   auto& sine = builder.AddSystem<Sine>("sine", 1.0, 1.0, 0.0, 1);
   Hdf5LoggerBuilder logs(file);
   logs.Log(sine.GetOutputPort("y"), 0.1);
-  EXPECT_THROW(logs.Log(sine.GetOutputPort("y"), 0.2, "sine", "y2"), std::invalid_argument);
-  EXPECT_THROW(logs.Log(sine.GetOutputPort("y"), 0.1), std::invalid_argument);
-  EXPECT_THROW(Hdf5Logger(file, {Hdf5LogGroup{"g", 0.1, {{"t", VectorSignal(1)}}}}),
-               std::invalid_argument);
-  EXPECT_THROW(Hdf5Logger(file, {Hdf5LogGroup{"h", std::nan(""), {{"x", VectorSignal(1)}}}}),
-               std::invalid_argument);
+  EXPECT_THAT([&] { logs.Log(sine.GetOutputPort("y"), 0.2, "sine", "y2"); },
+              ::testing::ThrowsMessage<std::invalid_argument>(::testing::HasSubstr("group 'sine' is logged every 0.1 s; cannot also log 'y2' every 0.2 s")));
+  EXPECT_THAT([&] { logs.Log(sine.GetOutputPort("y"), 0.1); },
+              ::testing::ThrowsMessage<std::invalid_argument>(::testing::HasSubstr("is logged twice; pass a distinct signal name")));
+  EXPECT_THAT([&] { Hdf5Logger(file, {Hdf5LogGroup{"g", 0.1, {{"t", VectorSignal(1)}}}}); },
+              ::testing::ThrowsMessage<std::invalid_argument>(::testing::HasSubstr("group 'g' has a signal named 't', which is reserved for time")));
+  EXPECT_THAT([&] { Hdf5Logger(file, {Hdf5LogGroup{"h", std::nan(""), {{"x", VectorSignal(1)}}}}); },
+              ::testing::ThrowsMessage<std::invalid_argument>(::testing::HasSubstr("group 'h' period_s = nan is invalid; use a finite period > 0")));
   file->Close("ok");
 }
 

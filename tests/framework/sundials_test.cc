@@ -1,6 +1,7 @@
 // Tests of the SUNDIALS wrapper (src/sundials/ode_integrator.h) on problems
 // with known solutions, for each of CVODE BDF, CVODE Adams and ARKODE ERK.
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <array>
@@ -132,7 +133,8 @@ TEST_P(OdeIntegratorTest, NeverPassesStopTime) {
   // Advancing to the current time is a no-op that reports the stop time.
   EXPECT_EQ(integrator->Advance(2.5, false, &t, x.data()), StepOutcome::kReachedStopTime);
   EXPECT_EQ(t, 2.5);
-  EXPECT_THROW(integrator->Advance(2.0, false, &t, x.data()), std::invalid_argument);
+  EXPECT_THAT([&] { integrator->Advance(2.0, false, &t, x.data()); },
+              ::testing::ThrowsMessage<std::invalid_argument>(::testing::HasSubstr("t_stop = 2 s is before the current time 2.5 s")));
 }
 
 // The root of g = x = cos t at π/2 is found to 1e-8 s as falling, and the
@@ -536,33 +538,40 @@ TEST(MethodNameTest, ParseRoundTripsAndRejectsUnknown) {
   for (Method m : {Method::kCvodeBdf, Method::kCvodeAdams, Method::kArkodeErk}) {
     EXPECT_EQ(ParseMethod(MethodName(m)), m);
   }
-  EXPECT_THROW(ParseMethod("rk45"), std::invalid_argument);
+  EXPECT_THAT([] { ParseMethod("rk45"); },
+              ::testing::ThrowsMessage<std::invalid_argument>(::testing::HasSubstr("integrator method \"rk45\" is unknown; use cvode_bdf")));
 }
 
 // Invalid options and problems are rejected with std::invalid_argument.
 TEST(OdeIntegratorValidationTest, RejectsBadOptionsAndProblems) {
   Options negative_tolerance;
   negative_tolerance.relative_tolerance = -1.0;
-  EXPECT_THROW(OdeIntegrator::Create(negative_tolerance), std::invalid_argument);
+  EXPECT_THAT([&] { OdeIntegrator::Create(negative_tolerance); },
+              ::testing::ThrowsMessage<std::invalid_argument>(::testing::HasSubstr("Options.relative_tolerance = -1 must be >= 0")));
   Options fixed_without_step;
   fixed_without_step.method = Method::kArkodeErk;
   fixed_without_step.use_error_control = false;
-  EXPECT_THROW(OdeIntegrator::Create(fixed_without_step), std::invalid_argument);
+  EXPECT_THAT([&] { OdeIntegrator::Create(fixed_without_step); },
+              ::testing::ThrowsMessage<std::invalid_argument>(::testing::HasSubstr("needs the fixed step in Options.max_step_size_s")));
   Options no_steps;
   no_steps.max_num_steps = 0;
-  EXPECT_THROW(OdeIntegrator::Create(no_steps), std::invalid_argument);
+  EXPECT_THAT([&] { OdeIntegrator::Create(no_steps); },
+              ::testing::ThrowsMessage<std::invalid_argument>(::testing::HasSubstr("Options.max_num_steps = 0 must be positive")));
 
   auto integrator = OdeIntegrator::Create(Options{});
   const double x0 = 0.0;
   Problem empty;
   empty.num_states = 1;
-  EXPECT_THROW(integrator->Reset(empty, 0.0, &x0), std::invalid_argument);
+  EXPECT_THAT([&] { integrator->Reset(empty, 0.0, &x0); },
+              ::testing::ThrowsMessage<std::invalid_argument>(::testing::HasSubstr("Problem.rhs is empty")));
   Problem missing_roots = Oscillator();
   missing_roots.num_roots = 1;
-  EXPECT_THROW(integrator->Reset(missing_roots, 0.0, &x0), std::invalid_argument);
+  EXPECT_THAT([&] { integrator->Reset(missing_roots, 0.0, &x0); },
+              ::testing::ThrowsMessage<std::invalid_argument>(::testing::HasSubstr("Problem.num_roots = 1 but Problem.roots is empty")));
   double t = 0.0;
   double x = 0.0;
-  EXPECT_THROW(integrator->Advance(1.0, false, &t, &x), std::logic_error);
+  EXPECT_THAT([&] { integrator->Advance(1.0, false, &t, &x); },
+              ::testing::ThrowsMessage<std::logic_error>(::testing::HasSubstr("::Advance called before Reset; call Reset first")));
 }
 
 }  // namespace
