@@ -39,6 +39,18 @@ void CheckPoint(const std::string& what, const Eigen::Vector3d& p) {
 
 }  // namespace
 
+PathSegment PathSegment::Checked(Kind kind, const char* what, const Eigen::Vector3d& point_I_m,
+                                 double speed_mps, double payload_yaw_rad) {
+  CheckSpeed(what, speed_mps);
+  CheckYaw(what, payload_yaw_rad);
+  PathSegment s;
+  s.kind_ = kind;
+  s.point_ = point_I_m;
+  s.speed_ = speed_mps;
+  s.yaw_ = payload_yaw_rad;
+  return s;
+}
+
 PathSegment PathSegment::Line(const Eigen::Vector3d& waypoint_I_m,
                               const Eigen::Vector3d& direction_I, double speed_mps,
                               double payload_yaw_rad) {
@@ -49,14 +61,8 @@ PathSegment PathSegment::Line(const Eigen::Vector3d& waypoint_I_m,
                                 " is zero or not finite; give a nonzero direction (it is "
                                 "normalized)");
   }
-  CheckSpeed("path line", speed_mps);
-  CheckYaw("path line", payload_yaw_rad);
-  PathSegment s;
-  s.kind_ = Kind::kLine;
-  s.point_ = waypoint_I_m;
+  PathSegment s = Checked(Kind::kLine, "path line", waypoint_I_m, speed_mps, payload_yaw_rad);
   s.direction_ = direction_I / norm;
-  s.speed_ = speed_mps;
-  s.yaw_ = payload_yaw_rad;
   return s;
 }
 
@@ -67,25 +73,14 @@ PathSegment PathSegment::Arc(const Eigen::Vector3d& centre_I_m, double radius_m,
     throw std::invalid_argument("path arc: radius_m = " + FormatNumber(radius_m) +
                                 "; give a finite radius > 0");
   }
-  CheckSpeed("path arc", speed_mps);
-  CheckYaw("path arc", payload_yaw_rad);
-  PathSegment s;
-  s.kind_ = Kind::kArc;
-  s.point_ = centre_I_m;
+  PathSegment s = Checked(Kind::kArc, "path arc", centre_I_m, speed_mps, payload_yaw_rad);
   s.radius_ = radius_m;
-  s.speed_ = speed_mps;
-  s.yaw_ = payload_yaw_rad;
   return s;
 }
 
 PathSegment PathSegment::Point(const Eigen::Vector3d& target_I_m, double payload_yaw_rad) {
   CheckPoint("path point", target_I_m);
-  CheckYaw("path point", payload_yaw_rad);
-  PathSegment s;
-  s.kind_ = Kind::kPoint;
-  s.point_ = target_I_m;
-  s.yaw_ = payload_yaw_rad;
-  return s;
+  return Checked(Kind::kPoint, "path point", target_I_m, 0.0, payload_yaw_rad);
 }
 
 Eigen::Vector3d PathSegment::RadialDirection(const Eigen::Vector3d& x_I_m, double* rho_h) const {

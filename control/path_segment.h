@@ -63,6 +63,9 @@ class PathSegment {
 
  private:
   PathSegment() = default;
+  /// The checks and fields every kind shares; `what` names the segment in errors.
+  static PathSegment Checked(Kind kind, const char* what, const Eigen::Vector3d& point_I_m,
+                             double speed_mps, double payload_yaw_rad);
   Eigen::Vector3d RadialDirection(const Eigen::Vector3d& x_I_m, double* rho_h) const;
 
   Kind kind_ = Kind::kLine;
