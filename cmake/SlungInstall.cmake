@@ -5,7 +5,7 @@
 #   P/lib/cmake/Slung/                SlungConfig.cmake, SlungConfigVersion.cmake, SlungTargets.cmake
 # find_package(Slung 0.2) then gives Slung::systems, Slung::primitives,
 # Slung::hdf5, Slung::sundials, Slung::plant, Slung::control,
-# Slung::estimation and Slung::experiments (README: "Using Slung as a library").
+# Slung::estimation, Slung::experiment_config and Slung::experiments (README: "Using Slung as a library").
 #
 # Headers include each other by file name ("leaf_system.h"), so every imported
 # target carries include/ (for "slung/<layer>/...") and its layer's folder.
@@ -64,15 +64,26 @@ slung_export_library(slung_hdf5 hdf5 hdf5 ${PROJECT_SOURCE_DIR}/src/hdf5)
 slung_export_library(slung_plant plant plant ${PROJECT_SOURCE_DIR}/plant)
 slung_export_library(slung_control control control ${PROJECT_SOURCE_DIR}/control)
 slung_export_library(slung_estimation estimation estimation ${PROJECT_SOURCE_DIR}/estimation)
-slung_export_library(slung_experiments experiments experiments ${PROJECT_SOURCE_DIR}/experiments)
+# The experiments' rooms (cli/, config/, scenarios/...) are a source layout:
+# their headers install flat into include/slung/experiments/.
+slung_export_library(slung_experiment_config experiment_config experiments
+                     ${PROJECT_SOURCE_DIR}/experiments/config)
+set(experiment_headers)
+foreach(room IN LISTS SLUNG_EXPERIMENT_ROOMS)
+  file(GLOB room_headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/experiments/${room}/*.h)
+  list(APPEND experiment_headers ${room_headers})
+endforeach()
+slung_export_library(slung_experiments experiments experiments ${PROJECT_SOURCE_DIR}/experiments
+                     ${experiment_headers})
 slung_export_subdir(slung_plant plant ${PROJECT_SOURCE_DIR}/plant sensors)
 slung_export_subdir(slung_plant plant ${PROJECT_SOURCE_DIR}/plant actuators)
+slung_export_subdir(slung_plant plant ${PROJECT_SOURCE_DIR}/plant disturbances)
 slung_export_subdir(slung_control control ${PROJECT_SOURCE_DIR}/control stability)
 slung_export_subdir(slung_experiments experiments ${PROJECT_SOURCE_DIR}/experiments viewer)
 slung_export_subdir(slung_experiments experiments ${PROJECT_SOURCE_DIR}/experiments campaign)
 
 install(TARGETS slung_sundials slung_systems slung_primitives slung_hdf5 slung_plant
-                slung_control slung_estimation slung_experiments
+                slung_control slung_estimation slung_experiment_config slung_experiments
         EXPORT SlungTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -10,9 +10,11 @@ add_library(slung_plant
   sensors/motion_capture.cc
   sensors/imu.cc
   actuators/rotor_actuators.cc
+  disturbances/disturbance_source.cc
 )
 target_include_directories(slung_plant PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
-  ${CMAKE_CURRENT_SOURCE_DIR}/sensors ${CMAKE_CURRENT_SOURCE_DIR}/actuators)
+  ${CMAKE_CURRENT_SOURCE_DIR}/sensors ${CMAKE_CURRENT_SOURCE_DIR}/actuators
+  ${CMAKE_CURRENT_SOURCE_DIR}/disturbances)
 target_link_libraries(slung_plant PUBLIC slung_systems Eigen3::Eigen)
 # The Simbody plant hides Simbody behind a pimpl, so Simbody stays private.
 target_include_directories(slung_plant PRIVATE ${Simbody_INCLUDE_DIR})

@@ -215,7 +215,7 @@ const std::vector<Row>& Rows() {
       // NUL byte after '[' (parser.inl:3037); NDEBUG is never defined, so the assert is live.
       {"NulByteInTableHeader", HoverFile(), std::string("[\0]\n", 4), 65, "config.toml:1:"},
       // Found by the fuzzer too: "[[[" asserted in toml++ (SIGABRT) until its
-      // assertions were disabled (experiments/toml_config.h).
+      // assertions were disabled (experiments/config/toml_config.h).
       // toml++ 3.3 reaches undefined behaviour on some Unicode whitespace (fuzzer).
       {"NonAsciiByteInFile", HoverFile(), "seed = 7\n# \xc2\xb5s\n", 65,
        "config.toml:2:3: byte 0xc2 is not allowed; Slung config files are ASCII text"},
