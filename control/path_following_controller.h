@@ -18,10 +18,11 @@ struct PathFollowingControllerConfig {
   PathFollowingGains gains;
   /// a_j; empty means 1/N.
   std::vector<double> weights;
-  /// Quad yaw ψ_j in Eq. (19) (interpretation, docs/equations.md §11): the payload yaw
-  /// command ψ_d (default) or 0.
+  /// Quad yaw ψ_j in Eq. (19) (interpretation, docs/equations.md §11): 0
+  /// (default) or the payload yaw command ψ_d. kPayloadYaw diverges on the
+  /// Sec. V path: its 90° yaw step commands ω_d = (π/2)/T_s (README, Findings).
   enum class QuadYaw { kPayloadYaw, kZero };
-  QuadYaw quad_yaw = QuadYaw::kPayloadYaw;
+  QuadYaw quad_yaw = QuadYaw::kZero;
 };
 
 /// Outer loop: the path-following virtual control force, Eq. (14)–(15), with

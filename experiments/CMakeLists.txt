@@ -17,6 +17,7 @@ add_library(slung_experiments
   cli/stop_signals.cc
   cli/plant_comparison.cc
   cli/check_gains_command.cc
+  cli/inspect_command.cc
   cli/slung_main.cc
   scenarios/builtin_experiments.cc
   scenarios/plant_factory.cc

@@ -54,7 +54,7 @@ def plot(path, outdir):
     euler = f["/plant/payload_euler_deg"]
     tip = f["/plant/cable_tip"]
     tc = f.time("controller")
-    ep = f["/controller/path_error"]
+    ep = f["/controller/position_error"]
     yaw_cmd_deg = np.degrees(f["/controller/payload_yaw_command"].reshape(-1))
     te = f.time("estimator")
     dT = f["/estimator/delta_T_hat"]

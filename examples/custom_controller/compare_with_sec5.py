@@ -1,7 +1,7 @@
 """Compares the path-following error of runs of the same scenario:
     /usr/bin/python3 compare_with_sec5.py sec5.h5 pd-lift.h5 [--windows 10-30,48-58]
 For each time window (s) and file it prints the mean and max of the payload
-path error |e_p| (m) logged in /controller/path_error."""
+path error |e_p| (m) logged in /controller/position_error."""
 import argparse
 
 import h5py
@@ -18,7 +18,7 @@ runs = []
 for path in args.files:
     with h5py.File(path, "r") as f:
         t = f["controller/t"][()]
-        e_p = np.linalg.norm(f["controller/path_error"][()], axis=1)
+        e_p = np.linalg.norm(f["controller/position_error"][()], axis=1)
         runs.append((f"{path} ({f.attrs['experiment']}, {f.attrs['status']})", t, e_p))
 
 print("mean / max |e_p| in m per window")

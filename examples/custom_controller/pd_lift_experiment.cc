@@ -79,6 +79,12 @@ toml::table PdLiftExperiment::DefaultConfig() const {
   return t;
 }
 
+toml::table PdLiftExperiment::OptionalConfig() const {
+  toml::table t = ex::OptionalClosedLoopTable();
+  for (const char* key : kUnused) t.erase(key);
+  return t;
+}
+
 std::vector<std::string> PdLiftExperiment::Validate(const toml::table& config) const {
   std::vector<std::string> problems;
   const ex::ScenarioConfig scenario = ex::ParseScenario(config, &problems);
@@ -126,15 +132,12 @@ int PdLiftExperiment::Run(const toml::table& config, ex::RunContext& context) co
   builder.Connect(tracker.GetOutputPort("torque"), plant.GetInputPort("torque"));
 
   // sec5's dataset names, so that the two files compare directly.
-  const std::pair<const char*, const char*> controller_logs[] = {
-      {"segment_index", "segment"},          {"position_error", "path_error"},
-      {"velocity_error", "velocity_error"},  {"attitude_error", "attitude_error"},
-      {"virtual_force", "virtual_force"},    {"desired_acceleration", "desired_acceleration"},
-      {"equilibrium_lift", "equilibrium_lift"}, {"cable_tip_command", "cable_tip_command"}};
-  for (const auto& [port, name] : controller_logs) {
-    logs.Log(controller.GetOutputPort(port), period_s, "controller", name);
+  for (const char* port : {"segment_index", "position_error", "velocity_error", "attitude_error",
+                           "virtual_force", "desired_acceleration", "equilibrium_lift",
+                           "cable_tip_command"}) {
+    logs.Log(controller.GetOutputPort(port), period_s, "controller", port);
   }
-  logs.Log(tracker.GetOutputPort("thrust"), period_s, "controller", "lift");
+  logs.Log(tracker.GetOutputPort("thrust"), period_s, "controller", "thrust");
   logs.Log(tracker.GetOutputPort("torque"), period_s, "controller", "torque");
   for (int i = 0; i < tracker.num_output_ports(); ++i) {
     logs.Log(tracker.get_output_port(i), loop.attitude.period_s);

@@ -18,14 +18,16 @@ namespace custom {
 /// `k_tip_rate_per_s`), all finite and > 0.
 ///
 /// Logged like sec5 where the quantity exists: /plant/*, /disturbance/*,
-/// /attitude_tracker/*, and /controller/{path_error, velocity_error,
-/// attitude_error, segment, virtual_force, equilibrium_lift,
-/// cable_tip_command, lift, torque} plus `desired_acceleration`.
+/// /attitude_tracker/*, and /controller/{position_error, velocity_error,
+/// attitude_error, segment_index, virtual_force, equilibrium_lift,
+/// cable_tip_command, thrust, torque} plus `desired_acceleration`.
 class PdLiftExperiment final : public slung::experiments::Experiment {
  public:
   std::string name() const override { return "pd-lift"; }
   std::string description() const override;
   toml::table DefaultConfig() const override;
+  /// sec5's optional controller_model.payload_mass_kg (absent: the true mass).
+  toml::table OptionalConfig() const override;
   std::vector<std::string> Validate(const toml::table& config) const override;
   int Run(const toml::table& config, slung::experiments::RunContext& context) const override;
 };

@@ -155,7 +155,7 @@ RunSample SampleRun(const CampaignSpec& spec, std::int64_t run) {
 
 toml::table RunConfig(const CampaignSpec& spec, const toml::table& base_config, const RunSample& sample,
                       std::vector<std::string>* problems) {
-  ConfigBuilder builder(base_config);
+  ConfigBuilder builder(base_config, spec.model->OptionalConfig());
   builder.MergeTable(sample.overrides, "[[vary]]");
   *problems = builder.Errors();
   if (problems->empty()) *problems = spec.model->Validate(builder.config());

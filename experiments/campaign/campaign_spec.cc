@@ -206,8 +206,13 @@ void ParseVary(const toml::array& entries, const toml::table& base_config, Campa
     }
     check.where += " (" + *key + ")";
     if (std::find(keys.begin(), keys.end(), *key) == keys.end()) {
-      check.Problem("key", "'" + *key + "' is not a key of experiment '" + spec->experiment +
-                               "'; see `slung config " + spec->experiment + "` for every key");
+      const std::vector<std::string> optional = LeafKeyPaths(spec->model->OptionalConfig());
+      if (std::find(optional.begin(), optional.end(), *key) != optional.end()) {
+        check.Problem("key", "'" + *key + "' has no default; set it in [base] to vary it");
+      } else {
+        check.Problem("key", "'" + *key + "' is not a key of experiment '" + spec->experiment +
+                                 "'; see `slung config " + spec->experiment + "` for every key");
+      }
       continue;
     }
     if (!seen.insert(*key).second) {
@@ -243,7 +248,7 @@ void ParseVary(const toml::array& entries, const toml::table& base_config, Campa
 }  // namespace
 
 toml::table CampaignSpec::BaseConfig() const {
-  ConfigBuilder builder(model->DefaultConfig());
+  ConfigBuilder builder(model->DefaultConfig(), model->OptionalConfig());
   if (builder.config().contains("log")) {
     builder.MergeTable(toml::table{{"log", toml::table{{"keep", toml::array{"plant/payload_position"}},
                                                        {"period_s", 0.1}}}},
@@ -310,7 +315,7 @@ CampaignSpec ParseCampaignSpec(const std::string& text, const std::string& sourc
       problems->push_back("base: is not a table; write [base] with config keys");
     }
   }
-  ConfigBuilder check(spec.model->DefaultConfig());
+  ConfigBuilder check(spec.model->DefaultConfig(), spec.model->OptionalConfig());
   check.MergeTable(spec.base, "[base]");
   for (const std::string& e : check.Errors()) problems->push_back(e);
   const toml::table base_config = spec.BaseConfig();

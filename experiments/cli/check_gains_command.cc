@@ -157,7 +157,7 @@ int BuildGainsConfig(const CheckGainsOptions& o, toml::table* config, std::ostre
         << "' has no path-following controller (no [stability] table); check-gains works on sec5 and sec6-*\n";
     return exit_code::kUsage;
   }
-  ConfigBuilder builder(std::move(defaults));
+  ConfigBuilder builder(std::move(defaults), e->OptionalConfig());
   try {
     if (!o.config_file.empty()) builder.MergeFile(o.config_file);
     for (const std::string& set : o.sets) builder.Set(set, "--set");

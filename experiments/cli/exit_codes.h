@@ -1,5 +1,7 @@
 #pragma once
 
+#include <string>
+
 namespace slung::experiments {
 
 /// Process exit codes of `slung` (BSD sysexits where one applies).
@@ -17,6 +19,36 @@ constexpr int kIoError = 74;          ///< EX_IOERR: the output cannot be writte
 constexpr int kSigHup = 129;          ///< 128 + SIGHUP.
 constexpr int kSigInt = 130;          ///< 128 + SIGINT.
 constexpr int kSigTerm = 143;         ///< 128 + SIGTERM.
+
+/// Every code with its meaning, for `slung --help`.
+struct Meaning {
+  int code;
+  const char* text;
+};
+inline constexpr Meaning kMeanings[] = {
+    {kOk, "ok"},
+    {kToleranceExceeded, "compare tolerance exceeded or check-gains condition failed"},
+    {kNumericalFailure, "numerical failure"},
+    {kUsage, "usage"},
+    {kDataError, "bad configuration"},
+    {kNoInput, "missing input file"},
+    {kSoftware, "internal error"},
+    {kOutOfMemory, "out of memory"},
+    {kCannotCreate, "output exists (use --force)"},
+    {kIoError, "I/O error"},
+    {kSigHup, "interrupted by SIGHUP"},
+    {kSigInt, "interrupted by SIGINT"},
+    {kSigTerm, "interrupted by SIGTERM"},
+};
+
+/// "Exit codes: 0 ok, 1 ..., 143 interrupted by SIGTERM."
+inline std::string Footer() {
+  std::string out = "Exit codes:";
+  for (const Meaning& m : kMeanings) {
+    out += (out.back() == ':' ? " " : ", ") + std::to_string(m.code) + " " + m.text;
+  }
+  return out + ".";
+}
 }  // namespace exit_code
 
 }  // namespace slung::experiments

@@ -29,6 +29,9 @@ class Experiment {
   virtual std::string description() const = 0;
   /// Every key with its default value.
   virtual toml::table DefaultConfig() const = 0;
+  /// The keys that have no default (absent means absent), each with a value
+  /// of its type (an empty array stands for any array); see ConfigBuilder.
+  virtual toml::table OptionalConfig() const { return {}; }
   /// All problems of a configuration that already has the default's keys and
   /// types, each naming the key, the value and the fix; empty when valid.
   virtual std::vector<std::string> Validate(const toml::table& config) const = 0;

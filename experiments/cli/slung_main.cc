@@ -17,7 +17,7 @@
 #include "experiment_registry.h"
 #include "hdf5_error.h"
 #include "hdf5_file.h"
-#include "hdf5_inspector.h"
+#include "inspect_command.h"
 #include "plant_comparison.h"
 #include "run_context.h"
 #include "view_command.h"
@@ -65,7 +65,7 @@ int BuildConfig(const ConfigOptions& options, const Experiment** experiment, tom
               << "'; available: " << ExperimentRegistry::Global().Names() << "\n";
     return exit_code::kUsage;
   }
-  ConfigBuilder builder((*experiment)->DefaultConfig());
+  ConfigBuilder builder((*experiment)->DefaultConfig(), (*experiment)->OptionalConfig());
   try {
     if (!options.config_file.empty()) builder.MergeFile(options.config_file);
     for (const std::string& set : options.sets) builder.Set(set, "--set");
@@ -117,6 +117,15 @@ int CheckOutput(const std::string& out, bool force) {
   return exit_code::kOk;
 }
 
+// The run's header: how it was made (attributes) and its configuration.
+void WriteRunHeader(Hdf5File& file, const Experiment& experiment, const toml::table& config,
+                    const std::string& command_line) {
+  file.SetAttribute("command_line", command_line);
+  file.SetAttribute("experiment", experiment.name());
+  if (const auto seed = config["seed"].value<std::int64_t>()) file.SetAttribute("seed", *seed);
+  file.WriteText("/config", ToTomlText(config));
+}
+
 // Runs a validated configuration into `out`.
 int RunConfig(const Experiment* experiment, const toml::table& config, const std::string& out,
               bool force, bool timing, const std::string& command_line, double max_wall_s = 0.0) {
@@ -124,12 +133,7 @@ int RunConfig(const Experiment* experiment, const toml::table& config, const std
   std::shared_ptr<Hdf5File> file;
   try {
     file = std::make_shared<Hdf5File>(out, force);
-    file->SetAttribute("command_line", command_line);
-    file->SetAttribute("experiment", experiment->name());
-    if (const auto seed = config["seed"].value<std::int64_t>()) {
-      file->SetAttribute("seed", *seed);
-    }
-    file->WriteText("/config", ToTomlText(config));
+    WriteRunHeader(*file, *experiment, config, command_line);
     file->Flush();
   } catch (const Hdf5FileBusy& e) {
     std::cerr << "slung: " << e.what() << "\n";
@@ -220,10 +224,7 @@ int Compare(const ConfigOptions& options, const std::string& out, bool force, bo
   PlantDeviation deviation;
   try {
     Hdf5File file(out, force);
-    file.SetAttribute("command_line", command_line);
-    file.SetAttribute("experiment", experiment->name());
-    if (const auto seed = config["seed"].value<std::int64_t>()) file.SetAttribute("seed", *seed);
-    file.WriteText("/config", ToTomlText(config));
+    WriteRunHeader(file, *experiment, config, command_line);
     deviation = WritePlantComparison(runs[0], labels[0], runs[1], labels[1], &file);
     file.Close("ok");
   } catch (const std::exception& e) {
@@ -247,24 +248,62 @@ int Compare(const ConfigOptions& options, const std::string& out, bool force, bo
   return exceeded ? exit_code::kToleranceExceeded : exit_code::kOk;
 }
 
-int Inspect(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) {
-    std::string hint;
-    if (const std::string partial = Hdf5File::PartialPathFor(path); std::filesystem::exists(partial, ec)) {
-      hint = "; '" + partial + "' exists (an incomplete run): inspect that";
+struct RunOptions {
+  ConfigOptions config;
+  std::string out;
+  bool force = false;
+  bool timing = false;
+  double max_wall_s = 0.0;
+};
+
+CLI::App* AddRunCommand(CLI::App& app, RunOptions* o) {
+  CLI::App* run = app.add_subcommand("run", "Run an experiment into an HDF5 file");
+  AddConfigOptions(run, &o->config);
+  run->add_option("--out,-o", o->out,
+                  "Output HDF5 file; written as OUT.partial and renamed when the run ends")
+      ->required()
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+  run->add_flag("--force", o->force, "Overwrite an existing output");
+  run->add_flag("--timing", o->timing, "Print simulator statistics as key: value lines");
+  run->add_option("--max-wall-s", o->max_wall_s,
+                  "Stop after this much wall time, s: status 'failed: WALL_LIMIT', exit 3")
+      ->check(CLI::Range(1e-3, 1e9));
+  return run;
+}
+
+struct CompareOptions {
+  ConfigOptions config;
+  std::string out;
+  bool force = false;
+  bool timing = false;
+  CompareTolerances tolerances;
+};
+
+CLI::App* AddCompareCommand(CLI::App& app, CompareOptions* o) {
+  CLI::App* compare = app.add_subcommand(
+      "compare", "Run an experiment on the Simbody plant and the Kane model; write both and their deviations");
+  AddConfigOptions(compare, &o->config);
+  compare->add_option("--out,-o", o->out, "Output HDF5 file (/simbody, /kane, /deviation)")->required();
+  compare->add_flag("--force", o->force, "Overwrite an existing output");
+  compare->add_flag("--timing", o->timing, "Print simulator statistics of each run");
+  auto finite_positive = [](const std::string& text) -> std::string {
+    try {
+      const double v = std::stod(text);
+      if (std::isfinite(v) && v > 0.0) return "";
+    } catch (const std::exception&) {
     }
-    std::cerr << "slung: file '" << path << "' does not exist" << hint << "\n";
-    return exit_code::kNoInput;
-  }
-  try {
-    Hdf5Inspector inspector(path);
-    inspector.Print(std::cout);
-  } catch (const std::exception& e) {
-    std::cerr << "slung: cannot read '" << path << "': " << e.what() << "\n";
-    return exit_code::kIoError;
-  }
-  return exit_code::kOk;
+    return "must be a finite number > 0, got '" + text + "'";
+  };
+  CompareTolerances& tolerances = o->tolerances;
+  compare->add_option("--tol-position", tolerances.position_m, "Fail (exit 1) above this payload position deviation, m")
+      ->check(finite_positive);
+  compare->add_option("--tol-attitude", tolerances.attitude_rad, "Fail (exit 1) above this payload attitude deviation, rad")
+      ->check(finite_positive);
+  compare->add_option("--tol-cable-tip", tolerances.cable_tip_m, "Fail (exit 1) above this cable tip deviation, m")
+      ->check(finite_positive);
+  compare->add_option("--tol-tension", tolerances.tension_N, "Fail (exit 1) above this tension deviation, N")
+      ->check(finite_positive);
+  return compare;
 }
 
 }  // namespace
@@ -282,10 +321,7 @@ int SlungMain(int argc, char** argv, std::vector<std::unique_ptr<Experiment>> ex
   CLI::App app{"slung: cooperative slung-load transport simulations"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "slung " SLUNG_VERSION_STRING);
-  app.footer(
-      "Exit codes: 0 ok, 1 compare tolerance exceeded or check-gains condition failed, 3 numerical failure, 64 usage, 65 bad configuration, 66 missing input "
-      "file, 70 internal error, 71 out of memory, 73 output exists (use --force), 74 I/O error, "
-      "129/130/143 interrupted by SIGHUP/SIGINT/SIGTERM.");
+  app.footer(exit_code::Footer());
 
   app.add_subcommand("list", "List the experiments");
 
@@ -294,50 +330,11 @@ int SlungMain(int argc, char** argv, std::vector<std::unique_ptr<Experiment>> ex
       app.add_subcommand("config", "Print an experiment's effective configuration as TOML");
   AddConfigOptions(config_command, &config_options);
 
-  ConfigOptions run_options;
-  std::string out;
-  bool force = false;
-  bool timing = false;
-  CLI::App* run = app.add_subcommand("run", "Run an experiment into an HDF5 file");
-  AddConfigOptions(run, &run_options);
-  run->add_option("--out,-o", out,
-                  "Output HDF5 file; written as OUT.partial and renamed when the run ends")
-      ->required()
-      ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
-  run->add_flag("--force", force, "Overwrite an existing output");
-  run->add_flag("--timing", timing, "Print simulator statistics as key: value lines");
-  double max_wall_s = 0.0;
-  run->add_option("--max-wall-s", max_wall_s,
-                  "Stop after this much wall time, s: status 'failed: WALL_LIMIT', exit 3")
-      ->check(CLI::Range(1e-3, 1e9));
+  RunOptions run_options;
+  CLI::App* run = AddRunCommand(app, &run_options);
 
-  ConfigOptions compare_options;
-  std::string compare_out;
-  bool compare_force = false;
-  bool compare_timing = false;
-  CompareTolerances tolerances;
-  CLI::App* compare = app.add_subcommand(
-      "compare", "Run an experiment on the Simbody plant and the Kane model; write both and their deviations");
-  AddConfigOptions(compare, &compare_options);
-  compare->add_option("--out,-o", compare_out, "Output HDF5 file (/simbody, /kane, /deviation)")->required();
-  compare->add_flag("--force", compare_force, "Overwrite an existing output");
-  compare->add_flag("--timing", compare_timing, "Print simulator statistics of each run");
-  auto finite_positive = [](const std::string& text) -> std::string {
-    try {
-      const double v = std::stod(text);
-      if (std::isfinite(v) && v > 0.0) return "";
-    } catch (const std::exception&) {
-    }
-    return "must be a finite number > 0, got '" + text + "'";
-  };
-  compare->add_option("--tol-position", tolerances.position_m, "Fail (exit 1) above this payload position deviation, m")
-      ->check(finite_positive);
-  compare->add_option("--tol-attitude", tolerances.attitude_rad, "Fail (exit 1) above this payload attitude deviation, rad")
-      ->check(finite_positive);
-  compare->add_option("--tol-cable-tip", tolerances.cable_tip_m, "Fail (exit 1) above this cable tip deviation, m")
-      ->check(finite_positive);
-  compare->add_option("--tol-tension", tolerances.tension_N, "Fail (exit 1) above this tension deviation, N")
-      ->check(finite_positive);
+  CompareOptions compare_options;
+  CLI::App* compare = AddCompareCommand(app, &compare_options);
 
   std::string inspect_path;
   CLI::App* inspect =
@@ -374,12 +371,16 @@ int SlungMain(int argc, char** argv, std::vector<std::unique_ptr<Experiment>> ex
   }
   if (app.got_subcommand(check_gains)) return RunCheckGains(check_gains_options, std::cout, std::cerr);
   if (campaign_command.selected()) return campaign_command.Run();
-  if (app.got_subcommand(run)) return RunExperiment(run_options, out, force, timing, command_line, max_wall_s);
+  if (app.got_subcommand(run)) {
+    const RunOptions& o = run_options;
+    return RunExperiment(o.config, o.out, o.force, o.timing, command_line, o.max_wall_s);
+  }
   if (app.got_subcommand(compare)) {
-    return Compare(compare_options, compare_out, compare_force, compare_timing, tolerances, command_line);
+    const CompareOptions& o = compare_options;
+    return Compare(o.config, o.out, o.force, o.timing, o.tolerances, command_line);
   }
   if (app.got_subcommand(view)) return RunView(view_options);
-  return Inspect(inspect_path);
+  return RunInspect(inspect_path);
 }
 
 }  // namespace slung::experiments

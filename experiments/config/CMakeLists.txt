@@ -4,9 +4,9 @@
 # the CLI that use it.
 add_library(slung_experiment_config
   config_builder.cc
+  config_schema.cc
   toml_bounds.cc
   config_reader.cc
-  monitor_limits.cc
   scenario_config.cc
   lab_config.cc
   closed_loop_config.cc

@@ -24,74 +24,58 @@ toml::table Segment(const std::string& type, toml::array point, toml::array dire
 }  // namespace
 
 toml::table DefaultClosedLoopTable() {
-  const control::PathFollowingGains g = control::PathFollowingGains::Table2();
   const control::AttitudeTrackerConfig a;
-  const estimation::UdeEstimatorConfig e;
   toml::table t;
-  t.insert("controller",
-           toml::table{{"period_s", 0.01},
-                       {"K0_Nspm", Array3(g.K0_Nspm.x(), g.K0_Nspm.y(), g.K0_Nspm.z())},
-                       {"k_L_per_s", g.k_L_per_s},
-                       {"k_v_per_s", Array3(g.k_v_per_s.x(), g.k_v_per_s.y(), g.k_v_per_s.z())},
-                       {"k_p_per_s", g.k_p_per_s},
-                       {"k_r1", g.k_r1},
-                       {"k_Omega", g.k_Omega},
-                       {"k_r_per_s", Array3(g.k_r_per_s.x(), g.k_r_per_s.y(), g.k_r_per_s.z())},
-                       {"k_r2", g.k_r2},
-                       {"lambda_1_per_s", g.lambda_1_per_s},
-                       {"lambda_2_per_s", g.lambda_2_per_s},
-                       {"weights", toml::array{}},
-                       {"quad_yaw", "payload"},
-                       {"include_arc_acceleration", true}});
-  t.insert("estimator", toml::table{{"period_s", e.period_s},
-                                    {"lambda_T_per_s", e.gains.lambda_T_per_s},
-                                    {"lambda_R_per_s", e.gains.lambda_R_per_s},
-                                    {"kappa_per_s", e.gains.kappa_per_s},
-                                    {"use_imu", e.use_imu}});
+  toml::table controller = schema::DefaultsTable(control::PathFollowingGains::Table2());
+  controller.insert("period_s", 0.01);
+  // ψ_j = 0: docs/equations.md §11's ψ_j = ψ_d, with the paper's raw numerical
+  // derivatives, commands ω_d = (π/2)/T_s = 157 rad/s at Sec. V's 90° yaw step
+  // and the run diverges (README: "Findings").
+  controller.insert("quad_yaw", "zero");
+  controller.insert("include_arc_acceleration", true);
+  t.insert("controller", std::move(controller));
+  t.insert("estimator", schema::DefaultsTable(estimation::UdeEstimatorConfig{}));
   t.insert("attitude", toml::table{{"period_s", a.period_s},
                                    {"b_r", a.b_r},
                                    {"b_omega", a.b_omega},
                                    {"max_tilt_deg", 60.0},
                                    {"max_thrust_N", 0.0}});
-  t.insert("controller_model", toml::table{{"payload_mass_kg", 0.0}});
+  t.insert("controller_model", toml::table{});
   toml::array segments;
   segments.push_back(Segment("line", Array3(0, 3, -10), Array3(1, 0, 0), 0.0, 0.0));
   segments.push_back(Segment("arc", Array3(85, 23, -10), Array3(0, 0, 0), 20.0, 0.0));
   segments.push_back(Segment("line", Array3(105, 23, -10), Array3(0, 1, 0), 0.0, 0.0));
   segments.push_back(Segment("line", Array3(105, 83, -10), Array3(-0.98, -0.20, -0.10), 0.0, 90.0));
   t.insert("path", toml::table{{"segment", segments}});
-  t.insert("stability", DefaultStabilityTable());  // read by `slung check-gains` only
+  t.insert("stability", schema::DefaultsTable<StabilityConfig>());  // read by `slung check-gains` only
   for (auto&& [k, v] : DefaultLabTables()) t.insert(k, v);
   return t;
 }
 
-ClosedLoopConfig ParseClosedLoop(const toml::table& table, const ScenarioConfig& scenario,
-                                 std::vector<std::string>* problems) {
-  ClosedLoopConfig c;
-  const ConfigReader root(table, "", problems);
-  const int n = scenario.description.num_quads();
+toml::table OptionalClosedLoopTable() {
+  return toml::table{{"controller", toml::table{{"weights", toml::array{}}}},
+                     {"controller_model", toml::table{{"payload_mass_kg", 1.0}}}};
+}
 
-  const ConfigReader ctl = root.Table("controller");
-  auto& cc = c.controller;
+namespace {
+
+// [controller]: the outer loop's period, gains, weights and yaw rule.
+void ReadController(const ConfigReader& ctl, const toml::table& table, int n, ClosedLoopConfig* c,
+                    std::vector<std::string>* problems) {
+  auto& cc = c->controller;
   cc.period_s = ctl.Period("period_s", cc.period_s);
-  auto& g = cc.gains;
-  g.K0_Nspm = ctl.Vector3("K0_Nspm", g.K0_Nspm);
-  g.k_L_per_s = ctl.Number("k_L_per_s", g.k_L_per_s);
-  g.k_v_per_s = ctl.Vector3("k_v_per_s", g.k_v_per_s);
-  g.k_p_per_s = ctl.Number("k_p_per_s", g.k_p_per_s);
-  g.k_r1 = ctl.Number("k_r1", g.k_r1);
-  g.k_Omega = ctl.Number("k_Omega", g.k_Omega);
-  g.k_r_per_s = ctl.Vector3("k_r_per_s", g.k_r_per_s);
-  g.k_r2 = ctl.Number("k_r2", g.k_r2);
-  g.lambda_1_per_s = ctl.Number("lambda_1_per_s", g.lambda_1_per_s);
-  g.lambda_2_per_s = ctl.Number("lambda_2_per_s", g.lambda_2_per_s);
-  for (const auto& p : g.Validate()) problems->push_back("controller: " + p);
+  cc.gains = schema::ReadConfig(ctl, cc.gains);
+  for (const auto& p : cc.gains.Validate()) problems->push_back("controller: " + p);
   if (const toml::node* w = table.at_path("controller.weights").node()) {
     const toml::array* arr = w->as_array();
-    if (arr && !arr->empty()) {
+    if (arr && arr->empty()) {
+      ctl.Problem("weights", "= [] gives no a_j; give one per quadrotor (summing to 1), or remove "
+                             "the key for a_j = 1/N");
+    } else if (arr) {
       if (static_cast<int>(arr->size()) != n) {
         ctl.Problem("weights", "has " + std::to_string(arr->size()) + " entries for " +
-                                   std::to_string(n) + " quadrotors; give one a_j per quadrotor or []");
+                                   std::to_string(n) + " quadrotors; give one a_j per quadrotor, " +
+                                   "or remove the key for a_j = 1/N");
       } else {
         for (size_t j = 0; j < arr->size(); ++j) {
           const toml::node& w_j = *arr->get(j);
@@ -106,27 +90,23 @@ ClosedLoopConfig ParseClosedLoop(const toml::table& table, const ScenarioConfig&
       }
     }
   }
-  const std::string yaw = ctl.String("quad_yaw", "payload", {"payload", "zero"});
-  cc.quad_yaw = yaw == "zero" ? control::PathFollowingControllerConfig::QuadYaw::kZero
-                              : control::PathFollowingControllerConfig::QuadYaw::kPayloadYaw;
-  c.path_options.include_arc_acceleration = ctl.Boolean("include_arc_acceleration", true);
+  using QuadYaw = control::PathFollowingControllerConfig::QuadYaw;
+  schema::TableReader(ctl).Visit(schema::Choice(
+      "quad_yaw", &cc.quad_yaw, {{"payload", QuadYaw::kPayloadYaw}, {"zero", QuadYaw::kZero}}));
+  c->path_options.include_arc_acceleration = ctl.Boolean("include_arc_acceleration", true);
+}
 
-  const ConfigReader est = root.Table("estimator");
-  c.estimator.period_s = est.Period("period_s", c.estimator.period_s);
-  c.estimator.gains.lambda_T_per_s = est.Positive("lambda_T_per_s", c.estimator.gains.lambda_T_per_s, "1/s");
-  c.estimator.gains.lambda_R_per_s = est.Positive("lambda_R_per_s", c.estimator.gains.lambda_R_per_s, "1/s");
-  c.estimator.gains.kappa_per_s = est.Positive("kappa_per_s", c.estimator.gains.kappa_per_s, "1/s");
-  c.estimator.use_imu = est.Boolean("use_imu", c.estimator.use_imu);
-
-  const ConfigReader att = root.Table("attitude");
-  c.attitude.period_s = att.Period("period_s", c.attitude.period_s);
-  c.attitude.b_r = att.Positive("b_r", c.attitude.b_r, "N*m");
-  c.attitude.b_omega = att.Positive("b_omega", c.attitude.b_omega, "N*m*s/rad");
+// [attitude], and the rate rule between the two loops.
+void ReadAttitude(const ConfigReader& att, const ScenarioConfig& scenario, ClosedLoopConfig* c) {
+  const int n = scenario.description.num_quads();
+  c->attitude.period_s = att.Period("period_s", c->attitude.period_s);
+  c->attitude.b_r = att.Positive("b_r", c->attitude.b_r, "N*m");
+  c->attitude.b_omega = att.Positive("b_omega", c->attitude.b_omega, "N*m*s/rad");
   const double tilt_deg = att.Positive("max_tilt_deg", 60.0, "deg");
   if (tilt_deg >= 90.0) att.Problem("max_tilt_deg", "= " + FormatNumber(tilt_deg) + " deg must be < 90");
-  c.attitude.max_tilt_rad = tilt_deg * kDegToRad;
+  c->attitude.max_tilt_rad = tilt_deg * kDegToRad;
   const double f_max = att.NonNegative("max_thrust_N", 0.0, "N (0 = no limit)");
-  c.attitude.max_thrust_N = f_max > 0.0 ? f_max : std::numeric_limits<double>::infinity();
+  c->attitude.max_thrust_N = f_max > 0.0 ? f_max : std::numeric_limits<double>::infinity();
   for (int j = 0; j < n && f_max > 0.0; ++j) {
     const auto& q = scenario.description.quads[j];
     const double hover_N = (q.mass_kg + scenario.description.payload_mass_kg / n) *
@@ -147,28 +127,17 @@ ClosedLoopConfig ParseClosedLoop(const toml::table& table, const ScenarioConfig&
     const double k = std::round(a / b);
     return k >= 1.0 && std::abs(a - k * b) <= 1e-9 * a;
   };
-  if (c.controller.period_s > 0 && c.attitude.period_s > 0 &&
-      !multiple(c.controller.period_s, c.attitude.period_s)) {
-    att.Problem("period_s", "= " + FormatNumber(c.attitude.period_s) +
+  if (c->controller.period_s > 0 && c->attitude.period_s > 0 &&
+      !multiple(c->controller.period_s, c->attitude.period_s)) {
+    att.Problem("period_s", "= " + FormatNumber(c->attitude.period_s) +
                                 " s must divide controller.period_s = " +
-                                FormatNumber(c.controller.period_s) + " s (e.g. 0.002 for 0.01)");
+                                FormatNumber(c->controller.period_s) + " s (e.g. 0.002 for 0.01)");
   }
+}
 
-  c.lab = ParseLab(table, scenario, c.controller.period_s, problems);
-  c.lab.px4_config.max_tilt_rad = c.attitude.max_tilt_rad;
-  c.lab.px4_config.max_thrust_N = c.attitude.max_thrust_N;
-
-  c.model = scenario.description;
-  const double model_mass = root.Table("controller_model").NonNegative("payload_mass_kg", 0.0, "kg (0 = true mass)");
-  if (model_mass > 0.0) c.model.payload_mass_kg = model_mass;
-
-  std::vector<Eigen::Vector3d> anchors;
-  for (const auto& q : scenario.description.quads) anchors.push_back(q.anchor_P_m);
-  for (const auto& p : control::ControlConfiguration::Check(anchors, cc.weights)) {
-    problems->push_back("configuration requirement (Eq. 11-13): " + p);
-  }
-
-  const ConfigReader path = root.Table("path");
+// [[path.segment]]: the segments, their optional leave times, and the path's
+// own checks. Returns the leave times (infinite: the plane-crossing rule).
+std::vector<double> ReadPath(const ConfigReader& path, ClosedLoopConfig* c) {
   const std::vector<ConfigReader> segs = path.TableArray("segment");
   if (segs.empty()) path.Problem("segment", "no [[path.segment]] tables; give at least one");
   std::vector<double> leave_times_s;
@@ -196,22 +165,60 @@ ClosedLoopConfig ParseClosedLoop(const toml::table& table, const ScenarioConfig&
     const double yaw = s.Number("payload_yaw_deg", 0.0) * kDegToRad;
     try {
       if (type == "line") {
-        c.segments.push_back(control::PathSegment::Line(
+        c->segments.push_back(control::PathSegment::Line(
             point, s.Vector3("direction", Eigen::Vector3d::UnitX()), speed, yaw));
       } else if (type == "arc") {
-        c.segments.push_back(control::PathSegment::Arc(point, s.Number("radius_m", 1.0), speed, yaw));
+        c->segments.push_back(control::PathSegment::Arc(point, s.Number("radius_m", 1.0), speed, yaw));
       } else {
-        c.segments.push_back(control::PathSegment::Point(point, yaw));
+        c->segments.push_back(control::PathSegment::Point(point, yaw));
       }
     } catch (const std::invalid_argument& e) {
       s.Problem("", e.what());
     }
   }
+  return leave_times_s;
+}
+
+}  // namespace
+
+ClosedLoopConfig ParseClosedLoop(const toml::table& table, const ScenarioConfig& scenario,
+                                 std::vector<std::string>* problems) {
+  ClosedLoopConfig c;
+  const ConfigReader root(table, "", problems);
+  ReadController(root.Table("controller"), table, scenario.description.num_quads(), &c, problems);
+  c.estimator = schema::ReadConfig<estimation::UdeEstimatorConfig>(root.Table("estimator"));
+  ReadAttitude(root.Table("attitude"), scenario, &c);
+  c.lab = ParseLab(table, scenario, c.controller.period_s, problems);
+  c.lab.px4_config.max_tilt_rad = c.attitude.max_tilt_rad;
+  c.lab.px4_config.max_thrust_N = c.attitude.max_thrust_N;
+
+  c.model = scenario.description;
+  const ConfigReader model = root.Table("controller_model");
+  if (model.Has("payload_mass_kg")) {
+    const double m = model.Number("payload_mass_kg", c.model.payload_mass_kg);
+    if (m > 0.0) {
+      c.model.payload_mass_kg = m;
+    } else {
+      model.Problem("payload_mass_kg", "= " + FormatNumber(m) +
+                                           " kg; the controller's payload mass must be > 0 (remove "
+                                           "the key for the true payload.mass_kg)");
+    }
+  }
+
+  std::vector<Eigen::Vector3d> anchors;
+  for (const auto& q : scenario.description.quads) anchors.push_back(q.anchor_P_m);
+  for (const auto& p : control::ControlConfiguration::Check(anchors, c.controller.weights)) {
+    problems->push_back("configuration requirement (Eq. 11-13): " + p);
+  }
+
+  const ConfigReader path = root.Table("path");
+  const std::vector<double> leave_times_s = ReadPath(path, &c);
+  const std::size_t segs = leave_times_s.size();
   if (std::any_of(leave_times_s.begin(), leave_times_s.end(),
                   [](double t) { return std::isfinite(t); })) {
     c.path_options.leave_time_s = leave_times_s;
   }
-  if (!segs.empty() && static_cast<int>(c.segments.size()) == static_cast<int>(segs.size())) {
+  if (segs > 0 && c.segments.size() == segs) {
     try {
       control::Path check(c.segments, c.path_options);
     } catch (const std::invalid_argument& e) {

@@ -127,7 +127,19 @@ std::vector<std::string> LeafKeyPaths(const toml::table& table, const std::strin
   return paths;
 }
 
-ConfigBuilder::ConfigBuilder(toml::table defaults) : config_(std::move(defaults)) {}
+ConfigBuilder::ConfigBuilder(toml::table defaults, toml::table optional)
+    : config_(std::move(defaults)), optional_(std::move(optional)) {}
+
+bool ConfigBuilder::AddOptional(toml::table& target, const std::string& key, const std::string& path) {
+  const toml::node* like = optional_.at_path(path).node();
+  if (like == nullptr || target.contains(key)) return false;
+  if (like->is_table()) {
+    target.insert(key, toml::table{});
+  } else {
+    like->visit([&](auto&& n) { target.insert(key, n); });
+  }
+  return true;
+}
 
 void ConfigBuilder::MergeFile(const std::string& path) {
   // stat, not lstat: a symbolic link or /dev/fd/N (process substitution) names its target.
@@ -187,11 +199,26 @@ void ConfigBuilder::MergeInto(toml::table& target, const toml::table& overrides,
   for (auto&& [key, value] : overrides) {
     const std::string k(key.str());
     const std::string path = prefix.empty() ? k : prefix + "." + k;
+    // An optional key is added with its type's value, merged like any other
+    // key, and removed again when the merge refused the value.
+    const std::size_t errors_before = errors_.size();
+    if (AddOptional(target, k, path)) {
+      toml::table one;
+      value.visit([&](auto&& n) { one.insert(k, n); });
+      MergeInto(target, one, prefix, source, lines);
+      if (errors_.size() > errors_before) target.erase(k);
+      continue;
+    }
     toml::node* existing = target.get(k);
     if (existing == nullptr) {
+      std::vector<std::string> valid = LeafKeyPaths(target, prefix);
+      if (const toml::table* more = optional_.at_path(prefix).as_table(); more || prefix.empty()) {
+        for (const auto& key_path : LeafKeyPaths(prefix.empty() ? optional_ : *more, prefix)) {
+          if (std::find(valid.begin(), valid.end(), key_path) == valid.end()) valid.push_back(key_path);
+        }
+      }
       errors_.push_back(Where(source, value, lines) + ": unknown key '" + path + "'; valid keys" +
-                        (prefix.empty() ? "" : " in [" + prefix + "]") + ": " +
-                        Join(LeafKeyPaths(target, prefix)));
+                        (prefix.empty() ? "" : " in [" + prefix + "]") + ": " + Join(valid));
       continue;
     }
     if (!Compatible(*existing, value)) {

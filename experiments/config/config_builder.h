@@ -30,9 +30,13 @@ class ConfigFileNotFound : public std::runtime_error {
 /// Printing the result (operator<< of toml::table) gives TOML that, passed
 /// back as --config, reproduces the same configuration: floats are printed
 /// in shortest round-trip form.
+///
+/// Optional keys have no default: absent means absent. `optional` holds one
+/// value of each such key's type (an empty array: any array); a layer may set
+/// the key, and the result then holds it.
 class ConfigBuilder {
  public:
-  explicit ConfigBuilder(toml::table defaults);
+  explicit ConfigBuilder(toml::table defaults, toml::table optional = {});
 
   /// Merges the TOML file at `path`. Throws ConfigFileNotFound when it is
   /// missing; syntax and schema problems are collected in errors().
@@ -62,7 +66,10 @@ class ConfigBuilder {
   void MergeInto(toml::table& target, const toml::table& overrides, const std::string& prefix,
                  const std::string& source, bool lines);
 
+  bool AddOptional(toml::table& target, const std::string& key, const std::string& path);
+
   toml::table config_;
+  toml::table optional_;
   std::vector<std::string> errors_;
 };
 

@@ -3,14 +3,13 @@
 #include <string>
 #include <vector>
 
-#include "config_reader.h"
-#include "toml_config.h"
+#include "config_schema.h"
 
 namespace slung::experiments {
 
 /// Bounds of the sanity monitors that end a runaway run with status
 /// "failed: DIVERGED: <what>" (exit 3). The `[monitors]` table of every
-/// scenario holds them; 0 turns a check off. The defaults are far from what
+/// scenario holds them (every value finite and >= 0); 0 turns a check off. The defaults are far from what
 /// the shipped experiments reach (see the README's fault model).
 struct MonitorLimits {
   /// Largest cable tension, as a multiple of the fleet's weight (payload + quads) · g.
@@ -30,12 +29,21 @@ struct MonitorLimits {
   /// wall time must stay >= min_realtime_factor.
   double realtime_window_s = 120.0;
   double min_realtime_factor = 1e-4;
+
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    using schema::Field;
+    using schema::NonNegative;
+    a->Visit(Field("tension_weight_multiple", &tension_weight_multiple, "", NonNegative()));
+    a->Visit(Field("max_payload_speed_mps", &max_payload_speed_mps, "m/s", NonNegative()));
+    a->Visit(Field("max_payload_spin_radps", &max_payload_spin_radps, "rad/s", NonNegative()));
+    a->Visit(Field("max_energy_excess_J", &max_energy_excess_J, "J", NonNegative()));
+    a->Visit(Field("below_horizontal_grace_s", &below_horizontal_grace_s, "s", NonNegative()));
+    a->Visit(Field("stall_window_s", &stall_window_s, "s", NonNegative()));
+    a->Visit(Field("min_mean_step_s", &min_mean_step_s, "s", NonNegative()));
+    a->Visit(Field("realtime_window_s", &realtime_window_s, "s", NonNegative()));
+    a->Visit(Field("min_realtime_factor", &min_realtime_factor, "", NonNegative()));
+  }
 };
-
-/// The `[monitors]` defaults table.
-toml::table DefaultMonitorsTable();
-
-/// Reads `[monitors]` (every value finite and >= 0).
-MonitorLimits ParseMonitors(const ConfigReader& monitors);
 
 }  // namespace slung::experiments

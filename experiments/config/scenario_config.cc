@@ -50,10 +50,10 @@ Eigen::Quaterniond FromEulerZyxDeg(const Eigen::Vector3d& rpy_deg) {
 Eigen::VectorXd ScenarioConfig::NoiseStdDev() const {
   const int n = description.num_quads();
   Eigen::VectorXd sigma = Eigen::VectorXd::Zero(3 + 3 * n);
-  if (noise_mode == NoiseMode::kForce) {
-    sigma.setConstant(noise_force_std_N);
-  } else if (noise_mode == NoiseMode::kSimulink) {
-    const double sigma_a = std::sqrt(noise_power_m2ps4_per_Hz / noise_sample_period_s);
+  if (noise.mode == NoiseMode::kForce) {
+    sigma.setConstant(noise.force_std_N);
+  } else if (noise.mode == NoiseMode::kSimulink) {
+    const double sigma_a = std::sqrt(noise.power_m2ps4_per_Hz / noise.sample_period_s);
     sigma.head<3>().setConstant(sigma_a * description.payload_mass_kg);
     for (int j = 0; j < n; ++j) {
       sigma.segment<3>(3 + 3 * j).setConstant(sigma_a * description.quads[j].mass_kg);
@@ -62,34 +62,47 @@ Eigen::VectorXd ScenarioConfig::NoiseStdDev() const {
   return sigma;
 }
 
+namespace {
+// The initial payload pose of docs/equations.md §11: x_p(0) = [5, 5, -3] m
+// (NED, 3 m up), rolled by 10 deg.
+const Eigen::Vector3d kInitialPayloadPosition_m(5.0, 5.0, -3.0);
+const Eigen::Vector3d kInitialPayloadEuler_deg(10.0, 0.0, 0.0);
+
+// `[cable]`: the cable fields of a plant::SlungLoadDescription.
+struct CableFields {
+  plant::SlungLoadDescription d;
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit(schema::Choice("model", &d.cable_model,
+                            {{"inextensible", plant::CableModel::kInextensible},
+                             {"elastic", plant::CableModel::kElastic}}));
+    a->Visit(schema::Field("stiffness_N_per_m", &d.cable_stiffness_N_per_m, "N/m"));
+    a->Visit(schema::Field("damping_Ns_per_m", &d.cable_damping_Ns_per_m, "N*s/m"));
+  }
+};
+}  // namespace
+
 toml::table DefaultScenarioTable(bool with_disturbances) {
   const plant::SlungLoadDescription d = plant::Table1Description();
   const DisturbanceProfile p = with_disturbances ? DisturbanceProfile::Table4(d.num_quads())
                                                  : DisturbanceProfile::None(d.num_quads());
-  const SimulatorConfig sim;
   toml::table t;
   t.insert("t_final_s", 100.0);
   t.insert("seed", 1);
   t.insert("plant", "simbody");
   t.insert("log_period_s", 0.01);
   t.insert("log", toml::table{{"keep", toml::array{"*"}}, {"period_s", 0.0}});
-  t.insert("simulator", toml::table{{"integration_scheme", sim.integration_scheme},
-                                    {"accuracy", sim.accuracy},
-                                    {"max_step_size", sim.max_step_size},
-                                    {"use_error_control", sim.use_error_control},
-                                    {"target_realtime_rate", sim.target_realtime_rate},
-                                    {"projection_tolerance", sim.projection_tolerance}});
+  t.insert("simulator", schema::DefaultsTable(SimulatorConfig{}));
   t.insert("gravity_mps2", d.gravity_mps2);
   t.insert("payload",
            toml::table{{"mass_kg", d.payload_mass_kg},
                        {"inertia_kgm2", TomlArray(d.payload_inertia_P_kgm2.diagonal())},
-                       {"initial_position_m", TomlArray(Eigen::Vector3d(5.0, 5.0, -3.0))},
-                       {"initial_euler_deg", TomlArray(Eigen::Vector3d(10.0, 0.0, 0.0))},
+                       {"initial_position_m", TomlArray(kInitialPayloadPosition_m)},
+                       {"initial_euler_deg", TomlArray(kInitialPayloadEuler_deg)},
                        {"initial_velocity_mps", TomlArray(Eigen::Vector3d::Zero())},
                        {"initial_angular_velocity_radps", TomlArray(Eigen::Vector3d::Zero())}});
-  t.insert("cable", toml::table{{"model", "inextensible"},
-                                {"stiffness_N_per_m", d.cable_stiffness_N_per_m},
-                                {"damping_Ns_per_m", d.cable_damping_Ns_per_m}});
+  CableFields cable{d};
+  t.insert("cable", schema::DefaultsTable(cable));
   toml::array quads;
   for (const auto& q : d.quads) {
     quads.push_back(toml::table{{"mass_kg", q.mass_kg},
@@ -103,28 +116,15 @@ toml::table DefaultScenarioTable(bool with_disturbances) {
                                 {"initial_angular_velocity_radps", TomlArray(Eigen::Vector3d::Zero())}});
   }
   t.insert("quadrotor", quads);
+  toml::table disturbance = schema::DefaultsTable(p);
   toml::array quad_forces;
   for (const auto& f : p.quad_force_I_N) quad_forces.push_back(TomlArray(f));
-  t.insert("disturbance",
-           toml::table{{"payload_force_N", TomlArray(p.payload_force_I_N)},
-                       {"payload_torque_Nm", TomlArray(p.payload_torque_P_Nm)},
-                       {"quad_force_N", quad_forces},
-                       {"sinusoid_on_s", p.sinusoid_on_s},
-                       {"sinusoid_off_s", p.sinusoid_off_s},
-                       {"payload_force_amplitude_N", p.payload_force_amplitude_N},
-                       {"payload_force_frequency_radps", p.payload_force_frequency_radps},
-                       {"payload_torque_amplitude_Nm", p.payload_torque_amplitude_Nm},
-                       {"payload_torque_frequency_radps", p.payload_torque_frequency_radps},
-                       {"quad_force_amplitude_N", p.quad_force_amplitude_N},
-                       {"quad_force_frequency_radps", p.quad_force_frequency_radps},
-                       {"gust_force_N", TomlArray(p.gust_force_I_N)},
-                       {"gust_on_s", p.gust_on_s},
-                       {"gust_off_s", p.gust_off_s}});
-  t.insert("monitors", DefaultMonitorsTable());
-  t.insert("noise", toml::table{{"mode", with_disturbances ? "force" : "off"},
-                                {"force_std_N", 0.1},
-                                {"power_m2ps4_per_Hz", 1e-6},
-                                {"sample_period_s", 0.01}});
+  disturbance.insert("quad_force_N", std::move(quad_forces));
+  t.insert("disturbance", std::move(disturbance));
+  t.insert("monitors", schema::DefaultsTable<MonitorLimits>());
+  NoiseConfig noise;
+  noise.mode = with_disturbances ? NoiseMode::kForce : NoiseMode::kOff;
+  t.insert("noise", schema::DefaultsTable(noise));
   return t;
 }
 
@@ -152,54 +152,39 @@ Hdf5LoggerBuilder::Selection ParseLogSelection(const ConfigReader& log, const to
   }
   return selection;
 }
-}  // namespace
 
-ScenarioConfig ParseScenario(const toml::table& table, std::vector<std::string>* problems) {
-  ScenarioConfig c;
-  const ConfigReader root(table, "", problems);
-  c.t_final_s = root.Positive("t_final_s", c.t_final_s, "s");
-  const std::int64_t seed = root.Integer("seed", 1);
-  if (seed < 0) root.Problem("seed", "= " + std::to_string(seed) + "; give a seed >= 0");
-  c.seed = static_cast<std::uint64_t>(seed < 0 ? 1 : seed);
-  c.plant = root.String("plant", c.plant, {"simbody", "kane"});
-  c.log_period_s = root.Period("log_period_s", c.log_period_s);
-  c.log = ParseLogSelection(root.Table("log"), table);
-
-  const ConfigReader sim = root.Table("simulator");
-  c.simulator.integration_scheme = sim.String("integration_scheme", c.simulator.integration_scheme,
-                                              {"cvode_bdf", "cvode_adams", "arkode_erk"});
-  c.simulator.accuracy = sim.Positive("accuracy", c.simulator.accuracy, "(relative)");
-  c.simulator.max_step_size = sim.NonNegative("max_step_size", c.simulator.max_step_size, "s");
-  c.simulator.use_error_control = sim.Boolean("use_error_control", c.simulator.use_error_control);
-  c.simulator.target_realtime_rate =
-      sim.NonNegative("target_realtime_rate", c.simulator.target_realtime_rate, "");
-  c.simulator.projection_tolerance =
-      sim.Positive("projection_tolerance", c.simulator.projection_tolerance, "(relative)");
-  if (!c.simulator.use_error_control && c.simulator.integration_scheme != "arkode_erk") {
+// [simulator], and the rules between its fields.
+SimulatorConfig ReadSimulator(const ConfigReader& sim) {
+  const SimulatorConfig c = schema::ReadConfig<SimulatorConfig>(sim);
+  if (!c.use_error_control && c.integration_scheme != "arkode_erk") {
     sim.Problem("use_error_control", "= false is supported only with integration_scheme = \"arkode_erk\"");
   }
-  if (!c.simulator.use_error_control && !(c.simulator.max_step_size > 0.0)) {
+  if (!c.use_error_control && !(c.max_step_size > 0.0)) {
     sim.Problem("max_step_size", "must be > 0 (the fixed step) when use_error_control = false");
   }
+  return c;
+}
 
-  plant::SlungLoadDescription& d = c.description;
-  d.quads.clear();
+// gravity, [payload] and [cable]: the payload's description and initial state.
+void ReadPayload(const ConfigReader& root, ScenarioConfig* c) {
+  plant::SlungLoadDescription& d = c->description;
   d.gravity_mps2 = root.Positive("gravity_mps2", d.gravity_mps2, "m/s^2");
   const ConfigReader payload = root.Table("payload");
   d.payload_mass_kg = payload.Number("mass_kg", d.payload_mass_kg);
   d.payload_inertia_P_kgm2 = payload.Inertia("inertia_kgm2", d.payload_inertia_P_kgm2);
-  plant::SlungLoadState& s = c.initial_state;
-  s.p_IP_I_m = payload.Vector3("initial_position_m", Eigen::Vector3d(5, 5, -3));
-  s.q_IP = FromEulerZyxDeg(payload.Vector3("initial_euler_deg", Eigen::Vector3d(10, 0, 0)));
+  plant::SlungLoadState& s = c->initial_state;
+  s.p_IP_I_m = payload.Vector3("initial_position_m", kInitialPayloadPosition_m);
+  s.q_IP = FromEulerZyxDeg(payload.Vector3("initial_euler_deg", kInitialPayloadEuler_deg));
   s.v_IP_I_mps = payload.Vector3("initial_velocity_mps", Eigen::Vector3d::Zero());
   s.w_IP_P_radps = payload.Vector3("initial_angular_velocity_radps", Eigen::Vector3d::Zero());
+  d = schema::ReadConfig(root.Table("cable"), CableFields{d}).d;
+}
 
-  const ConfigReader cable = root.Table("cable");
-  const std::string model = cable.String("model", "inextensible", {"inextensible", "elastic"});
-  d.cable_model = model == "elastic" ? plant::CableModel::kElastic : plant::CableModel::kInextensible;
-  d.cable_stiffness_N_per_m = cable.Number("stiffness_N_per_m", d.cable_stiffness_N_per_m);
-  d.cable_damping_Ns_per_m = cable.Number("damping_Ns_per_m", d.cable_damping_Ns_per_m);
-
+// [[quadrotor]]: each quadrotor's description and initial state.
+void ReadQuadrotors(const ConfigReader& root, ScenarioConfig* c) {
+  plant::SlungLoadDescription& d = c->description;
+  plant::SlungLoadState& s = c->initial_state;
+  d.quads.clear();
   const std::vector<ConfigReader> quads = root.TableArray("quadrotor");
   if (quads.empty()) root.Problem("quadrotor", "no [[quadrotor]] tables; give at least one");
   for (const ConfigReader& q : quads) {
@@ -225,27 +210,27 @@ ScenarioConfig ParseScenario(const toml::table& table, std::vector<std::string>*
     s.q_Ij.push_back(FromEulerZyxDeg(q.Vector3("initial_euler_deg", Eigen::Vector3d::Zero())));
     s.w_Ij_B_radps.push_back(q.Vector3("initial_angular_velocity_radps", Eigen::Vector3d::Zero()));
   }
-  for (const std::string& p : d.Validate()) problems->push_back(p);
-  if (c.plant == "kane") {
-    for (int j = 0; j < d.num_quads(); ++j) {
-      if (d.quads[j].attachment_B_m.norm() > 0.0) {
-        problems->push_back("quadrotor[" + std::to_string(j + 1) +
-                            "].attachment_m must be [0, 0, 0] with plant = \"kane\" (the reduced "
-                            "model ties each cable to the quad CM); use plant = \"simbody\"");
-      }
-    }
-    if (d.cable_model == plant::CableModel::kElastic) {
-      problems->push_back("cable.model = \"elastic\" needs plant = \"simbody\" (the reduced model "
-                          "has inextensible cables)");
+}
+
+// The reduced model's limits: cables tied to the quad CMs, inextensible.
+void CheckKaneLimits(const plant::SlungLoadDescription& d, std::vector<std::string>* problems) {
+  for (int j = 0; j < d.num_quads(); ++j) {
+    if (d.quads[j].attachment_B_m.norm() > 0.0) {
+      problems->push_back("quadrotor[" + std::to_string(j + 1) +
+                          "].attachment_m must be [0, 0, 0] with plant = \"kane\" (the reduced "
+                          "model ties each cable to the quad CM); use plant = \"simbody\"");
     }
   }
+  if (d.cable_model == plant::CableModel::kElastic) {
+    problems->push_back("cable.model = \"elastic\" needs plant = \"simbody\" (the reduced model "
+                        "has inextensible cables)");
+  }
+}
 
-  const int n = d.num_quads();
-  const ConfigReader dist = root.Table("disturbance");
-  DisturbanceProfile& p = c.disturbances;
-  p = DisturbanceProfile::None(n);
-  p.payload_force_I_N = dist.Vector3("payload_force_N", p.payload_force_I_N);
-  p.payload_torque_P_Nm = dist.Vector3("payload_torque_Nm", p.payload_torque_P_Nm);
+// [disturbance] for n quadrotors.
+DisturbanceProfile ReadDisturbances(const ConfigReader& dist, const toml::table& table, int n,
+                                    std::vector<std::string>* problems) {
+  DisturbanceProfile p = schema::ReadConfig(dist, DisturbanceProfile::None(n));
   if (const toml::node* qf = table.at_path("disturbance.quad_force_N").node()) {
     const toml::array* arr = qf->as_array();
     if (!arr || static_cast<int>(arr->size()) != n) {
@@ -255,41 +240,18 @@ ScenarioConfig ParseScenario(const toml::table& table, std::vector<std::string>*
       for (int j = 0; j < n; ++j) {
         toml::table holder;
         holder.insert("v", *arr->get(j));
-        p.quad_force_I_N[j] = ConfigReader(holder, dist.Path("quad_force_N[" + std::to_string(j + 1) + "]"),
-                                           problems)
-                                  .Vector3("v", Eigen::Vector3d::Zero());
+        const std::string key = dist.Path("quad_force_N[" + std::to_string(j + 1) + "]");
+        p.quad_force_I_N[j] = ConfigReader(holder, key, problems).Vector3("v", Eigen::Vector3d::Zero());
       }
     }
   }
-  p.sinusoid_on_s = dist.NonNegative("sinusoid_on_s", 0.0, "s");
-  p.sinusoid_off_s = dist.NonNegative("sinusoid_off_s", 0.0, "s");
-  p.payload_force_amplitude_N = dist.Number("payload_force_amplitude_N", 0.0);
-  p.payload_force_frequency_radps = dist.Number("payload_force_frequency_radps", 0.0);
-  p.payload_torque_amplitude_Nm = dist.Number("payload_torque_amplitude_Nm", 0.0);
-  p.payload_torque_frequency_radps = dist.Number("payload_torque_frequency_radps", 0.0);
-  p.quad_force_amplitude_N = dist.Number("quad_force_amplitude_N", 0.0);
-  p.quad_force_frequency_radps = dist.Number("quad_force_frequency_radps", 0.0);
-  p.gust_force_I_N = dist.Vector3("gust_force_N", Eigen::Vector3d::Zero());
-  p.gust_on_s = dist.NonNegative("gust_on_s", 0.0, "s");
-  p.gust_off_s = dist.NonNegative("gust_off_s", 0.0, "s");
-  if (p.sinusoid_off_s < p.sinusoid_on_s) {
-    dist.Problem("sinusoid_off_s", "= " + FormatNumber(p.sinusoid_off_s) +
-                                       " s is before sinusoid_on_s = " + FormatNumber(p.sinusoid_on_s) + " s");
-  }
-  if (p.gust_off_s < p.gust_on_s) {
-    dist.Problem("gust_off_s", "= " + FormatNumber(p.gust_off_s) + " s is before gust_on_s = " +
-                                   FormatNumber(p.gust_on_s) + " s");
-  }
+  for (const std::string& problem : p.Validate()) problems->push_back(dist.Path("") + "." + problem);
+  return p;
+}
 
-  const ConfigReader noise = root.Table("noise");
-  const std::string mode = noise.String("mode", "off", {"off", "force", "simulink"});
-  c.noise_mode = mode == "force" ? NoiseMode::kForce
-                 : mode == "simulink" ? NoiseMode::kSimulink : NoiseMode::kOff;
-  c.noise_force_std_N = noise.NonNegative("force_std_N", c.noise_force_std_N, "N");
-  c.noise_power_m2ps4_per_Hz = noise.NonNegative("power_m2ps4_per_Hz", c.noise_power_m2ps4_per_Hz, "(m/s^2)^2/Hz");
-  c.noise_sample_period_s = noise.Period("sample_period_s", c.noise_sample_period_s);
-  c.monitors = ParseMonitors(root.Table("monitors"));
-
+// The size bounds: quadrotor count and logged values.
+void CheckRunSize(const ConfigReader& root, const ScenarioConfig& c) {
+  const int n = c.description.num_quads();
   const RunSizeEstimate size = EstimateRunSize(n, c.t_final_s, c.log_period_s);
   if (n > kMaxQuadrotors) {
     root.Problem("quadrotor", std::to_string(n) + " [[quadrotor]] tables; at most " +
@@ -302,6 +264,28 @@ ScenarioConfig ParseScenario(const toml::table& table, std::vector<std::string>*
                                      "; at most " + FormatNumber(kMaxLoggedValues) +
                                      " values are allowed: raise log_period_s or shorten t_final_s");
   }
+}
+}  // namespace
+
+ScenarioConfig ParseScenario(const toml::table& table, std::vector<std::string>* problems) {
+  ScenarioConfig c;
+  const ConfigReader root(table, "", problems);
+  c.t_final_s = root.Positive("t_final_s", c.t_final_s, "s");
+  const std::int64_t seed = root.Integer("seed", 1);
+  if (seed < 0) root.Problem("seed", "= " + std::to_string(seed) + "; give a seed >= 0");
+  c.seed = static_cast<std::uint64_t>(seed < 0 ? 1 : seed);
+  c.plant = root.String("plant", c.plant, {"simbody", "kane"});
+  c.log_period_s = root.Period("log_period_s", c.log_period_s);
+  c.log = ParseLogSelection(root.Table("log"), table);
+  c.simulator = ReadSimulator(root.Table("simulator"));
+  ReadPayload(root, &c);
+  ReadQuadrotors(root, &c);
+  for (const std::string& p : c.description.Validate()) problems->push_back(p);
+  if (c.plant == "kane") CheckKaneLimits(c.description, problems);
+  c.disturbances = ReadDisturbances(root.Table("disturbance"), table, c.description.num_quads(), problems);
+  c.noise = schema::ReadConfig<NoiseConfig>(root.Table("noise"));
+  c.monitors = schema::ReadConfig<MonitorLimits>(root.Table("monitors"));
+  CheckRunSize(root, c);
   return c;
 }
 

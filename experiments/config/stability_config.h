@@ -1,11 +1,12 @@
 #pragma once
 
+#include <limits>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
 
-#include "toml_config.h"
+#include "config_schema.h"
 
 namespace slung::experiments {
 
@@ -46,12 +47,37 @@ struct StabilityConfig {
   Eigen::Vector3d delta_R_Nm = Eigen::Vector3d::Zero();
   double delta_T_bound_N = 0.0;
   double delta_R_bound_Nm = 0.0;
+
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    using schema::Field;
+    using schema::Positive;
+    a->Visit(Field("k_F1", &k_F1, "(dimensionless)", Positive()));
+    a->Visit(Field("k_F2", &k_F2, "(dimensionless)", Positive()));
+    a->Visit(Field("c_T", &c_T, "(dimensionless)", Positive()));
+    a->Visit(Field("c_R", &c_R, "(dimensionless)", Positive()));
+    a->Visit(Field("c_j", &c_j, "(dimensionless)", Positive()));
+    a->Visit(Field("delta_r", &delta_r, "",
+                   schema::Between(1.0, std::numeric_limits<double>::infinity(), "it must be > 1 (Remark 1: theta_max = "
+                                              "arccos(1/delta_r)); e.g. 1.2")));
+    a->Visit(Field("delta_v_per_s", &delta_v_per_s, "1/s", Positive()));
+    a->Visit(Field("delta_omega_radps", &delta_omega_radps, "rad/s", Positive()));
+    a->Visit(Field("theta_d_deg", &theta_d_deg, "deg",
+                   schema::Between(0.0, 90.0, "the equilibrium cable angle bound must be in (0, 90) deg")));
+    a->Visit(Field("epsilon", &epsilon, "",
+                   schema::Between(0.0, 1.0, "it must be in (0, 1) (Eq. 58: |b_hat_j| <= epsilon m_p g, "
+                                             "below the payload weight)")));
+    a->Visit(Field("epsilon_phi", &epsilon_phi, "(dimensionless)", Positive()));
+    a->Visit(schema::Choice("disturbance", &disturbance_from_scenario,
+                            {{"scenario", true}, {"given", false}}));
+    a->Visit(Field("delta_T_N", &delta_T_N, "N"));
+    a->Visit(Field("delta_R_Nm", &delta_R_Nm, "N*m"));
+    a->Visit(Field("delta_T_bound_N", &delta_T_bound_N, "N", schema::NonNegative()));
+    a->Visit(Field("delta_R_bound_Nm", &delta_R_bound_Nm, "N*m", schema::NonNegative()));
+  }
 };
 
-/// The `[stability]` defaults.
-toml::table DefaultStabilityTable();
-
-/// Parses `table`'s `[stability]`, appending every problem (key, value, fix).
+/// Reads `table`'s `[stability]`, appending every problem (key, value, fix).
 StabilityConfig ParseStability(const toml::table& table, std::vector<std::string>* problems);
 
 }  // namespace slung::experiments

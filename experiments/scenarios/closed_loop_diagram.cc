@@ -1,5 +1,6 @@
 #include "closed_loop_diagram.h"
 
+#include <string>
 #include <vector>
 
 #include "diagram_builder.h"
@@ -19,56 +20,54 @@ std::vector<double> HoverThrust(const plant::SlungLoadDescription& d) {
   for (const auto& q : d.quads) f.push_back((q.mass_kg + d.payload_mass_kg / d.num_quads()) * d.gravity_mps2);
   return f;
 }
-}  // namespace
 
-ClosedLoopDiagram BuildClosedLoopDiagram(const ScenarioConfig& scenario,
-                                         const ClosedLoopConfig& closed_loop,
-                                         std::shared_ptr<Hdf5File> file) {
-  DiagramBuilder builder;
-  std::unique_ptr<Hdf5LoggerBuilder> logs;
-  if (file) {
-    logs = std::make_unique<Hdf5LoggerBuilder>(file);
-    logs->set_selection(scenario.log);
-  }
-  const LabConfig& lab = closed_loop.lab;
-  const SlungLoadParts parts = AddSlungLoadParts(WithLabAttachment(scenario, lab), &builder, logs.get());
-  ClosedLoopDiagram out;
-  out.plant = parts.plant;
-  auto& plant = *parts.plant;
-  const int n = scenario.description.num_quads();
-
-  control::Path path(closed_loop.segments, closed_loop.path_options);
-  auto& estimator =
-      builder.AddSystem<estimation::UdeEstimator>("estimator", closed_loop.model, closed_loop.estimator);
-  auto& controller = builder.AddSystem<control::PathFollowingController>(
-      "controller", closed_loop.model, path, closed_loop.controller);
-  LeafSystem* inner = nullptr;
-  double inner_period_s = closed_loop.attitude.period_s;
-  if (lab.px4) {
-    inner = &builder.AddSystem<control::Px4AttitudeController>("px4_attitude", closed_loop.model,
-                                                              lab.px4_config);
-    inner_period_s = lab.px4_config.period_s;
-  } else {
-    inner = &builder.AddSystem<control::AttitudeTracker>("attitude_tracker", closed_loop.model,
-                                                         closed_loop.attitude);
-  }
-  auto& tracker = *inner;
-  auto& truth = builder.AddSystem<estimation::DisturbanceTruth>("disturbance_truth", scenario.description);
-  out.controller = &controller;
-  out.tracker = &tracker;
-  out.estimator = &estimator;
-  out.truth = &truth;
-
+// The closed loop's blocks beside the plant; the lab's are null when off.
+struct Blocks {
+  control::PathFollowingController* controller = nullptr;
+  LeafSystem* tracker = nullptr;  ///< AttitudeTracker or Px4AttitudeController.
+  double inner_period_s = 0.0;
+  estimation::UdeEstimator* estimator = nullptr;
+  estimation::DisturbanceTruth* truth = nullptr;
   const System* mocap = nullptr;
   const System* imu = nullptr;
-  if (lab.mocap) mocap = &builder.AddSystem<plant::sensors::MotionCapture>("mocap", n, lab.mocap_config);
-  if (lab.imu) imu = &builder.AddSystem<plant::sensors::Imu>("imu", n, lab.imu_config);
   const System* actuators = nullptr;
+};
+
+Blocks AddBlocks(const ScenarioConfig& scenario, const ClosedLoopConfig& closed_loop,
+                 DiagramBuilder* builder) {
+  const LabConfig& lab = closed_loop.lab;
+  const int n = scenario.description.num_quads();
+  Blocks b;
+  control::Path path(closed_loop.segments, closed_loop.path_options);
+  b.estimator =
+      &builder->AddSystem<estimation::UdeEstimator>("estimator", closed_loop.model, closed_loop.estimator);
+  b.controller = &builder->AddSystem<control::PathFollowingController>(
+      "controller", closed_loop.model, path, closed_loop.controller);
+  b.inner_period_s = closed_loop.attitude.period_s;
+  if (lab.px4) {
+    b.tracker = &builder->AddSystem<control::Px4AttitudeController>("px4_attitude", closed_loop.model,
+                                                                   lab.px4_config);
+    b.inner_period_s = lab.px4_config.period_s;
+  } else {
+    b.tracker = &builder->AddSystem<control::AttitudeTracker>("attitude_tracker", closed_loop.model,
+                                                              closed_loop.attitude);
+  }
+  b.truth = &builder->AddSystem<estimation::DisturbanceTruth>("disturbance_truth", scenario.description);
+  if (lab.mocap) b.mocap = &builder->AddSystem<plant::sensors::MotionCapture>("mocap", n, lab.mocap_config);
+  if (lab.imu) b.imu = &builder->AddSystem<plant::sensors::Imu>("imu", n, lab.imu_config);
   if (lab.actuators) {
-    actuators = &builder.AddSystem<plant::actuators::RotorActuators>(
+    b.actuators = &builder->AddSystem<plant::actuators::RotorActuators>(
         "actuators", n, lab.actuators_config, HoverThrust(scenario.description));
   }
+  return b;
+}
 
+void Connect(const SlungLoadParts& parts, const Blocks& b, DiagramBuilder* builder) {
+  const System& plant = *parts.plant;
+  auto& estimator = *b.estimator;
+  auto& controller = *b.controller;
+  auto& tracker = *b.tracker;
+  auto& truth = *b.truth;
   // Every input named like a plant output is fed by the first listed sensor
   // that measures it, else by the plant itself.
   auto feed = [&](const System& block, std::vector<const System*> sensors) {
@@ -81,87 +80,110 @@ ClosedLoopDiagram BuildClosedLoopDiagram(const ScenarioConfig& scenario,
           break;
         }
       }
-      if (source->HasOutputPort(in.name())) builder.Connect(source->GetOutputPort(in.name()), in);
+      if (source->HasOutputPort(in.name())) builder->Connect(source->GetOutputPort(in.name()), in);
     }
   };
-  if (mocap) feed(*mocap, {});
-  if (imu) feed(*imu, {});
-  feed(estimator, {mocap, imu});
-  feed(controller, {mocap});
-  feed(tracker, {imu});
+  if (b.mocap) feed(*b.mocap, {});
+  if (b.imu) feed(*b.imu, {});
+  feed(estimator, {b.mocap, b.imu});
+  feed(controller, {b.mocap});
+  feed(tracker, {b.imu});
   for (const char* port : {"payload_rotation", "cable_tip"}) {
-    builder.Connect(plant.GetOutputPort(port), truth.GetInputPort(port));
+    builder->Connect(plant.GetOutputPort(port), truth.GetInputPort(port));
   }
-  builder.Connect(parts.disturbance->GetOutputPort("payload_force"),
-                  truth.GetInputPort("disturbance_payload_force"));
-  builder.Connect(parts.disturbance->GetOutputPort("payload_torque"),
-                  truth.GetInputPort("disturbance_payload_torque"));
-  builder.Connect(parts.disturbance->GetOutputPort("quad_force"),
-                  truth.GetInputPort("disturbance_quad_force"));
-
-  builder.Connect(tracker.GetOutputPort("thrust"), estimator.GetInputPort("thrust"));
+  for (const char* port : {"payload_force", "payload_torque", "quad_force"}) {
+    builder->Connect(parts.disturbance->GetOutputPort(port),
+                     truth.GetInputPort(std::string("disturbance_") + port));
+  }
+  builder->Connect(tracker.GetOutputPort("thrust"), estimator.GetInputPort("thrust"));
   for (const char* port : {"delta_T_hat", "delta_R_hat", "delta_perp_hat"}) {
-    builder.Connect(estimator.GetOutputPort(port), controller.GetInputPort(port));
+    builder->Connect(estimator.GetOutputPort(port), controller.GetInputPort(port));
   }
   for (const char* port : {"virtual_force", "quad_yaw_command"}) {
-    builder.Connect(controller.GetOutputPort(port), tracker.GetInputPort(port));
+    builder->Connect(controller.GetOutputPort(port), tracker.GetInputPort(port));
   }
-  builder.Connect(controller.GetOutputPort("sample_time"), tracker.GetInputPort("reference_sample_time"));
-  if (actuators) {
-    builder.Connect(tracker.GetOutputPort("thrust"), actuators->GetInputPort("thrust_command"));
-    builder.Connect(tracker.GetOutputPort("torque"), actuators->GetInputPort("torque_command"));
-    builder.Connect(actuators->GetOutputPort("thrust"), plant.GetInputPort("thrust"));
-    builder.Connect(actuators->GetOutputPort("torque"), plant.GetInputPort("torque"));
-  } else {
-    builder.Connect(tracker.GetOutputPort("thrust"), plant.GetInputPort("thrust"));
-    builder.Connect(tracker.GetOutputPort("torque"), plant.GetInputPort("torque"));
+  builder->Connect(controller.GetOutputPort("sample_time"), tracker.GetInputPort("reference_sample_time"));
+  // The inner loop drives the plant, through the actuator models when on.
+  const System& drive = b.actuators ? *b.actuators : tracker;
+  if (b.actuators) {
+    builder->Connect(tracker.GetOutputPort("thrust"), b.actuators->GetInputPort("thrust_command"));
+    builder->Connect(tracker.GetOutputPort("torque"), b.actuators->GetInputPort("torque_command"));
   }
+  builder->Connect(drive.GetOutputPort("thrust"), parts.plant->GetInputPort("thrust"));
+  builder->Connect(drive.GetOutputPort("torque"), parts.plant->GetInputPort("torque"));
+}
 
-  const double tc0 = closed_loop.controller.period_s;
-  const std::pair<const char*, const char*> controller_metrics[] = {
-      {"segment_index", "segment"}, {"position_error", "path_error"},
-      {"attitude_error", "attitude_error"}, {"payload_yaw_command", "payload_yaw_command"}};
-  for (const auto& [port, name] : controller_metrics) {
-    out.metrics.Add(name, controller.GetOutputPort(port), tc0, &builder);
+// The in-memory recorders of the /summary metrics.
+void AddMetrics(const ScenarioConfig& scenario, const ClosedLoopConfig& closed_loop, const System& plant,
+                const Blocks& b, DiagramBuilder* builder, MetricSinks* metrics) {
+  const double tc = closed_loop.controller.period_s;
+  const double te = closed_loop.estimator.period_s;
+  for (const char* port : {"segment_index", "position_error", "attitude_error", "payload_yaw_command"}) {
+    metrics->Add(port, b.controller->GetOutputPort(port), tc, builder);
   }
-  out.metrics.Add("torque", tracker.GetOutputPort("torque"), tc0, &builder);
+  metrics->Add("torque", b.tracker->GetOutputPort("torque"), tc, builder);
   for (const char* port : {"delta_T_hat", "delta_R_hat", "delta_perp_hat"}) {
-    out.metrics.Add(port, estimator.GetOutputPort(port), closed_loop.estimator.period_s, &builder);
+    metrics->Add(port, b.estimator->GetOutputPort(port), te, builder);
   }
   for (const char* port : {"delta_T_true", "delta_R_true", "delta_perp_true"}) {
-    out.metrics.Add(port, truth.GetOutputPort(port), closed_loop.estimator.period_s, &builder);
+    metrics->Add(port, b.truth->GetOutputPort(port), te, builder);
   }
   for (const char* port : {"cable_tension", "cable_tip", "payload_euler_deg"}) {
-    out.metrics.Add(port, plant.GetOutputPort(port), scenario.log_period_s, &builder);
+    metrics->Add(port, plant.GetOutputPort(port), scenario.log_period_s, builder);
   }
   for (const char* port : {"tilt_saturated", "thrust_saturated"}) {
-    out.metrics.Add(port, tracker.GetOutputPort(port), closed_loop.attitude.period_s, &builder);
+    metrics->Add(port, b.tracker->GetOutputPort(port), closed_loop.attitude.period_s, builder);
   }
+}
 
+// The HDF5 groups of the closed-loop blocks (each port under its own name).
+void AddLogs(const ClosedLoopConfig& closed_loop, const Blocks& b, Hdf5LoggerBuilder* logs) {
+  const LabConfig& lab = closed_loop.lab;
+  const double tc = closed_loop.controller.period_s;
+  for (const char* port : {"segment_index", "position_error", "velocity_error", "attitude_error",
+                           "virtual_force", "payload_yaw_command", "equilibrium_lift",
+                           "cable_tip_command", "filter_state"}) {
+    logs->Log(b.controller->GetOutputPort(port), tc, "controller", port);
+  }
+  // The inner loop's commands sampled at the outer period, next to e_p.
+  logs->Log(b.tracker->GetOutputPort("thrust"), tc, "controller", "thrust");
+  logs->Log(b.tracker->GetOutputPort("torque"), tc, "controller", "torque");
+  LogAll(*b.tracker, b.inner_period_s, logs);
+  if (b.mocap) LogAll(*b.mocap, lab.mocap_config.period_s, logs);
+  if (b.imu) LogAll(*b.imu, lab.imu_config.period_s, logs);
+  if (b.actuators) LogAll(*b.actuators, b.inner_period_s, logs);
+  const double te = closed_loop.estimator.period_s;
+  for (const char* port : {"delta_T_hat", "delta_R_hat", "delta_perp_hat"}) {
+    logs->Log(b.estimator->GetOutputPort(port), te, "estimator", port);
+  }
+  for (const char* port : {"delta_T_true", "delta_R_true", "delta_perp_true"}) {
+    logs->Log(b.truth->GetOutputPort(port), te, "estimator", port);
+  }
+}
+}  // namespace
+
+ClosedLoopDiagram BuildClosedLoopDiagram(const ScenarioConfig& scenario,
+                                         const ClosedLoopConfig& closed_loop,
+                                         std::shared_ptr<Hdf5File> file) {
+  DiagramBuilder builder;
+  std::unique_ptr<Hdf5LoggerBuilder> logs;
+  if (file) {
+    logs = std::make_unique<Hdf5LoggerBuilder>(file);
+    logs->set_selection(scenario.log);
+  }
+  const SlungLoadParts parts =
+      AddSlungLoadParts(WithLabAttachment(scenario, closed_loop.lab), &builder, logs.get());
+  const Blocks b = AddBlocks(scenario, closed_loop, &builder);
+  Connect(parts, b, &builder);
+  ClosedLoopDiagram out;
+  out.plant = parts.plant;
+  out.controller = b.controller;
+  out.tracker = b.tracker;
+  out.estimator = b.estimator;
+  out.truth = b.truth;
+  AddMetrics(scenario, closed_loop, *parts.plant, b, &builder, &out.metrics);
   if (logs) {
-    const double tc = closed_loop.controller.period_s;
-    const std::pair<const char*, const char*> controller_logs[] = {
-        {"segment_index", "segment"},        {"position_error", "path_error"},
-        {"velocity_error", "velocity_error"}, {"attitude_error", "attitude_error"},
-        {"virtual_force", "virtual_force"},   {"payload_yaw_command", "payload_yaw_command"},
-        {"equilibrium_lift", "equilibrium_lift"}, {"cable_tip_command", "cable_tip_command"},
-        {"filter_state", "filter_state"}};
-    for (const auto& [port, name] : controller_logs) {
-      logs->Log(controller.GetOutputPort(port), tc, "controller", name);
-    }
-    logs->Log(tracker.GetOutputPort("thrust"), tc, "controller", "lift");
-    logs->Log(tracker.GetOutputPort("torque"), tc, "controller", "torque");
-    LogAll(tracker, inner_period_s, logs.get());
-    if (mocap) LogAll(*mocap, lab.mocap_config.period_s, logs.get());
-    if (imu) LogAll(*imu, lab.imu_config.period_s, logs.get());
-    if (actuators) LogAll(*actuators, inner_period_s, logs.get());
-    const double te = closed_loop.estimator.period_s;
-    for (const char* port : {"delta_T_hat", "delta_R_hat", "delta_perp_hat"}) {
-      logs->Log(estimator.GetOutputPort(port), te, "estimator", port);
-    }
-    for (const char* port : {"delta_T_true", "delta_R_true", "delta_perp_true"}) {
-      logs->Log(truth.GetOutputPort(port), te, "estimator", port);
-    }
+    AddLogs(closed_loop, b, logs.get());
     logs->AddTo(&builder);
   }
   out.diagram = builder.Build("closed_loop");

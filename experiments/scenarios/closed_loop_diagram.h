@@ -32,10 +32,11 @@ namespace slung::experiments {
 ///
 /// Logged (HDF5 group = system unless noted):
 /// - /plant/* and /disturbance/* at the scenario's log period;
-/// - /controller/* at the controller period: segment, path_error (e_p),
-///   velocity_error, attitude_error, virtual_force, payload_yaw_command,
-///   equilibrium_lift, cable_tip_command, filter_state, and the tracker's lift
-///   (thrust f_j) and torque sampled on the controller's time axis;
+/// - /controller/* at the controller period, each port under its own name:
+///   segment_index, position_error (e_p), velocity_error, attitude_error,
+///   virtual_force, payload_yaw_command, equilibrium_lift, cable_tip_command,
+///   filter_state, and the tracker's thrust (f_j) and torque sampled on the
+///   controller's time axis;
 /// - /attitude_tracker/* at the inner-loop period;
 /// - /estimator/* at the estimator period: delta_T_hat, delta_R_hat,
 ///   delta_perp_hat and their truths delta_T_true, delta_R_true, delta_perp_true.
@@ -65,7 +66,7 @@ struct ClosedLoopDiagram {
   estimation::UdeEstimator* estimator = nullptr;
   estimation::DisturbanceTruth* truth = nullptr;
   /// Recorders for the /summary metrics (see closed_loop_metrics.h): the
-  /// controller's segment, path_error, attitude_error, payload_yaw_command and
+  /// controller's segment_index, position_error, attitude_error, payload_yaw_command and
   /// torque; the estimates and truths; the plant's cable_tension, cable_tip
   /// and payload_euler_deg; the tracker's saturation flags.
   MetricSinks metrics;

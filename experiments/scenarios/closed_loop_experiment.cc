@@ -10,6 +10,8 @@
 
 namespace slung::experiments {
 
+toml::table ClosedLoopExperiment::OptionalConfig() const { return OptionalClosedLoopTable(); }
+
 std::vector<std::string> ClosedLoopExperiment::Validate(const toml::table& config) const {
   std::vector<std::string> problems;
   const ScenarioConfig scenario = ParseScenario(config, &problems);

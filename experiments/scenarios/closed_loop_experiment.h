@@ -18,6 +18,7 @@ namespace slung::experiments {
 /// experiment's own.
 class ClosedLoopExperiment : public Experiment {
  public:
+  toml::table OptionalConfig() const final;
   std::vector<std::string> Validate(const toml::table& config) const final;
   int Run(const toml::table& config, RunContext& context) const final;
 

@@ -15,15 +15,15 @@ SlungLoadParts AddSlungLoadParts(const ScenarioConfig& scenario, DiagramBuilder*
   const SignalInfo noise_info{{3 + 3 * n}, "N", "F_I (NED)",
                               "force noise: payload (3) then each quad (3)"};
   const OutputPort* noise = nullptr;
-  if (scenario.noise_mode == NoiseMode::kOff) {
+  if (scenario.noise.mode == NoiseMode::kOff) {
     noise = &builder->AddSystem<ConstantVectorSource>("noise", Eigen::VectorXd::Zero(3 + 3 * n),
                                                       noise_info)
                  .get_output_port(0);
   } else {
     auto& source = builder->AddSystem<BandLimitedWhiteNoise>(
-        "noise", 3 + 3 * n, scenario.noise_sample_period_s, scenario.NoiseStdDev(), scenario.seed);
+        "noise", 3 + 3 * n, scenario.noise.sample_period_s, scenario.NoiseStdDev(), scenario.seed);
     noise = &source.get_output_port(0);
-    if (logs) logs->Log(*noise, scenario.noise_sample_period_s, "noise", "force_N");
+    if (logs) logs->Log(*noise, scenario.noise.sample_period_s, "noise", "force_N");
   }
   builder->Connect(*noise, parts.disturbance->GetInputPort("noise"));
   builder->Connect(parts.disturbance->GetOutputPort("payload_force"),

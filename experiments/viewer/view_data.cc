@@ -138,13 +138,13 @@ void WriteController(const Hdf5Reader& reader, const std::string& path, const st
                      const std::vector<double>& t_p, const Rows& x_p, std::size_t max_frames,
                      JsonWriter* json) {
   const std::string group = prefix + "/controller";
-  if (!reader.IsDataset(group + "/path_error") || !reader.IsDataset(group + "/t") || t_p.empty()) {
+  if (!reader.IsDataset(group + "/position_error") || !reader.IsDataset(group + "/t") || t_p.empty()) {
     return;
   }
-  const std::size_t rows = RowCount(reader, group, {"t", "path_error"});
+  const std::size_t rows = RowCount(reader, group, {"t", "position_error"});
   if (rows == 0) return;
   const Rows t = ReadRows(reader, path, group + "/t", rows);
-  const Rows e_p = ReadRows(reader, path, group + "/path_error", rows);
+  const Rows e_p = ReadRows(reader, path, group + "/position_error", rows);
   Rows reference{{}, 3}, norm{{}, 1};
   for (std::size_t i = 0; i < rows; ++i) {
     const std::vector<double> x = Interpolate3(t_p, x_p, t.values[i]);

@@ -6,7 +6,7 @@
 #include "slung_load_signals.h"
 #include "text_format.h"
 
-namespace slung::experiments {
+namespace slung::plant {
 
 DisturbanceProfile DisturbanceProfile::Table4(int num_quads) {
   DisturbanceProfile p;
@@ -36,9 +36,30 @@ DisturbanceProfile DisturbanceProfile::None(int num_quads) {
   return p;
 }
 
+std::vector<std::string> DisturbanceProfile::Validate() const {
+  std::vector<std::string> problems;
+  if (sinusoid_off_s < sinusoid_on_s) {
+    problems.push_back("sinusoid_off_s: = " + FormatNumber(sinusoid_off_s) +
+                       " s is before sinusoid_on_s = " + FormatNumber(sinusoid_on_s) + " s");
+  }
+  if (gust_off_s < gust_on_s) {
+    problems.push_back("gust_off_s: = " + FormatNumber(gust_off_s) + " s is before gust_on_s = " +
+                       FormatNumber(gust_on_s) + " s");
+  }
+  return problems;
+}
+
+namespace {
+DisturbanceProfile Checked(DisturbanceProfile profile) {
+  const std::vector<std::string> problems = profile.Validate();
+  if (!problems.empty()) throw std::invalid_argument("DisturbanceSource: " + problems.front());
+  return profile;
+}
+}  // namespace
+
 DisturbanceSource::DisturbanceSource(std::string name, DisturbanceProfile profile)
     : LeafSystem(std::move(name)),
-      profile_(std::move(profile)),
+      profile_(Checked(std::move(profile))),
       num_quads_(static_cast<int>(profile_.quad_force_I_N.size())) {
   const int n = num_quads_;
   DeclareInputPort("noise", SignalInfo{{3 + 3 * n}, "N", plant::signals::kInertialFrame,
@@ -114,4 +135,4 @@ void DisturbanceSource::CalcDeterministic(const Context& context, Eigen::Vector3
   if (window(1) > 0.5) *payload_force_I_N += p.gust_force_I_N;
 }
 
-}  // namespace slung::experiments
+}  // namespace slung::plant

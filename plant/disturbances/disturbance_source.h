@@ -1,12 +1,13 @@
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
 
 #include "leaf_system.h"
 
-namespace slung::experiments {
+namespace slung::plant {
 
 /// External disturbances of the paper's Table 4 (docs/equations.md §11), in the form
 /// used by the plant's disturbance inputs.
@@ -34,6 +35,10 @@ struct DisturbanceProfile {
   /// Table 4 for N quadrotors (Δ_1..Δ_3 as printed; more quads get zero constant force).
   static DisturbanceProfile Table4(int num_quads);
   static DisturbanceProfile None(int num_quads);
+
+  /// The rules between fields (each window's off time not before its on
+  /// time), as "key: = value ...; fix" messages; empty when valid.
+  std::vector<std::string> Validate() const;
 };
 
 /// Sums the deterministic Table 4 disturbances and a noise input.
@@ -54,6 +59,7 @@ struct DisturbanceProfile {
 /// windows' state at t = 0).
 class DisturbanceSource final : public LeafSystem {
  public:
+  /// Throws std::invalid_argument when profile.Validate() finds a problem.
   DisturbanceSource(std::string name, DisturbanceProfile profile);
 
   const DisturbanceProfile& profile() const { return profile_; }
@@ -68,4 +74,4 @@ class DisturbanceSource final : public LeafSystem {
   int num_quads_;
 };
 
-}  // namespace slung::experiments
+}  // namespace slung::plant

@@ -94,10 +94,13 @@ TEST(PathFollowingController, UpdateMatchesLawAndStepsFilters) {
   EXPECT_GT(r.F1_dot.norm(), 1e-3);  // the swinging cables drive the filter
 }
 
-// Crossing x = 85 switches to the arc; filters stay continuous; the quad yaw follows ψ_d (90° on L3).
+// Crossing x = 85 switches to the arc; filters stay continuous; with
+// kPayloadYaw the quad yaw follows ψ_d (90° on L3).
 TEST(PathFollowingController, SegmentSwitchAndYawSchedule) {
   const plant::SlungLoadDescription d = plant::Table1Description();
-  const PathFollowingController c("controller", d, Section5Path());
+  PathFollowingControllerConfig config;
+  config.quad_yaw = PathFollowingControllerConfig::QuadYaw::kPayloadYaw;
+  const PathFollowingController c("controller", d, Section5Path(), config);
   auto context = c.CreateDefaultContext();
   SlungLoadMeasurement m = Swinging();
   FixInputs(c, context.get(), m, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(),

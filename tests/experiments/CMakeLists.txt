@@ -15,7 +15,8 @@ gtest_discover_tests(slung_main_extension_test)
 
 # Runs the `slung` executable (exit codes, signals, files on disk).
 add_executable(slung_cli_test slung_cli_test.cc)
-target_include_directories(slung_cli_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/framework)
+target_include_directories(slung_cli_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/framework
+                           ${PROJECT_SOURCE_DIR}/experiments/cli)
 target_link_libraries(slung_cli_test PRIVATE slung_hdf5 GTest::gtest_main)
 target_compile_definitions(slung_cli_test PRIVATE SLUNG_EXECUTABLE="$<TARGET_FILE:slung>")
 add_dependencies(slung_cli_test slung)
@@ -98,3 +99,8 @@ target_link_libraries(fault_test PRIVATE slung_experiments GTest::gtest_main)
 target_compile_definitions(fault_test PRIVATE SLUNG_EXECUTABLE="$<TARGET_FILE:slung>")
 add_dependencies(fault_test slung)
 gtest_discover_tests(fault_test PROPERTIES LABELS integration)
+
+# The config schema: one field list per struct gives defaults, reader and keys.
+add_executable(config_schema_test config_schema_test.cc)
+target_link_libraries(config_schema_test PRIVATE slung_experiment_config GTest::gtest_main)
+gtest_discover_tests(config_schema_test)

@@ -84,7 +84,7 @@ TEST(CampaignRunTest, RunCanLogEverything) {
   ASSERT_EQ(code, 0) << out;
   const Hdf5Reader rs(small), rf(full);
   EXPECT_FALSE(rs.Exists("/controller"));
-  EXPECT_TRUE(rf.Exists("/controller/path_error"));
+  EXPECT_TRUE(rf.Exists("/controller/position_error"));
   EXPECT_TRUE(rf.Exists("/estimator/delta_T_hat"));
   const std::vector<double> ts = rs.ReadDoubles("/plant/t"), tf = rf.ReadDoubles("/plant/t");
   const std::vector<double> xs = rs.ReadDoubles("/plant/payload_position"), xf = rf.ReadDoubles("/plant/payload_position");

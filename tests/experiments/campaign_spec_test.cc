@@ -58,6 +58,10 @@ INSTANTIATE_TEST_SUITE_P(
         BadSpec{"NegativeSeed", "!experiment = \"sec5\"\nruns = 2\nseed = -1\n", "seed: = -1; give an integer >= 0"},
         BadSpec{"UnknownVaryKey", "[[vary]]\nkey = \"payload.mass\"\nuniform = [1, 2]\n",
                 "vary[1] (payload.mass).key: 'payload.mass' is not a key of experiment 'sec5'"},
+        BadSpec{"VaryOptionalKeyNotInBase",
+         "[[vary]]\nkey = \"controller_model.payload_mass_kg\"\nuniform = [0.9, 1.1]\n",
+         "vary[1] (controller_model.payload_mass_kg).key: 'controller_model.payload_mass_kg' has no "
+         "default; set it in [base] to vary it"},
         BadSpec{"LowAboveHigh", "[[vary]]\nkey = \"payload.mass_kg\"\nuniform = [1.5, 1.1]\n",
                 "vary[1] (payload.mass_kg).uniform: low 1.5 > high 1.1; give low <= high"},
         BadSpec{"NegativeStd", "[[vary]]\nkey = \"payload.mass_kg\"\nnormal = { mean = 1.3, std = -0.1 }\n",

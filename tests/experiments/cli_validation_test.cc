@@ -269,9 +269,9 @@ const std::vector<Row>& Rows() {
       // The demo experiment's own validation.
       {"DemoZeroPendulumLength",
        {"run", "demo", "--out", "{OUT}", "--set", "pendulum.length_m=0"}, "", 65,
-       "key 'pendulum.length_m' = 0 must be > 0 m"},
+       "pendulum.length_m: = 0 m; it must be > 0"},
       {"DemoAccuracyAboveOne", {"config", "demo", "--set", "simulator.accuracy=2"}, "", 65,
-       "key 'simulator.accuracy' = 2 must be in (0, 1)"},
+       "simulator.accuracy: = 2; it must be in (0, 1); e.g. 1e-8"},
       // sec5: path, controller rates, configuration requirement (Eq. 11-13).
       {"Sec5ZeroPathDirection", Sec5File(), Segment("line", "[0.0, 0.0, 0.0]", "0.0", "3.0"), 65,
        "path.segment[1]: path line: direction [0, 0, 0] is zero or not finite"},

@@ -170,10 +170,10 @@ TEST(ConfigBuilderTest, DemoValidateReportsAllProblems) {
   ASSERT_TRUE(builder.Errors().empty());
   const auto problems = DemoExperiment().Validate(builder.config());
   ASSERT_EQ(problems.size(), 4u) << Joined(problems);
-  EXPECT_TRUE(AnyContains(problems, "'pendulum.length_m' = -1 must be > 0"));
-  EXPECT_TRUE(AnyContains(problems, "'controller.period_s' = 0 must be > 0"));
-  EXPECT_TRUE(AnyContains(problems, "\"rk4\" is unknown; use one of cvode_bdf"));
-  EXPECT_TRUE(AnyContains(problems, "'simulator.accuracy' = 2 must be in (0, 1)"));
+  EXPECT_TRUE(AnyContains(problems, "pendulum.length_m: = -1 m; it must be > 0"));
+  EXPECT_TRUE(AnyContains(problems, "controller.period_s: = 0 s; it must be > 0"));
+  EXPECT_TRUE(AnyContains(problems, "simulator.integration_scheme: = \"rk4\" is not one of \"cvode_bdf\""));
+  EXPECT_TRUE(AnyContains(problems, "simulator.accuracy: = 2; it must be in (0, 1); e.g. 1e-8"));
 }
 
 }  // namespace

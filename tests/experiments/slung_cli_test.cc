@@ -13,6 +13,7 @@
 
 #include <gtest/gtest.h>
 
+#include "exit_codes.h"
 #include "hdf5_reader.h"
 #include "hdf5_test_util.h"
 
@@ -83,6 +84,16 @@ TEST(SlungCliTest, ExistingOutputRefusedWithoutForce) {
   Slung({"run", "demo", "--out", out, "--t-final", "0.1", "--force"}, &code);
   EXPECT_EQ(code, 0);
   EXPECT_EQ(Hdf5Reader(out).Attribute("/", "status").value(), "ok");
+}
+
+// `slung --help` names every exit code of exit_codes.h with its meaning.
+TEST(SlungCliTest, HelpListsEveryExitCode) {
+  int code = -1;
+  const std::string text = Slung({"--help"}, &code);
+  EXPECT_EQ(code, 0) << text;
+  for (const exit_code::Meaning& m : exit_code::kMeanings) {
+    EXPECT_TRUE(Contains(text, std::to_string(m.code) + " " + m.text)) << m.code << "\n" << text;
+  }
 }
 
 // An unknown key exits 65 naming the key and listing the valid ones; nothing is written.

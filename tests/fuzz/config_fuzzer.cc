@@ -84,7 +84,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // The input as a --config file, through the CLI's own path (ASCII check,
   // then parse, then merge).
   for (const auto& [experiment, defaults] : Experiments()) {
-    ConfigBuilder builder(defaults);
+    ConfigBuilder builder(defaults, experiment->OptionalConfig());
     builder.MergeText(std::string(text), "fuzz.toml");
     CheckAccepted(*experiment, builder);
   }
@@ -95,7 +95,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::vector<std::string> assignments;
   while (std::getline(lines, line) && assignments.size() < 16) assignments.push_back(line);
   for (const auto& [experiment, defaults] : Experiments()) {
-    ConfigBuilder builder(defaults);
+    ConfigBuilder builder(defaults, experiment->OptionalConfig());
     bool usage_error = false;
     for (const std::string& assignment : assignments) {
       try {

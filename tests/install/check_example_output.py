@@ -13,18 +13,18 @@ if f.attrs["status"] != "ok":
 if f.attrs["experiment"] != "pd-lift":
     fail.append(f"experiment is {f.attrs['experiment']!r}")
 for name in ["config", "plant/t", "plant/payload_position", "plant/cable_tension",
-             "controller/t", "controller/path_error", "controller/virtual_force",
-             "controller/equilibrium_lift", "controller/desired_acceleration", "controller/lift",
+             "controller/t", "controller/position_error", "controller/virtual_force",
+             "controller/equilibrium_lift", "controller/desired_acceleration", "controller/thrust",
              "attitude_tracker/thrust", "attitude_tracker/torque"]:
     if name not in f:
         fail.append(f"/{name} is missing")
 if fail:
     sys.exit("FAIL: " + "; ".join(fail))
-for name in ["plant/payload_position", "controller/path_error", "controller/lift", "plant/cable_tension"]:
+for name in ["plant/payload_position", "controller/position_error", "controller/thrust", "plant/cable_tension"]:
     if not np.all(np.isfinite(f[name][()])):
         fail.append(f"/{name} has non-finite values")
 t = f["controller/t"][()]
-e = np.linalg.norm(f["controller/path_error"][()], axis=1)
+e = np.linalg.norm(f["controller/position_error"][()], axis=1)
 # sec5 starts 7.3 m off the path: the PD closes at a_max = 3 m/s^2 without overshoot.
 print(f"t_end = {t[-1]:.2f} s, |e_p| first {e[0]:.3f} m, max {e.max():.3f} m, last {e[-1]:.3f} m")
 if t[-1] < 3.99:

@@ -57,7 +57,7 @@ class RunTest(unittest.TestCase):
                 self.assertEqual(len(track[name]), values.size, name)
                 np.testing.assert_allclose(track[name], values.reshape(-1), rtol=1e-5,
                                            atol=1e-12, err_msg=name)
-            e_p = run["controller/path_error"]
+            e_p = run["controller/position_error"]
             np.testing.assert_allclose(track["path_error_norm"]["v"], np.linalg.norm(e_p, axis=1),
                                        rtol=1e-5, atol=1e-12)
 

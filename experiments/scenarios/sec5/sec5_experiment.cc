@@ -18,12 +18,6 @@ toml::table Sec5Experiment::DefaultConfig() const {
   toml::table t = DefaultScenarioTable(/*with_disturbances=*/true);
   for (auto&& [k, v] : DefaultClosedLoopTable()) t.insert(k, v);
   t.insert_or_assign("t_final_s", 100.0);
-  // docs/equations.md §11 suggests ψ_j = ψ_d; with the paper's raw numerical
-  // derivatives the 90° step at P3 then commands ω_d = (π/2)/T_s = 157 rad/s
-  // and a ~3000 N·m torque spike, and the run diverges (a cable passes the
-  // horizontal at t ≈ 59 s). ψ_j = 0 keeps every quad's yaw constant; the
-  // payload is unaffected (cables at the quad CMs). README: "Findings".
-  (*t["controller"].as_table()).insert_or_assign("quad_yaw", "zero");
   // The discrete loops restart the integrator every 2 ms: a one-step method
   // restarts for free, where BDF falls back to order 1 (10x the cost here).
   // Steps of at most the attitude loop's 2 ms period: its updates restart the
@@ -43,8 +37,8 @@ std::vector<Metric> Sec5Experiment::ExperimentMetrics(const std::map<std::string
   // The L2 window ends before P3 and at the latest 58 s: the end of the quiet
   // stretch after the sinusoids in the default scenario.
   constexpr double kL2WindowEnd_s = 58.0;
-  const Trace& ep = traces.at("path_error");
-  const std::vector<double> sw = ChangeTimes(traces.at("segment"));
+  const Trace& ep = traces.at("position_error");
+  const std::vector<double> sw = ChangeTimes(traces.at("segment_index"));
   const auto switch_time = [&](std::size_t i) { return i < sw.size() ? sw[i] : kNaN; };
   const double t_arc = switch_time(0), t_l2 = switch_time(1), t_p3 = switch_time(2);
   const double t_end = ep.samples() > 0 ? ep.t_s.back() : kNaN;

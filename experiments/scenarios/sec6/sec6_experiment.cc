@@ -81,7 +81,6 @@ toml::table Sec6Experiment::DefaultConfig() const {
   ctl.insert_or_assign("k_v_per_s", TomlArray(g.k_v_per_s));
   ctl.insert_or_assign("K0_Nspm", TomlArray(g.K0_Nspm));
   ctl.insert_or_assign("k_r_per_s", TomlArray(g.k_r_per_s));
-  ctl.insert_or_assign("quad_yaw", "zero");
   (*t["estimator"].as_table()).insert_or_assign("period_s", 0.02);
 
   toml::table first = PointSegment(first_I_m, first_yaw_deg);
@@ -129,7 +128,7 @@ double MeanLast5s(const Trace& trace, int row) {
 
 std::vector<Metric> Sec6Experiment::ExperimentMetrics(const std::map<std::string, Trace>& traces,
                                                       const toml::table& config) const {
-  const Trace& ep = traces.at("path_error");
+  const Trace& ep = traces.at("position_error");
   const Trace& dT = traces.at("delta_T_hat");
   std::vector<Metric> m = {
       {"mean_path_error_last5s_m", MeanLast5s(ep, -1), "m", "mean |e_p| over the last 5 s"},

@@ -1,0 +1,32 @@
+#include "inspect_command.h"
+
+#include <filesystem>
+#include <iostream>
+
+#include "exit_codes.h"
+#include "hdf5_file.h"
+#include "hdf5_inspector.h"
+
+namespace slung::experiments {
+
+int RunInspect(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) {
+    std::string hint;
+    if (const std::string partial = Hdf5File::PartialPathFor(path); std::filesystem::exists(partial, ec)) {
+      hint = "; '" + partial + "' exists (an incomplete run): inspect that";
+    }
+    std::cerr << "slung: file '" << path << "' does not exist" << hint << "\n";
+    return exit_code::kNoInput;
+  }
+  try {
+    Hdf5Inspector inspector(path);
+    inspector.Print(std::cout);
+  } catch (const std::exception& e) {
+    std::cerr << "slung: cannot read '" << path << "': " << e.what() << "\n";
+    return exit_code::kIoError;
+  }
+  return exit_code::kOk;
+}
+
+}  // namespace slung::experiments

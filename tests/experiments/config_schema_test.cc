@@ -1,0 +1,153 @@
+// The config schema: each struct's single field list gives its defaults
+// table, its reader (problems named by key, value and fix) and its key list;
+// optional keys are absent unless set, and a wrong value names the fix.
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "closed_loop_config.h"
+#include "config_builder.h"
+#include "config_schema.h"
+#include "disturbance_source.h"
+#include "monitor_limits.h"
+#include "path_following_controller.h"
+#include "scenario_config.h"
+#include "stability_config.h"
+
+namespace slung::experiments {
+namespace {
+
+std::string Joined(const std::vector<std::string>& problems) {
+  std::string out;
+  for (const auto& p : problems) out += p + "\n";
+  return out;
+}
+
+// The closed-loop defaults of sec5's layout with `overrides` merged through
+// ConfigBuilder (the CLI's path), then parsed.
+std::vector<std::string> ClosedLoopProblems(const std::string& assignment) {
+  toml::table defaults = DefaultScenarioTable(true);
+  for (auto&& [k, v] : DefaultClosedLoopTable()) defaults.insert(k, v);
+  ConfigBuilder builder(defaults, OptionalClosedLoopTable());
+  builder.Set(assignment);
+  std::vector<std::string> problems = builder.Errors();
+  const ScenarioConfig scenario = ParseScenario(builder.config(), &problems);
+  ParseClosedLoop(builder.config(), scenario, &problems);
+  return problems;
+}
+
+TEST(ConfigSchemaTest, DefaultsTableReadsBackToTheDefaults) {
+  std::vector<std::string> problems;
+  const toml::table t = schema::DefaultsTable<StabilityConfig>();
+  StabilityConfig changed;
+  changed.delta_r = 3.0;
+  changed.disturbance_from_scenario = false;
+  const StabilityConfig s = schema::ReadConfig(ConfigReader(t, "stability", &problems), changed);
+  EXPECT_TRUE(problems.empty()) << Joined(problems);
+  EXPECT_EQ(s.delta_r, StabilityConfig{}.delta_r);
+  EXPECT_TRUE(s.disturbance_from_scenario);
+  EXPECT_EQ(t["disturbance"].value<std::string>(), "scenario");
+  EXPECT_EQ(t.size(), schema::ConfigKeys<StabilityConfig>().size());
+}
+
+TEST(ConfigSchemaTest, KeyListNamesEveryFieldWithItsTable) {
+  // In declaration order; the table's own order is by key.
+  std::vector<std::string> keys = schema::ConfigKeys<MonitorLimits>("monitors.");
+  EXPECT_EQ(keys.front(), "monitors.tension_weight_multiple");
+  std::sort(keys.begin(), keys.end());
+  EXPECT_EQ(keys, LeafKeyPaths(toml::table{{"monitors", schema::DefaultsTable<MonitorLimits>()}}));
+}
+
+TEST(ConfigSchemaTest, IntervalCheckNamesKeyValueUnitsAndFixAndKeepsTheDefault) {
+  std::vector<std::string> problems;
+  const toml::table t{{"theta_d_deg", 95.0}};
+  const StabilityConfig s = schema::ReadConfig<StabilityConfig>(ConfigReader(t, "stability", &problems));
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_EQ(problems[0],
+            "stability.theta_d_deg: = 95 deg; the equilibrium cable angle bound must be in (0, 90) deg");
+  EXPECT_EQ(s.theta_d_deg, StabilityConfig{}.theta_d_deg);
+}
+
+TEST(ConfigSchemaTest, ChoiceRefusesAnUnknownName) {
+  std::vector<std::string> problems;
+  const toml::table t{{"mode", "loud"}};
+  const NoiseConfig n = schema::ReadConfig<NoiseConfig>(ConfigReader(t, "noise", &problems));
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_EQ(problems[0], "noise.mode: = \"loud\" is not one of \"off\", \"force\", \"simulink\"");
+  EXPECT_EQ(n.mode, NoiseMode::kOff);
+}
+
+TEST(ConfigSchemaTest, OptionalKeyIsAbsentUntilSetAndTypedLikeItsPrototype) {
+  ConfigBuilder builder(toml::table{{"a", toml::table{{"x", 1.0}}}},
+                        toml::table{{"a", toml::table{{"m", 1.0}}}});
+  EXPECT_FALSE(builder.config().at_path("a.m").node());
+  builder.Set("a.m=\"heavy\"");
+  ASSERT_EQ(builder.Errors().size(), 1u);
+  EXPECT_EQ(builder.Errors()[0],
+            "--set a.m: key 'a.m' = \"heavy\" is a string; expected a float like the default a.m = 1.0");
+  EXPECT_FALSE(builder.config().at_path("a.m").node());
+  builder.Set("a.m=2");
+  EXPECT_EQ(builder.config().at_path("a.m").value<double>(), 2.0);
+}
+
+TEST(ConfigSchemaTest, UnknownKeyMessageListsTheOptionalKeys) {
+  ConfigBuilder builder(toml::table{{"a", toml::table{{"x", 1.0}}}},
+                        toml::table{{"a", toml::table{{"m", 1.0}}}});
+  builder.Set("a.y=1");
+  ASSERT_EQ(builder.Errors().size(), 1u);
+  EXPECT_EQ(builder.Errors()[0], "--set a.y: unknown key 'a.y'; valid keys in [a]: a.x, a.m");
+}
+
+TEST(ConfigSchemaTest, ModelPayloadMassZeroIsAnErrorWithTheFix) {
+  const std::string problems = Joined(ClosedLoopProblems("controller_model.payload_mass_kg=0"));
+  EXPECT_NE(problems.find("controller_model.payload_mass_kg: = 0 kg; the controller's payload mass "
+                          "must be > 0 (remove the key for the true payload.mass_kg)"),
+            std::string::npos)
+      << problems;
+}
+
+TEST(ConfigSchemaTest, ModelPayloadMassAbsentIsTheTrueMass) {
+  toml::table config = DefaultScenarioTable(true);
+  for (auto&& [k, v] : DefaultClosedLoopTable()) config.insert(k, v);
+  config.at_path("payload").as_table()->insert_or_assign("mass_kg", 1.7);
+  std::vector<std::string> problems;
+  const ScenarioConfig scenario = ParseScenario(config, &problems);
+  const ClosedLoopConfig c = ParseClosedLoop(config, scenario, &problems);
+  EXPECT_TRUE(problems.empty()) << Joined(problems);
+  EXPECT_EQ(c.model.payload_mass_kg, 1.7);
+  EXPECT_TRUE(c.controller.weights.empty());
+}
+
+TEST(ConfigSchemaTest, EmptyWeightsAreAnErrorWithTheFix) {
+  const std::string problems = Joined(ClosedLoopProblems("controller.weights=[]"));
+  EXPECT_NE(problems.find("controller.weights: = [] gives no a_j; give one per quadrotor (summing "
+                          "to 1), or remove the key for a_j = 1/N"),
+            std::string::npos)
+      << problems;
+}
+
+TEST(ConfigSchemaTest, QuadYawDefaultsToZeroInCodeAndConfig) {
+  EXPECT_EQ(control::PathFollowingControllerConfig{}.quad_yaw,
+            control::PathFollowingControllerConfig::QuadYaw::kZero);
+  EXPECT_EQ(DefaultClosedLoopTable().at_path("controller.quad_yaw").value<std::string>(), "zero");
+}
+
+TEST(ConfigSchemaTest, DisturbanceWindowRuleIsTheProfilesAndTheBlocks) {
+  plant::DisturbanceProfile p = plant::DisturbanceProfile::None(3);
+  p.gust_on_s = 5.0;
+  p.gust_off_s = 2.0;
+  ASSERT_EQ(p.Validate().size(), 1u);
+  EXPECT_EQ(p.Validate()[0], "gust_off_s: = 2 s is before gust_on_s = 5 s");
+  try {
+    plant::DisturbanceSource source("disturbance", p);
+    FAIL() << "DisturbanceSource accepted a gust that ends before it starts";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "DisturbanceSource: gust_off_s: = 2 s is before gust_on_s = 5 s");
+  }
+}
+
+}  // namespace
+}  // namespace slung::experiments
