@@ -138,9 +138,12 @@ WorkRig MakeWorkRig(const std::string& plant_kind, bool cut_thrust) {
                                                         "simulator.max_step_size=0.002"});
   std::vector<std::string> problems;
   ScenarioConfig scenario = ParseScenario(config, &problems);
-  scenario.disturbances = DisturbanceProfile::Table4(3);
-  scenario.disturbances.sinusoid_off_s = 0.0;
-  scenario.disturbances.gust_off_s = 0.0;
+  // Table 4's constant parts; the sinusoid and gust windows stay closed.
+  const DisturbanceProfile table4 = DisturbanceProfile::Table4(3);
+  scenario.disturbances = DisturbanceProfile::None(3);
+  scenario.disturbances.payload_force_I_N = table4.payload_force_I_N;
+  scenario.disturbances.payload_torque_P_Nm = table4.payload_torque_P_Nm;
+  scenario.disturbances.quad_force_I_N = table4.quad_force_I_N;
   if (cut_thrust) {
     // Cutting quad 1's thrust alone keeps its cable taut: the payload (J_p =
     // 0.5 kg m²) pitches so fast (≈ 16 rad/s²) that anchor 1 drops faster than
