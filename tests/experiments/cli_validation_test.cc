@@ -215,7 +215,7 @@ const std::vector<Row>& Rows() {
       // NUL byte after '[' (parser.inl:3037); NDEBUG is never defined, so the assert is live.
       {"NulByteInTableHeader", HoverFile(), std::string("[\0]\n", 4), 65, "config.toml:1:"},
       // Found by the fuzzer too: "[[[" asserted in toml++ (SIGABRT) until its
-      // assertions were disabled (experiments/toml_config.h).
+      // assertions were disabled (experiments/config/toml_config.h).
       // toml++ 3.3 reaches undefined behaviour on some Unicode whitespace (fuzzer).
       {"NonAsciiByteInFile", HoverFile(), "seed = 7\n# \xc2\xb5s\n", 65,
        "config.toml:2:3: byte 0xc2 is not allowed; Slung config files are ASCII text"},
@@ -269,9 +269,9 @@ const std::vector<Row>& Rows() {
       // The demo experiment's own validation.
       {"DemoZeroPendulumLength",
        {"run", "demo", "--out", "{OUT}", "--set", "pendulum.length_m=0"}, "", 65,
-       "key 'pendulum.length_m' = 0 must be > 0 m"},
+       "pendulum.length_m: = 0 m; it must be > 0"},
       {"DemoAccuracyAboveOne", {"config", "demo", "--set", "simulator.accuracy=2"}, "", 65,
-       "key 'simulator.accuracy' = 2 must be in (0, 1)"},
+       "simulator.accuracy: = 2; it must be in (0, 1); e.g. 1e-8"},
       // sec5: path, controller rates, configuration requirement (Eq. 11-13).
       {"Sec5ZeroPathDirection", Sec5File(), Segment("line", "[0.0, 0.0, 0.0]", "0.0", "3.0"), 65,
        "path.segment[1]: path line: direction [0, 0, 0] is zero or not finite"},
