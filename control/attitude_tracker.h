@@ -80,18 +80,32 @@ class AttitudeTracker : public LeafSystem {
                                     const Eigen::Matrix3d& R_d, const Eigen::Vector3d& w_d,
                                     const Eigen::Vector3d& w_d_dot, Eigen::Vector3d* e_r = nullptr);
 
-  /// Discrete state groups.
+  /// Discrete state groups; each output port then exposes a group of its own.
   static constexpr int kReferenceGroup = 0;  ///< per quad [R_d (9), ω_d, ω̇_d]; then [t_last, count].
-  static constexpr int kOutputGroup = 1;     ///< stored outputs.
 
  private:
+  struct Inputs {
+    const InputPort* virtual_force;
+    const InputPort* quad_yaw_command;
+    const InputPort* reference_sample_time;
+    const InputPort* quad_quaternion;
+    const InputPort* quad_angular_velocity;
+  };
+  // The discrete state group behind each output port.
+  struct Outputs {
+    DiscreteStateIndex thrust, torque, attitude_error, desired_angular_velocity,
+        desired_attitude, tilt_saturated, thrust_saturated;
+  };
+
+  void DeclareInputs();
+  void DeclareOutputs();
   void Update(const Context& context, DiscreteValues* next) const;
 
   int n_;
   plant::SlungLoadDescription model_;
   AttitudeTrackerConfig config_;
-  // Offsets in kOutputGroup.
-  int thrust_, torque_, error_, rate_, attitude_, tilt_sat_, thrust_sat_;
+  Inputs in_{};
+  Outputs out_;
 };
 
 }  // namespace slung::control

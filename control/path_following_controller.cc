@@ -9,18 +9,6 @@
 namespace slung::control {
 
 namespace {
-enum Input {
-  kPayloadPosition,
-  kPayloadVelocity,
-  kPayloadRotation,
-  kPayloadAngularVelocity,
-  kCableTip,
-  kCableTipVelocity,
-  kDeltaT,
-  kDeltaR,
-  kDeltaPerp
-};
-
 std::vector<Eigen::Vector3d> Anchors(const plant::SlungLoadDescription& model) {
   std::vector<Eigen::Vector3d> t;
   for (const auto& q : model.quads) t.push_back(q.anchor_P_m);
@@ -36,88 +24,80 @@ PathFollowingController::PathFollowingController(std::string name,
       path_(std::move(path)),
       config_(std::move(config)),
       law_(model, ControlConfiguration(Anchors(model), config_.weights), config_.gains) {
-  const int n = n_;
-  const std::string fI = plant::signals::kInertialFrame;
-  namespace sig = plant::signals;
-  DeclareInputPort("payload_position", sig::PayloadPosition());
-  DeclareInputPort("payload_velocity", sig::PayloadVelocity());
-  DeclareInputPort("payload_rotation", sig::PayloadRotation());
-  DeclareInputPort("payload_angular_velocity", sig::PayloadAngularVelocity());
-  DeclareInputPort("cable_tip", sig::CableTip(n));
-  DeclareInputPort("cable_tip_velocity", sig::CableTipVelocity(n));
-  DeclareInputPort("delta_T_hat", sig::EffectiveForceDisturbance());
-  DeclareInputPort("delta_R_hat", sig::EffectiveTorqueDisturbance());
-  DeclareInputPort("delta_perp_hat", sig::PerpendicularQuadDisturbance(n));
-
-  struct Out {
-    std::string name;
-    SignalInfo info;
-  };
-  const std::vector<Out> outs = {
-      {"virtual_force", {{n, 3}, "N", fI, "virtual control force f_v,j (Eq. 15)"}},
-      {"quad_yaw_command", {{n}, "rad", "", "quadrotor yaw command psi_j for Eq. 19"}},
-      {"sample_time", {{1}, "s", "", "time of the update that produced the outputs (-1 before)"}},
-      {"segment_index", {{1}, "1", "", "active path segment, 0-based"}},
-      {"position_error", {{3}, "m", fI, "path position error e_p"}},
-      {"velocity_error", {{3}, "m/s", fI, "path velocity error e_v"}},
-      {"attitude_error", {{3}, "1", "F_P", "payload attitude error e_r (Eq. 10)"}},
-      {"payload_yaw_command", {{1}, "rad", "", "payload yaw command psi_d"}},
-      {"equilibrium_lift", {{n, 3}, "N", fI, "equilibrium cable force f_d,j (Eq. 18)"}},
-      {"cable_tip_command", {{n, 2}, "m", "F_I (x, y)", "equilibrium cable tip r_j,d (Eq. 18)"}},
-      {"filter_state", {{6}, "", "F_I (F1), F_P (F2)", "filters F1 (m/s), F2 (1/s)"}},
-  };
-  int offset = 0;
-  for (const auto& o : outs) {
-    layout_.emplace_back(o.name, offset);
-    const int size = o.info.size();
-    DeclareOutputPort(
-        o.name, o.info,
-        [offset, size](const Context& c, Eigen::VectorXd* y) {
-          *y = c.get_discrete_state(kOutputGroup).segment(offset, size);
-        },
-        Feedthrough::kStateOnly);
-    offset += size;
-  }
-
-  DeclareDiscreteState(Eigen::VectorXd::Zero(6));
-  DeclareDiscreteState(Eigen::VectorXd::Zero(1));
-  Eigen::VectorXd outputs = Eigen::VectorXd::Zero(offset);
-  const Eigen::Vector3d g_I(0, 0, model.gravity_mps2);
-  for (int j = 0; j < n; ++j) {
-    outputs.segment<3>(Offset("virtual_force") + 3 * j) =
-        -(model.quads[j].mass_kg + law_.configuration().a(j) * model.payload_mass_kg) * g_I;
-    outputs(Offset("quad_yaw_command") + j) =
-        config_.quad_yaw == PathFollowingControllerConfig::QuadYaw::kPayloadYaw
-            ? path_.PayloadYaw(0)
-            : 0.0;
-  }
-  outputs(Offset("sample_time")) = -1.0;
-  outputs(Offset("payload_yaw_command")) = path_.PayloadYaw(0);
-  DeclareDiscreteState(outputs);
-
+  DeclareInputs();
+  DeclareDiscreteState(Eigen::VectorXd::Zero(6));  // kFilterGroup
+  DeclareDiscreteState(Eigen::VectorXd::Zero(1));  // kSegmentGroup
+  DeclareOutputs(model);
   DeclarePeriodicDiscreteUpdate(
       config_.period_s, config_.offset_s,
       [this](const Context& c, DiscreteValues* next) { Update(c, next); },
       "path-following virtual control (Eq. 14-15, 18)");
 }
 
-int PathFollowingController::Offset(const std::string& output) const {
-  for (const auto& [name, offset] : layout_) {
-    if (name == output) return offset;
+void PathFollowingController::DeclareInputs() {
+  namespace sig = plant::signals;
+  const int n = n_;
+  in_.payload_position = &DeclareInputPort("payload_position", sig::PayloadPosition());
+  in_.payload_velocity = &DeclareInputPort("payload_velocity", sig::PayloadVelocity());
+  in_.payload_rotation = &DeclareInputPort("payload_rotation", sig::PayloadRotation());
+  in_.payload_angular_velocity =
+      &DeclareInputPort("payload_angular_velocity", sig::PayloadAngularVelocity());
+  in_.cable_tip = &DeclareInputPort("cable_tip", sig::CableTip(n));
+  in_.cable_tip_velocity = &DeclareInputPort("cable_tip_velocity", sig::CableTipVelocity(n));
+  in_.delta_T_hat = &DeclareInputPort("delta_T_hat", sig::EffectiveForceDisturbance());
+  in_.delta_R_hat = &DeclareInputPort("delta_R_hat", sig::EffectiveTorqueDisturbance());
+  in_.delta_perp_hat = &DeclareInputPort("delta_perp_hat", sig::PerpendicularQuadDisturbance(n));
+}
+
+void PathFollowingController::DeclareOutputs(const plant::SlungLoadDescription& model) {
+  const int n = n_;
+  const std::string fI = plant::signals::kInertialFrame;
+  // Before the first update: the zero-disturbance hover trim.
+  const Eigen::Vector3d g_I(0, 0, model.gravity_mps2);
+  Eigen::VectorXd trim(3 * n), yaw(n);
+  for (int j = 0; j < n; ++j) {
+    trim.segment<3>(3 * j) =
+        -(model.quads[j].mass_kg + law_.configuration().a(j) * model.payload_mass_kg) * g_I;
+    yaw(j) = config_.quad_yaw == PathFollowingControllerConfig::QuadYaw::kPayloadYaw
+                 ? path_.PayloadYaw(0)
+                 : 0.0;
   }
-  throw std::logic_error("PathFollowingController: no output '" + output + "'");
+  auto out = [this](const char* name, SignalInfo info, Eigen::VectorXd initial = {}) {
+    if (initial.size() == 0) initial = Eigen::VectorXd::Zero(info.size());
+    return DeclareStateOutputPort(name, std::move(info), initial);
+  };
+  out_.virtual_force =
+      out("virtual_force", {{n, 3}, "N", fI, "virtual control force f_v,j (Eq. 15)"}, trim);
+  out_.quad_yaw_command =
+      out("quad_yaw_command", {{n}, "rad", "", "quadrotor yaw command psi_j for Eq. 19"}, yaw);
+  out_.sample_time =
+      out("sample_time", {{1}, "s", "", "time of the update that produced the outputs (-1 before)"},
+          Eigen::VectorXd::Constant(1, -1.0));
+  out_.segment_index = out("segment_index", {{1}, "1", "", "active path segment, 0-based"});
+  out_.position_error = out("position_error", {{3}, "m", fI, "path position error e_p"});
+  out_.velocity_error = out("velocity_error", {{3}, "m/s", fI, "path velocity error e_v"});
+  out_.attitude_error =
+      out("attitude_error", {{3}, "1", "F_P", "payload attitude error e_r (Eq. 10)"});
+  out_.payload_yaw_command = out("payload_yaw_command", {{1}, "rad", "", "payload yaw command psi_d"},
+                                 Eigen::VectorXd::Constant(1, path_.PayloadYaw(0)));
+  out_.equilibrium_lift =
+      out("equilibrium_lift", {{n, 3}, "N", fI, "equilibrium cable force f_d,j (Eq. 18)"});
+  out_.cable_tip_command = out("cable_tip_command", {{n, 2}, "m", "F_I (x, y)",
+                                                     "equilibrium cable tip r_j,d (Eq. 18)"});
+  out_.filter_state =
+      out("filter_state", {{6}, "", "F_I (F1), F_P (F2)", "filters F1 (m/s), F2 (1/s)"});
 }
 
 void PathFollowingController::Update(const Context& context, DiscreteValues* next) const {
   const int n = n_;
   const double t = context.get_time();
   const SlungLoadMeasurement m = SlungLoadMeasurement::FromPortValues(
-      EvalInput(context, kPayloadPosition), EvalInput(context, kPayloadVelocity),
-      EvalInput(context, kPayloadRotation), EvalInput(context, kPayloadAngularVelocity),
-      EvalInput(context, kCableTip), EvalInput(context, kCableTipVelocity));
-  const Eigen::Vector3d delta_T = EvalInput(context, kDeltaT);
-  const Eigen::Vector3d delta_R = EvalInput(context, kDeltaR);
-  const Eigen::VectorXd& dperp = EvalInput(context, kDeltaPerp);
+      in_.payload_position->Eval(context), in_.payload_velocity->Eval(context),
+      in_.payload_rotation->Eval(context), in_.payload_angular_velocity->Eval(context),
+      in_.cable_tip->Eval(context), in_.cable_tip_velocity->Eval(context));
+  const Eigen::Vector3d delta_T = in_.delta_T_hat->Eval(context);
+  const Eigen::Vector3d delta_R = in_.delta_R_hat->Eval(context);
+  const Eigen::VectorXd& dperp = in_.delta_perp_hat->Eval(context);
   std::vector<Eigen::Vector3d> delta_perp;
   for (int j = 0; j < n; ++j) delta_perp.push_back(dperp.segment<3>(3 * j));
 
@@ -135,23 +115,23 @@ void PathFollowingController::Update(const Context& context, DiscreteValues* nex
   (*next)[kFilterGroup].head<3>() = F1 + config_.period_s * r.F1_dot;
   (*next)[kFilterGroup].tail<3>() = F2 + config_.period_s * r.F2_dot;
   (*next)[kSegmentGroup](0) = index;
-  Eigen::VectorXd& y = (*next)[kOutputGroup];
+  DiscreteValues& y = *next;
   const double psi_j =
       config_.quad_yaw == PathFollowingControllerConfig::QuadYaw::kPayloadYaw ? psi_d : 0.0;
   for (int j = 0; j < n; ++j) {
-    y.segment<3>(Offset("virtual_force") + 3 * j) = r.f_v_I_N[j];
-    y(Offset("quad_yaw_command") + j) = psi_j;
-    y.segment<3>(Offset("equilibrium_lift") + 3 * j) = r.lift.f_d_I_N[j];
-    y.segment<2>(Offset("cable_tip_command") + 2 * j) = r.lift.r_d_I_m[j];
+    y[out_.virtual_force].segment<3>(3 * j) = r.f_v_I_N[j];
+    y[out_.quad_yaw_command](j) = psi_j;
+    y[out_.equilibrium_lift].segment<3>(3 * j) = r.lift.f_d_I_N[j];
+    y[out_.cable_tip_command].segment<2>(2 * j) = r.lift.r_d_I_m[j];
   }
-  y(Offset("sample_time")) = t;
-  y(Offset("segment_index")) = index;
-  y.segment<3>(Offset("position_error")) = ref.e_p;
-  y.segment<3>(Offset("velocity_error")) = ref.e_v;
-  y.segment<3>(Offset("attitude_error")) = r.e_r;
-  y(Offset("payload_yaw_command")) = psi_d;
-  y.segment<3>(Offset("filter_state")) = F1;
-  y.segment<3>(Offset("filter_state") + 3) = F2;
+  y[out_.sample_time](0) = t;
+  y[out_.segment_index](0) = index;
+  y[out_.position_error] = ref.e_p;
+  y[out_.velocity_error] = ref.e_v;
+  y[out_.attitude_error] = r.e_r;
+  y[out_.payload_yaw_command](0) = psi_d;
+  y[out_.filter_state].head<3>() = F1;
+  y[out_.filter_state].tail<3>() = F2;
 }
 
 }  // namespace slung::control

@@ -68,20 +68,39 @@ class PathFollowingController : public LeafSystem {
   const PathFollowingControllerConfig& config() const { return config_; }
   int num_quads() const { return n_; }
 
-  /// Discrete state groups.
+  /// Discrete state groups; each output port then exposes a group of its own.
   static constexpr int kFilterGroup = 0;   ///< [F̂_1; F̂_2] (6).
   static constexpr int kSegmentGroup = 1;  ///< [active segment index] (1).
-  static constexpr int kOutputGroup = 2;   ///< stored outputs.
 
  private:
+  struct Inputs {
+    const InputPort* payload_position;
+    const InputPort* payload_velocity;
+    const InputPort* payload_rotation;
+    const InputPort* payload_angular_velocity;
+    const InputPort* cable_tip;
+    const InputPort* cable_tip_velocity;
+    const InputPort* delta_T_hat;
+    const InputPort* delta_R_hat;
+    const InputPort* delta_perp_hat;
+  };
+  // The discrete state group behind each output port.
+  struct Outputs {
+    DiscreteStateIndex virtual_force, quad_yaw_command, sample_time, segment_index,
+        position_error, velocity_error, attitude_error, payload_yaw_command, equilibrium_lift,
+        cable_tip_command, filter_state;
+  };
+
+  void DeclareInputs();
+  void DeclareOutputs(const plant::SlungLoadDescription& model);
   void Update(const Context& context, DiscreteValues* next) const;
-  int Offset(const std::string& output) const;
 
   int n_;
   Path path_;
   PathFollowingControllerConfig config_;
   VirtualControlLaw law_;
-  std::vector<std::pair<std::string, int>> layout_;  // output name → offset in kOutputGroup
+  Inputs in_{};
+  Outputs out_;
 };
 
 }  // namespace slung::control

@@ -13,8 +13,6 @@
 namespace slung::control {
 
 namespace {
-enum Input { kVirtualForce, kYaw, kSampleTime, kQuadQuaternion, kQuadAngularVelocity };
-
 void Check(const std::string& field, const Eigen::Vector3d& v, bool allow_zero) {
   for (int i = 0; i < 3; ++i) {
     if (!std::isfinite(v(i)) || v(i) < 0.0 || (!allow_zero && v(i) == 0.0)) {
@@ -70,53 +68,55 @@ Px4AttitudeController::Px4AttitudeController(std::string name, plant::SlungLoadD
     throw std::invalid_argument("Px4AttitudeController: max_thrust_N = " + FormatNumber(c.max_thrust_N) +
                                 "; give a limit > 0 or +inf for none");
   }
-  const int n = n_;
-  namespace s = plant::signals;
-  DeclareInputPort("virtual_force", SignalInfo{{n, 3}, "N", s::kInertialFrame, "virtual control force f_v,j"});
-  DeclareInputPort("quad_yaw_command", SignalInfo{{n}, "rad", "", "yaw command psi_j"});
-  DeclareInputPort("reference_sample_time",
-                   SignalInfo{{1}, "s", "", "time of the outer-loop update behind f_v (-1: none)"});
-  DeclareInputPort("quad_quaternion", s::QuadQuaternion(n));
-  DeclareInputPort("quad_angular_velocity", s::QuadAngularVelocity(n));
-
-  int offset = 0;
-  auto out = [&](const std::string& port, SignalInfo info) {
-    const int at = offset, size = info.size();
-    DeclareOutputPort(
-        port, std::move(info),
-        [at, size](const Context& ctx, Eigen::VectorXd* y) {
-          *y = ctx.get_discrete_state(kOutputGroup).segment(at, size);
-        },
-        Feedthrough::kStateOnly);
-    offset += size;
-    return at;
-  };
-  thrust_ = out("thrust", s::Thrust(n));
-  torque_ = out("torque", s::Torque(n));
-  error_ = out("attitude_error", SignalInfo{{n, 3}, "rad", s::kQuadFrame, "2 vec(q_e), q_e = q(R^T R_d)"});
-  rate_sp_ = out("rate_setpoint", SignalInfo{{n, 3}, "rad/s", s::kQuadFrame, "rate setpoint omega_sp,j"});
-  integral_ = out("rate_integral", SignalInfo{{n, 3}, "N*m", s::kQuadFrame, "rate-PID integral I_j"});
-  tilt_sat_ = out("tilt_saturated", SignalInfo{{n}, "1", "", "1 when the tilt limit was active"});
-  thrust_sat_ = out("thrust_saturated", SignalInfo{{n}, "1", "", "1 when the thrust limit was active"});
-
-  DeclareDiscreteState(Eigen::VectorXd::Zero(6 * n + 1));
-  Eigen::VectorXd outputs = Eigen::VectorXd::Zero(offset);
-  for (int j = 0; j < n; ++j) {
-    outputs(thrust_ + j) = (model.quads[j].mass_kg + model.payload_mass_kg / n) * model.gravity_mps2;
-  }
-  DeclareDiscreteState(outputs);
+  DeclarePorts(model);
   DeclarePeriodicDiscreteUpdate(
       c.period_s, 0.0, [this](const Context& ctx, DiscreteValues* next) { Update(ctx, next); },
       "PX4-like attitude P and rate PID");
 }
 
+void Px4AttitudeController::DeclarePorts(const plant::SlungLoadDescription& model) {
+  const int n = n_;
+  namespace s = plant::signals;
+  in_.virtual_force = &DeclareInputPort(
+      "virtual_force", SignalInfo{{n, 3}, "N", s::kInertialFrame, "virtual control force f_v,j"});
+  in_.quad_yaw_command =
+      &DeclareInputPort("quad_yaw_command", SignalInfo{{n}, "rad", "", "yaw command psi_j"});
+  in_.reference_sample_time = &DeclareInputPort(
+      "reference_sample_time",
+      SignalInfo{{1}, "s", "", "time of the outer-loop update behind f_v (-1: none)"});
+  in_.quad_quaternion = &DeclareInputPort("quad_quaternion", s::QuadQuaternion(n));
+  in_.quad_angular_velocity = &DeclareInputPort("quad_angular_velocity", s::QuadAngularVelocity(n));
+
+  DeclareDiscreteState(Eigen::VectorXd::Zero(6 * n + 1));  // kPidGroup
+  Eigen::VectorXd hover(n);
+  for (int j = 0; j < n; ++j) {
+    hover(j) = (model.quads[j].mass_kg + model.payload_mass_kg / n) * model.gravity_mps2;
+  }
+  auto out = [this](const char* port, SignalInfo info, Eigen::VectorXd initial = {}) {
+    if (initial.size() == 0) initial = Eigen::VectorXd::Zero(info.size());
+    return DeclareStateOutputPort(port, std::move(info), initial);
+  };
+  out_.thrust = out("thrust", s::Thrust(n), hover);
+  out_.torque = out("torque", s::Torque(n));
+  out_.attitude_error =
+      out("attitude_error", SignalInfo{{n, 3}, "rad", s::kQuadFrame, "2 vec(q_e), q_e = q(R^T R_d)"});
+  out_.rate_setpoint =
+      out("rate_setpoint", SignalInfo{{n, 3}, "rad/s", s::kQuadFrame, "rate setpoint omega_sp,j"});
+  out_.rate_integral =
+      out("rate_integral", SignalInfo{{n, 3}, "N*m", s::kQuadFrame, "rate-PID integral I_j"});
+  out_.tilt_saturated =
+      out("tilt_saturated", SignalInfo{{n}, "1", "", "1 when the tilt limit was active"});
+  out_.thrust_saturated =
+      out("thrust_saturated", SignalInfo{{n}, "1", "", "1 when the thrust limit was active"});
+}
+
 void Px4AttitudeController::Update(const Context& context, DiscreteValues* next) const {
-  const Eigen::VectorXd& f_v = EvalInput(context, kVirtualForce);
-  const Eigen::VectorXd& yaw = EvalInput(context, kYaw);
-  const Eigen::VectorXd& q = EvalInput(context, kQuadQuaternion);
-  const Eigen::VectorXd& w = EvalInput(context, kQuadAngularVelocity);
+  const Eigen::VectorXd& f_v = in_.virtual_force->Eval(context);
+  const Eigen::VectorXd& yaw = in_.quad_yaw_command->Eval(context);
+  const Eigen::VectorXd& q = in_.quad_quaternion->Eval(context);
+  const Eigen::VectorXd& w = in_.quad_angular_velocity->Eval(context);
   Eigen::VectorXd& pid = (*next)[kPidGroup];
-  Eigen::VectorXd& y = (*next)[kOutputGroup];
+  DiscreteValues& y = *next;
   const bool first = pid(6 * n_) == 0.0;
   for (int j = 0; j < n_; ++j) {
     const AttitudeReference a =
@@ -129,13 +129,13 @@ void Px4AttitudeController::Update(const Context& context, DiscreteValues* next)
     pid.segment<3>(6 * j) = integral;
     pid.segment<3>(6 * j + 3) = omega;
     const bool limited = a.thrust_N > law_.config.max_thrust_N;
-    y(thrust_ + j) = limited ? law_.config.max_thrust_N : a.thrust_N;
-    y.segment<3>(torque_ + 3 * j) = tau;
-    y.segment<3>(error_ + 3 * j) = e;
-    y.segment<3>(rate_sp_ + 3 * j) = w_sp;
-    y.segment<3>(integral_ + 3 * j) = integral;
-    y(tilt_sat_ + j) = a.tilt_saturated ? 1.0 : 0.0;
-    y(thrust_sat_ + j) = limited ? 1.0 : 0.0;
+    y[out_.thrust](j) = limited ? law_.config.max_thrust_N : a.thrust_N;
+    y[out_.torque].segment<3>(3 * j) = tau;
+    y[out_.attitude_error].segment<3>(3 * j) = e;
+    y[out_.rate_setpoint].segment<3>(3 * j) = w_sp;
+    y[out_.rate_integral].segment<3>(3 * j) = integral;
+    y[out_.tilt_saturated](j) = a.tilt_saturated ? 1.0 : 0.0;
+    y[out_.thrust_saturated](j) = limited ? 1.0 : 0.0;
   }
   pid(6 * n_) = 1.0;
 }

@@ -66,15 +66,30 @@ class Px4AttitudeController : public LeafSystem {
 
   const Px4AttitudeLaw& law() const { return law_; }
 
-  static constexpr int kPidGroup = 0;     ///< per quad [I (3), ω_prev (3)]; then [count].
-  static constexpr int kOutputGroup = 1;  ///< stored outputs.
+  /// Discrete state groups; each output port then exposes a group of its own.
+  static constexpr int kPidGroup = 0;  ///< per quad [I (3), ω_prev (3)]; then [count].
 
  private:
+  struct Inputs {
+    const InputPort* virtual_force;
+    const InputPort* quad_yaw_command;
+    const InputPort* reference_sample_time;
+    const InputPort* quad_quaternion;
+    const InputPort* quad_angular_velocity;
+  };
+  // The discrete state group behind each output port.
+  struct Outputs {
+    DiscreteStateIndex thrust, torque, attitude_error, rate_setpoint, rate_integral,
+        tilt_saturated, thrust_saturated;
+  };
+
+  void DeclarePorts(const plant::SlungLoadDescription& model);
   void Update(const Context& context, DiscreteValues* next) const;
 
   int n_;
   Px4AttitudeLaw law_;
-  int thrust_, torque_, error_, rate_sp_, integral_, tilt_sat_, thrust_sat_;
+  Inputs in_{};
+  Outputs out_;
 };
 
 }  // namespace slung::control

@@ -6,32 +6,34 @@
 
 namespace slung::estimation {
 
-namespace {
-enum Input { kForce, kTorque, kQuadForce, kPayloadRotation, kCableTip };
-}  // namespace
-
 DisturbanceTruth::DisturbanceTruth(std::string name, plant::SlungLoadDescription description)
     : LeafSystem(std::move(name)), description_(std::move(description)) {
   const int n = description_.num_quads();
   namespace sig = plant::signals;
-  DeclareInputPort("disturbance_payload_force", sig::PayloadDisturbanceForce());
-  DeclareInputPort("disturbance_payload_torque", sig::PayloadDisturbanceTorque());
-  DeclareInputPort("disturbance_quad_force", sig::QuadDisturbanceForce(n));
-  DeclareInputPort("payload_rotation", sig::PayloadRotation());
-  DeclareInputPort("cable_tip", sig::CableTip(n));
+  in_.disturbance_payload_force =
+      &DeclareInputPort("disturbance_payload_force", sig::PayloadDisturbanceForce());
+  in_.disturbance_payload_torque =
+      &DeclareInputPort("disturbance_payload_torque", sig::PayloadDisturbanceTorque());
+  in_.disturbance_quad_force =
+      &DeclareInputPort("disturbance_quad_force", sig::QuadDisturbanceForce(n));
+  in_.payload_rotation = &DeclareInputPort("payload_rotation", sig::PayloadRotation());
+  in_.cable_tip = &DeclareInputPort("cable_tip", sig::CableTip(n));
+  disturbances_ = DeclareCacheEntry(
+      "effective disturbances", EffectiveDisturbances{},
+      [this](const Context& c, EffectiveDisturbances* d) { *d = CalcFromInputs(c); });
   DeclareOutputPort("delta_T_true", sig::EffectiveForceDisturbance(),
                     [this](const Context& c, Eigen::VectorXd* y) {
-                      *y = CalcFromInputs(c).delta_T_I_N;
+                      *y = disturbances_.Eval(c).delta_T_I_N;
                     });
   DeclareOutputPort("delta_R_true", sig::EffectiveTorqueDisturbance(),
                     [this](const Context& c, Eigen::VectorXd* y) {
-                      *y = CalcFromInputs(c).delta_R_P_Nm;
+                      *y = disturbances_.Eval(c).delta_R_P_Nm;
                     });
   DeclareOutputPort(
       "delta_perp_true",
       sig::PerpendicularQuadDisturbance(n),
       [this, n](const Context& c, Eigen::VectorXd* y) {
-        const EffectiveDisturbances d = CalcFromInputs(c);
+        const EffectiveDisturbances& d = disturbances_.Eval(c);
         for (int j = 0; j < n; ++j) y->segment<3>(3 * j) = d.delta_perp_I_N[j];
       });
 }
@@ -62,16 +64,17 @@ EffectiveDisturbances DisturbanceTruth::Calc(const plant::SlungLoadDescription& 
 
 EffectiveDisturbances DisturbanceTruth::CalcFromInputs(const Context& context) const {
   const int n = description_.num_quads();
-  const Eigen::VectorXd& tip = EvalInput(context, kCableTip);
-  const Eigen::VectorXd& dq = EvalInput(context, kQuadForce);
+  const Eigen::VectorXd& tip = in_.cable_tip->Eval(context);
+  const Eigen::VectorXd& dq = in_.disturbance_quad_force->Eval(context);
   std::vector<Eigen::Vector2d> r;
   std::vector<Eigen::Vector3d> delta_quad;
   for (int j = 0; j < n; ++j) {
     r.push_back(tip.segment<2>(2 * j));
     delta_quad.push_back(dq.segment<3>(3 * j));
   }
-  return Calc(description_, control::MatrixFromRowMajor(EvalInput(context, kPayloadRotation), 0),
-              r, EvalInput(context, kForce), EvalInput(context, kTorque), delta_quad);
+  return Calc(description_, control::MatrixFromRowMajor(in_.payload_rotation->Eval(context), 0), r,
+              in_.disturbance_payload_force->Eval(context),
+              in_.disturbance_payload_torque->Eval(context), delta_quad);
 }
 
 }  // namespace slung::estimation

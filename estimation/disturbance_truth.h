@@ -42,9 +42,19 @@ class DisturbanceTruth : public LeafSystem {
                                     const std::vector<Eigen::Vector3d>& delta_quad_I_N);
 
  private:
+  struct Inputs {
+    const InputPort* disturbance_payload_force;
+    const InputPort* disturbance_payload_torque;
+    const InputPort* disturbance_quad_force;
+    const InputPort* payload_rotation;
+    const InputPort* cable_tip;
+  };
+
   EffectiveDisturbances CalcFromInputs(const Context& context) const;
 
   plant::SlungLoadDescription description_;
+  Inputs in_{};
+  CacheEntry<EffectiveDisturbances> disturbances_;  // CalcFromInputs, once per change
 };
 
 }  // namespace slung::estimation

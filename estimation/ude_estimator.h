@@ -49,17 +49,33 @@ class UdeEstimator : public LeafSystem {
   const UdeEstimatorLaw& law() const { return law_; }
   int num_quads() const { return n_; }
 
-  /// Discrete state groups.
+  /// Discrete state groups; each output port then exposes a group of its own.
   static constexpr int kZGroup = 0;            ///< [z_T, z_R, z_1 … z_N].
   static constexpr int kInitializedGroup = 1;  ///< [0 before the first update, 1 after].
-  static constexpr int kOutputGroup = 2;       ///< [Δ̂_T, Δ̂_R, Δ̂_⊥1 … Δ̂_⊥N].
 
  private:
+  struct Inputs {
+    const InputPort* payload_velocity;
+    const InputPort* payload_rotation;
+    const InputPort* payload_angular_velocity;
+    const InputPort* cable_tip;
+    const InputPort* cable_tip_velocity;
+    const InputPort* quad_quaternion;
+    const InputPort* thrust;
+    const InputPort* quad_specific_force;  // null unless use_imu
+  };
+  // The discrete state group behind each output port.
+  struct Outputs {
+    DiscreteStateIndex delta_T_hat, delta_R_hat, delta_perp_hat;
+  };
+
   void Update(const Context& context, DiscreteValues* next) const;
 
   int n_;
   UdeEstimatorConfig config_;
   UdeEstimatorLaw law_;
+  Inputs in_{};
+  Outputs out_;
 };
 
 }  // namespace slung::estimation

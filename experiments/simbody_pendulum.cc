@@ -1,6 +1,5 @@
 #include "simbody_pendulum.h"
 
-#include <any>
 #include <cmath>
 #include <stdexcept>
 
@@ -16,13 +15,12 @@ struct SimbodyPendulum::Impl {
   SimTK::MobilizedBody::Pin pin;
   SimTK::Force::MobilityDiscreteForce torque;
   SimTK::State default_state;
+  CacheEntry<SimTK::State> scratch;  // per-context copy of default_state
 
   // The scratch SimTK::State of `context` at its time and continuous state,
   // with torque tau applied.
   SimTK::State& StateFor(const Context& context, double tau) const {
-    std::any& slot = context.scratch(0);
-    if (!slot.has_value()) slot = default_state;
-    auto& state = std::any_cast<SimTK::State&>(slot);
+    SimTK::State& state = scratch.GetMutableScratch(context);
     const Eigen::VectorXd& x = context.get_continuous_state();
     state.setTime(context.get_time());
     state.updQ()[0] = x[0];
@@ -55,6 +53,7 @@ SimbodyPendulum::SimbodyPendulum(std::string name, Parameters parameters)
   s.torque = SimTK::Force::MobilityDiscreteForce(s.forces, s.pin, SimTK::MobilizerUIndex(0), 0.0);
   s.default_state = s.system.realizeTopology();
   s.system.realizeModel(s.default_state);
+  s.scratch = DeclareScratchEntry<SimTK::State>("Simbody state", [&s] { return s.default_state; });
 
   DeclareInputPort("torque", SignalInfo{{1}, "N*m", "about +z_W (pin axis)",
                                         "torque applied at the pin"});

@@ -15,7 +15,7 @@ namespace slung::experiments {
 ///
 /// θ is the angle from the downward vertical, positive about +z_W. The
 /// derivatives come from Simbody: the state (θ, θ̇) and τ are copied into a
-/// SimTK::State kept in Context::scratch(0), which is realized to
+/// SimTK::State kept in a scratch entry of the Context, which is realized to
 /// Stage::Acceleration; θ̈ is the Pin's u̇. Simbody is hidden behind a pimpl.
 ///
 /// Ports:

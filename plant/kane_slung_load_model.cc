@@ -2,7 +2,6 @@
 #include "text_format.h"
 
 #include <algorithm>
-#include <any>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -106,6 +105,8 @@ KaneSlungLoadModel::KaneSlungLoadModel(std::string name, SlungLoadDescription de
     quad_inertia_inverse_.push_back(q.inertia_B_kgm2.inverse());
   }
   DeclareContinuousState(StateToVector(SlungLoadState::AtRest(n)));
+  workspace_ = DeclareScratchEntry<std::shared_ptr<Workspace>>(
+      "dynamics workspace", [n] { return std::make_shared<Workspace>(n); });
   DeclareOutputPort(
       "cable_tension_signed",
       SignalInfo{{n}, "N", "",
@@ -333,9 +334,7 @@ void KaneSlungLoadModel::CalcDynamics(const Eigen::VectorXd& x, const PackedInpu
 }
 
 KaneSlungLoadModel::Workspace& KaneSlungLoadModel::GetWorkspace(const Context& context) const {
-  std::any& slot = context.scratch(0);
-  if (!slot.has_value()) slot = std::make_shared<Workspace>(num_quads());
-  return *std::any_cast<std::shared_ptr<Workspace>&>(slot);
+  return *workspace_.GetMutableScratch(context);
 }
 
 void KaneSlungLoadModel::FillAcceleration(const Workspace& ws, SlungLoadAcceleration* acc) const {
@@ -404,11 +403,12 @@ void KaneSlungLoadModel::DoCalcTimeDerivatives(const Context& context,
   const int n = num_quads();
   Workspace& ws = GetWorkspace(context);
   // Copies into preallocated vectors of the same size: no allocation.
-  ws.input.thrust_N = EvalInput(context, 0);
-  ws.input.torque_B_Nm = EvalInput(context, 1);
-  ws.input.payload_force_I_N = EvalInput(context, 2);
-  ws.input.payload_torque_P_Nm = EvalInput(context, 3);
-  ws.input.quad_force_I_N = EvalInput(context, 4);
+  const Inputs& in = input_ports();
+  ws.input.thrust_N = in.thrust->Eval(context);
+  ws.input.torque_B_Nm = in.torque->Eval(context);
+  ws.input.payload_force_I_N = in.disturbance_payload_force->Eval(context);
+  ws.input.payload_torque_P_Nm = in.disturbance_payload_torque->Eval(context);
+  ws.input.quad_force_I_N = in.disturbance_quad_force->Eval(context);
   const Eigen::VectorXd& x = context.get_continuous_state();
   CalcDynamics(x, ws.input, &ws);
   Eigen::VectorXd& xd = *xdot;

@@ -133,6 +133,7 @@ class KaneSlungLoadModel : public SlungLoadPlantBase {
   void FillAcceleration(const Workspace& ws, SlungLoadAcceleration* acc) const;
 
   std::vector<Eigen::Matrix3d> quad_inertia_inverse_;
+  CacheEntry<std::shared_ptr<Workspace>> workspace_;
 };
 
 }  // namespace slung::plant

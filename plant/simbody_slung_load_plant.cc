@@ -1,7 +1,6 @@
 #include "simbody_slung_load_plant.h"
 
 #include <algorithm>
-#include <any>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -232,6 +231,11 @@ SimbodySlungLoadPlant::SimbodySlungLoadPlant(std::string name, SlungLoadDescript
       impl_(std::make_unique<Impl>(this->description())) {
   const int n = num_quads();
   DeclareContinuousState(Eigen::VectorXd::Zero(impl_->nq + impl_->nu));
+  scratch_ = DeclareScratchEntry<std::shared_ptr<Scratch>>("Simbody state", [this] {
+    auto scratch = std::make_shared<Scratch>();
+    scratch->state = impl_->system.getDefaultState();
+    return scratch;
+  });
   if (this->description().cable_model != CableModel::kInextensible) return;
   DeclareDiscreteState(Eigen::VectorXd::Ones(n));
   double weight_N = this->description().payload_mass_kg;
@@ -270,13 +274,7 @@ void SimbodySlungLoadPlant::SetDefaultState(Context* context) const {
 }
 
 SimbodySlungLoadPlant::Scratch& SimbodySlungLoadPlant::GetScratch(const Context& context) const {
-  std::any& slot = context.scratch(0);
-  if (!slot.has_value()) {
-    auto scratch = std::make_shared<Scratch>();
-    scratch->state = impl_->system.getDefaultState();
-    slot = scratch;
-  }
-  return *std::any_cast<std::shared_ptr<Scratch>&>(slot);
+  return *scratch_.GetMutableScratch(context);
 }
 
 SimbodySlungLoadPlant::Scratch& SimbodySlungLoadPlant::Prepare(const Context& context,

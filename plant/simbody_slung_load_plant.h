@@ -57,7 +57,7 @@ namespace slung::plant {
 /// cable taut while a rod is already in compression stays taut (a witness
 /// needs a crossing); SetState callers should start from tension > 0.
 ///
-/// Evaluation: each Context owns one SimTK::State in Context::scratch(0),
+/// Evaluation: each Context owns one SimTK::State in a scratch entry of the Context,
 /// created from the system's default state the first time the context is used.
 /// Before any realize the plant copies x, the cable modes (as enabled/disabled
 /// rods) and the inputs into it; inputs are a Simbody discrete variable
@@ -139,6 +139,7 @@ class SimbodySlungLoadPlant final : public SlungLoadPlantBase {
   void HandleTaut(Context* context, int j) const;
 
   std::unique_ptr<Impl> impl_;
+  CacheEntry<std::shared_ptr<Scratch>> scratch_;
 };
 
 }  // namespace slung::plant

@@ -1,7 +1,6 @@
 #include "slung_load_plant_base.h"
 
 #include <algorithm>
-#include <any>
 #include <cmath>
 #include <stdexcept>
 
@@ -9,14 +8,6 @@
 #include "text_format.h"
 
 namespace slung::plant {
-
-namespace {
-struct AccelerationMemo {
-  std::uint64_t version = ~std::uint64_t{0};
-  SlungLoadAcceleration value;
-};
-
-}  // namespace
 
 SlungLoadPlantBase::SlungLoadPlantBase(std::string name, SlungLoadDescription description)
     : LeafSystem(std::move(name)), description_(std::move(description)) {
@@ -27,31 +18,53 @@ SlungLoadPlantBase::SlungLoadPlantBase(std::string name, SlungLoadDescription de
     throw std::invalid_argument(msg);
   }
   const int n = num_quads();
-  const std::string fI = signals::kInertialFrame;
-  DeclareInputPort("thrust", signals::Thrust(n));
-  DeclareInputPort("torque", signals::Torque(n));
-  DeclareInputPort("disturbance_payload_force", signals::PayloadDisturbanceForce());
-  DeclareInputPort("disturbance_payload_torque", signals::PayloadDisturbanceTorque());
-  DeclareInputPort("disturbance_quad_force", signals::QuadDisturbanceForce(n));
+  state_ = DeclareCacheEntry("state", SlungLoadState::AtRest(n),
+                             [this](const Context& c, SlungLoadState* s) { *s = GetState(c); });
+  quad_kinematics_ = DeclareCacheEntry(
+      "quad kinematics", QuadKinematics{}, [this](const Context& c, QuadKinematics* k) {
+        CalcQuadKinematics(c, &k->p_I_m, &k->v_I_mps);
+      });
+  acceleration_ = DeclareCacheEntry(
+      "acceleration", SlungLoadAcceleration{}, [this](const Context& c, SlungLoadAcceleration* a) {
+        *a = CalcAcceleration(c, EvalInputs(c));
+      });
+  DeclareInputs();
+  DeclarePayloadOutputs();
+  DeclareQuadAndCableOutputs();
+  DeclareAccelerationOutputs();
+}
 
+void SlungLoadPlantBase::DeclareInputs() {
+  const int n = num_quads();
+  in_.thrust = &DeclareInputPort("thrust", signals::Thrust(n));
+  in_.torque = &DeclareInputPort("torque", signals::Torque(n));
+  in_.disturbance_payload_force =
+      &DeclareInputPort("disturbance_payload_force", signals::PayloadDisturbanceForce());
+  in_.disturbance_payload_torque =
+      &DeclareInputPort("disturbance_payload_torque", signals::PayloadDisturbanceTorque());
+  in_.disturbance_quad_force =
+      &DeclareInputPort("disturbance_quad_force", signals::QuadDisturbanceForce(n));
+}
+
+void SlungLoadPlantBase::DeclarePayloadOutputs() {
   using F = Feedthrough;
-  DeclareOutputPort("payload_position", signals::PayloadPosition(),
-                    [this](const Context& c, Eigen::VectorXd* y) { *y = GetState(c).p_IP_I_m; },
-                    F::kStateOnly);
-  DeclareOutputPort("payload_velocity", signals::PayloadVelocity(),
-                    [this](const Context& c, Eigen::VectorXd* y) { *y = GetState(c).v_IP_I_mps; },
-                    F::kStateOnly);
+  DeclareOutputPort(
+      "payload_position", signals::PayloadPosition(),
+      [this](const Context& c, Eigen::VectorXd* y) { *y = EvalState(c).p_IP_I_m; }, F::kStateOnly);
+  DeclareOutputPort(
+      "payload_velocity", signals::PayloadVelocity(),
+      [this](const Context& c, Eigen::VectorXd* y) { *y = EvalState(c).v_IP_I_mps; }, F::kStateOnly);
   DeclareOutputPort(
       "payload_quaternion", signals::PayloadQuaternion(),
       [this](const Context& c, Eigen::VectorXd* y) {
-        const Eigen::Quaterniond q = GetState(c).q_IP.normalized();
+        const Eigen::Quaterniond q = EvalState(c).q_IP.normalized();
         *y << q.w(), q.x(), q.y(), q.z();
       },
       F::kStateOnly);
   DeclareOutputPort(
       "payload_rotation", signals::PayloadRotation(),
       [this](const Context& c, Eigen::VectorXd* y) {
-        const Eigen::Matrix3d R = GetState(c).q_IP.normalized().toRotationMatrix();
+        const Eigen::Matrix3d R = EvalState(c).q_IP.normalized().toRotationMatrix();
         for (int r = 0; r < 3; ++r) {
           for (int k = 0; k < 3; ++k) (*y)(3 * r + k) = R(r, k);
         }
@@ -61,7 +74,7 @@ SlungLoadPlantBase::SlungLoadPlantBase(std::string name, SlungLoadDescription de
       "payload_euler_deg",
       SignalInfo{{3}, "deg", "F_P -> F_I", "payload roll, pitch, yaw (ZYX: R = Rz(yaw) Ry(pitch) Rx(roll))"},
       [this](const Context& c, Eigen::VectorXd* y) {
-        const Eigen::Matrix3d R = GetState(c).q_IP.normalized().toRotationMatrix();
+        const Eigen::Matrix3d R = EvalState(c).q_IP.normalized().toRotationMatrix();
         const double rad2deg = 180.0 / M_PI;
         *y << std::atan2(R(2, 1), R(2, 2)) * rad2deg,
             std::asin(std::clamp(-R(2, 0), -1.0, 1.0)) * rad2deg,
@@ -70,27 +83,32 @@ SlungLoadPlantBase::SlungLoadPlantBase(std::string name, SlungLoadDescription de
       F::kStateOnly);
   DeclareOutputPort(
       "payload_angular_velocity", signals::PayloadAngularVelocity(),
-      [this](const Context& c, Eigen::VectorXd* y) { *y = GetState(c).w_IP_P_radps; }, F::kStateOnly);
+      [this](const Context& c, Eigen::VectorXd* y) { *y = EvalState(c).w_IP_P_radps; },
+      F::kStateOnly);
+}
+
+void SlungLoadPlantBase::DeclareQuadAndCableOutputs() {
+  using F = Feedthrough;
+  const int n = num_quads();
+  const std::string fI = signals::kInertialFrame;
   DeclareOutputPort(
       "quad_position", signals::QuadPosition(n),
       [this, n](const Context& c, Eigen::VectorXd* y) {
-        std::vector<Eigen::Vector3d> p, v;
-        CalcQuadKinematics(c, &p, &v);
-        for (int j = 0; j < n; ++j) y->segment<3>(3 * j) = p[j];
+        const QuadKinematics& k = EvalQuadKinematics(c);
+        for (int j = 0; j < n; ++j) y->segment<3>(3 * j) = k.p_I_m[j];
       },
       F::kStateOnly);
   DeclareOutputPort(
       "quad_velocity", signals::QuadVelocity(n),
       [this, n](const Context& c, Eigen::VectorXd* y) {
-        std::vector<Eigen::Vector3d> p, v;
-        CalcQuadKinematics(c, &p, &v);
-        for (int j = 0; j < n; ++j) y->segment<3>(3 * j) = v[j];
+        const QuadKinematics& k = EvalQuadKinematics(c);
+        for (int j = 0; j < n; ++j) y->segment<3>(3 * j) = k.v_I_mps[j];
       },
       F::kStateOnly);
   DeclareOutputPort(
       "quad_quaternion", signals::QuadQuaternion(n),
       [this, n](const Context& c, Eigen::VectorXd* y) {
-        const SlungLoadState s = GetState(c);
+        const SlungLoadState& s = EvalState(c);
         for (int j = 0; j < n; ++j) {
           const Eigen::Quaterniond q = s.q_Ij[j].normalized();
           y->segment<4>(4 * j) << q.w(), q.x(), q.y(), q.z();
@@ -100,21 +118,21 @@ SlungLoadPlantBase::SlungLoadPlantBase(std::string name, SlungLoadDescription de
   DeclareOutputPort(
       "quad_angular_velocity", signals::QuadAngularVelocity(n),
       [this, n](const Context& c, Eigen::VectorXd* y) {
-        const SlungLoadState s = GetState(c);
+        const SlungLoadState& s = EvalState(c);
         for (int j = 0; j < n; ++j) y->segment<3>(3 * j) = s.w_Ij_B_radps[j];
       },
       F::kStateOnly);
   DeclareOutputPort(
       "cable_tip", signals::CableTip(n),
       [this, n](const Context& c, Eigen::VectorXd* y) {
-        const SlungLoadState s = GetState(c);
+        const SlungLoadState& s = EvalState(c);
         for (int j = 0; j < n; ++j) y->segment<2>(2 * j) = s.r_I_m[j];
       },
       F::kStateOnly);
   DeclareOutputPort(
       "cable_tip_velocity", signals::CableTipVelocity(n),
       [this, n](const Context& c, Eigen::VectorXd* y) {
-        const SlungLoadState s = GetState(c);
+        const SlungLoadState& s = EvalState(c);
         for (int j = 0; j < n; ++j) y->segment<2>(2 * j) = s.v_I_mps[j];
       },
       F::kStateOnly);
@@ -122,13 +140,12 @@ SlungLoadPlantBase::SlungLoadPlantBase(std::string name, SlungLoadDescription de
       "cable_vector", SignalInfo{{n, 3}, "m", fI, "cable vector L_j, anchor to quad attachment"},
       [this, n](const Context& c, Eigen::VectorXd* y) {
         // L_j = attachment point − anchor, from the exact quad kinematics.
-        const SlungLoadState s = GetState(c);
-        std::vector<Eigen::Vector3d> p, v;
-        CalcQuadKinematics(c, &p, &v);
+        const SlungLoadState& s = EvalState(c);
+        const QuadKinematics& k = EvalQuadKinematics(c);
         const Eigen::Matrix3d R_IP = s.q_IP.normalized().toRotationMatrix();
         for (int j = 0; j < n; ++j) {
           const auto& q = description_.quads[j];
-          y->segment<3>(3 * j) = p[j] + s.q_Ij[j].normalized() * q.attachment_B_m -
+          y->segment<3>(3 * j) = k.p_I_m[j] + s.q_Ij[j].normalized() * q.attachment_B_m -
                                  s.p_IP_I_m - R_IP * q.anchor_P_m;
         }
       },
@@ -142,10 +159,12 @@ SlungLoadPlantBase::SlungLoadPlantBase(std::string name, SlungLoadDescription de
       F::kStateOnly);
   DeclareOutputPort(
       "energy", SignalInfo{{1}, "J", fI, "kinetic + gravitational (NED, -g*sum(m z)) + elastic energy"},
-      [this](const Context& c, Eigen::VectorXd* y) {
-        (*y)(0) = CalcEnergy(c);
-      },
-      F::kStateOnly);
+      [this](const Context& c, Eigen::VectorXd* y) { (*y)(0) = CalcEnergy(c); }, F::kStateOnly);
+}
+
+void SlungLoadPlantBase::DeclareAccelerationOutputs() {
+  const int n = num_quads();
+  const std::string fI = signals::kInertialFrame;
   DeclareOutputPort(
       "cable_tension", SignalInfo{{n}, "N", "", "cable tension (>= 0; 0 while slack)"},
       [this, n](const Context& c, Eigen::VectorXd* y) {
@@ -168,7 +187,7 @@ SlungLoadPlantBase::SlungLoadPlantBase(std::string name, SlungLoadDescription de
       signals::QuadSpecificForce(n),
       [this, n](const Context& c, Eigen::VectorXd* y) {
         const SlungLoadAcceleration& a = EvalAcceleration(c);
-        const SlungLoadState s = GetState(c);
+        const SlungLoadState& s = EvalState(c);
         const Eigen::Vector3d g_I(0, 0, description_.gravity_mps2);
         for (int j = 0; j < n; ++j) {
           y->segment<3>(3 * j) =
@@ -192,11 +211,11 @@ double SlungLoadPlantBase::CalcEnergy(const Context& context) const {
 SlungLoadInput SlungLoadPlantBase::EvalInputs(const Context& context) const {
   const int n = num_quads();
   SlungLoadInput in = SlungLoadInput::Zero(n);
-  const Eigen::VectorXd& f = EvalInput(context, 0);
-  const Eigen::VectorXd& tau = EvalInput(context, 1);
-  in.disturbance_force_I_N = EvalInput(context, 2);
-  in.disturbance_torque_P_Nm = EvalInput(context, 3);
-  const Eigen::VectorXd& dq = EvalInput(context, 4);
+  const Eigen::VectorXd& f = in_.thrust->Eval(context);
+  const Eigen::VectorXd& tau = in_.torque->Eval(context);
+  in.disturbance_force_I_N = in_.disturbance_payload_force->Eval(context);
+  in.disturbance_torque_P_Nm = in_.disturbance_payload_torque->Eval(context);
+  const Eigen::VectorXd& dq = in_.disturbance_quad_force->Eval(context);
   for (int j = 0; j < n; ++j) {
     in.thrust_N[j] = f(j);
     in.torque_B_Nm[j] = tau.segment<3>(3 * j);
@@ -206,14 +225,16 @@ SlungLoadInput SlungLoadPlantBase::EvalInputs(const Context& context) const {
 }
 
 const SlungLoadAcceleration& SlungLoadPlantBase::EvalAcceleration(const Context& context) const {
-  std::any& slot = context.scratch(kAccelerationScratchSlot);
-  if (!slot.has_value()) slot = AccelerationMemo{};
-  auto& memo = std::any_cast<AccelerationMemo&>(slot);
-  if (memo.version != context.version()) {
-    memo.value = CalcAcceleration(context, EvalInputs(context));
-    memo.version = context.version();
-  }
-  return memo.value;
+  return acceleration_.Eval(context);
+}
+
+const SlungLoadState& SlungLoadPlantBase::EvalState(const Context& context) const {
+  return state_.Eval(context);
+}
+
+const SlungLoadPlantBase::QuadKinematics& SlungLoadPlantBase::EvalQuadKinematics(
+    const Context& context) const {
+  return quad_kinematics_.Eval(context);
 }
 
 Eigen::Vector3d SlungLoadPlantBase::CableVector(const SlungLoadState& s, int j) const {

@@ -63,8 +63,17 @@ class SlungLoadPlantBase : public LeafSystem {
 
   /// The inputs currently seen by this plant, as a struct.
   SlungLoadInput EvalInputs(const Context& context) const;
-  /// CalcAcceleration at the current inputs, memoized per context version.
+  /// CalcAcceleration at the current inputs, computed once per context change.
   const SlungLoadAcceleration& EvalAcceleration(const Context& context) const;
+  /// GetState, computed once per context change (every state output reads it).
+  const SlungLoadState& EvalState(const Context& context) const;
+  /// Quad CM positions and velocities (F_I), CalcQuadKinematics computed once
+  /// per context change.
+  struct QuadKinematics {
+    std::vector<Eigen::Vector3d> p_I_m;
+    std::vector<Eigen::Vector3d> v_I_mps;
+  };
+  const QuadKinematics& EvalQuadKinematics(const Context& context) const;
   /// Mechanical energy of a state (kinetic + gravitational potential, NED).
   double CalcMechanicalEnergy(const SlungLoadState& state) const;
   /// Quad CM positions and velocities in F_I implied by a state.
@@ -75,12 +84,27 @@ class SlungLoadPlantBase : public LeafSystem {
   Eigen::Vector3d CableVectorRate(const SlungLoadState& state, int j) const;
 
  protected:
-  /// Scratch slots 1 and 2 of the context are used by this base class;
-  /// subclasses use slot 0.
-  static constexpr int kAccelerationScratchSlot = 1;
+  /// The input ports, in the order of the class comment.
+  struct Inputs {
+    const InputPort* thrust;
+    const InputPort* torque;
+    const InputPort* disturbance_payload_force;
+    const InputPort* disturbance_payload_torque;
+    const InputPort* disturbance_quad_force;
+  };
+  const Inputs& input_ports() const { return in_; }
 
  private:
+  void DeclareInputs();
+  void DeclarePayloadOutputs();
+  void DeclareQuadAndCableOutputs();
+  void DeclareAccelerationOutputs();
+
   SlungLoadDescription description_;
+  Inputs in_{};
+  CacheEntry<SlungLoadState> state_;
+  CacheEntry<QuadKinematics> quad_kinematics_;
+  CacheEntry<SlungLoadAcceleration> acceleration_;
 };
 
 }  // namespace slung::plant

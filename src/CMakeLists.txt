@@ -7,6 +7,7 @@ add_library(slung_systems
   diagram.cc
   diagram_builder.cc
   simulator.cc
+  simulator_steps.cc
 )
 target_include_directories(slung_systems PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(slung_systems PUBLIC Eigen3::Eigen PRIVATE slung_sundials)

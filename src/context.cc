@@ -76,10 +76,13 @@ Context& Context::get_mutable_subcontext(int i) {
   return *children_.at(i);
 }
 
-std::any& Context::scratch(int slot) const {
-  if (slot < 0) throw std::out_of_range("negative scratch slot");
-  if (static_cast<std::size_t>(slot) >= scratch_.size()) scratch_.resize(slot + 1);
-  return scratch_[slot];
+std::unique_ptr<AbstractCacheValue>& Context::cache_value_slot(int index) const {
+  if (index < 0 || index >= static_cast<int>(cache_values_.size())) {
+    throw std::out_of_range("system '" + system_->name() + "' has no cache entry " +
+                            std::to_string(index) + " (it declares " +
+                            std::to_string(cache_values_.size()) + ")");
+  }
+  return cache_values_[index];
 }
 
 void Context::NoteChanged() { ++*version_; }
@@ -97,12 +100,15 @@ void Context::ShareVersion(std::shared_ptr<std::uint64_t> version) {
 }
 
 void Context::InitLeaf(int num_continuous, const std::vector<Eigen::VectorXd>& discrete,
-                       const Eigen::VectorXd& parameters, int num_inputs, int num_outputs) {
+                       const Eigen::VectorXd& parameters, int num_inputs, int num_outputs,
+                       int num_cache_entries) {
   x_ = Eigen::VectorXd::Zero(num_continuous);
   xd_ = discrete;
   parameters_ = parameters;
   fixed_inputs_.assign(num_inputs, std::nullopt);
-  cache_.assign(num_outputs, CacheEntry{});
+  cache_.assign(num_outputs, OutputCache{});
+  cache_values_.clear();
+  cache_values_.resize(num_cache_entries);
 }
 
 }  // namespace slung

@@ -1,6 +1,5 @@
 #pragma once
 
-#include <any>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -9,13 +8,15 @@
 
 #include <Eigen/Core>
 
+#include "cache_entry.h"
+
 namespace slung {
 
 class System;
 
 /// Everything that changes during a simulation: time, continuous state,
 /// discrete state groups, numeric parameters, fixed input values, plus a cache
-/// of output values and per-system scratch space. Systems are const; all
+/// of output values and the values of the system's cache entries. Systems are const; all
 /// mutable data lives here. A Diagram's Context owns one sub-Context per
 /// subsystem; a leaf Context owns its own state.
 ///
@@ -58,11 +59,9 @@ class Context {
   /// Index of this context among its parent's subcontexts.
   int index_in_parent() const { return index_in_parent_; }
 
-  /// Mutable per-context scratch owned by the system (e.g. a Simbody State
-  /// used to evaluate the plant). It is not part of the state; systems must
-  /// fully overwrite what they read from it.
-  /// Slots are independent (a base class and its subclass can each use one).
-  std::any& scratch(int slot = 0) const;
+  /// Storage of cache entry `index` of a leaf system (see CacheEntry); null
+  /// until the system first uses it. Throws std::out_of_range for a bad index.
+  std::unique_ptr<AbstractCacheValue>& cache_value_slot(int index) const;
 
   /// Marks every cached value in the tree stale.
   void NoteChanged();
@@ -72,14 +71,15 @@ class Context {
   // --- used by System implementations while building contexts ---
   void AddSubcontext(std::unique_ptr<Context> child);
   void InitLeaf(int num_continuous, const std::vector<Eigen::VectorXd>& discrete,
-                const Eigen::VectorXd& parameters, int num_inputs, int num_outputs);
+                const Eigen::VectorXd& parameters, int num_inputs, int num_outputs,
+                int num_cache_entries = 0);
 
   /// Output cache entry for port `index` of this context's system.
-  struct CacheEntry {
+  struct OutputCache {
     Eigen::VectorXd value;
     std::uint64_t version = ~std::uint64_t{0};
   };
-  CacheEntry& cache_entry(int output_index) const { return cache_.at(output_index); }
+  OutputCache& output_cache(int output_index) const { return cache_.at(output_index); }
 
  private:
   void ShareVersion(std::shared_ptr<std::uint64_t> version);
@@ -94,8 +94,8 @@ class Context {
   const Context* parent_ = nullptr;
   int index_in_parent_ = -1;
   std::shared_ptr<std::uint64_t> version_;
-  mutable std::vector<CacheEntry> cache_;
-  mutable std::vector<std::any> scratch_;
+  mutable std::vector<OutputCache> cache_;
+  mutable std::vector<std::unique_ptr<AbstractCacheValue>> cache_values_;
 };
 
 }  // namespace slung

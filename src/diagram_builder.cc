@@ -6,6 +6,8 @@
 
 namespace slung {
 
+using Loc = Diagram::PortLocator;
+
 void DiagramBuilder::AddSystemImpl(std::unique_ptr<System> system) {
   if (!system) throw std::invalid_argument("DiagramBuilder::AddSystem: null system");
   for (const auto& s : systems_) {
@@ -49,35 +51,48 @@ void DiagramBuilder::ExportOutput(const OutputPort& output, const std::string& n
 
 std::unique_ptr<Diagram> DiagramBuilder::Build(const std::string& name) {
   std::unique_ptr<Diagram> diagram(new Diagram(name));
-  using Loc = Diagram::PortLocator;
-  auto in_loc = [&](const InputPort& p) {
-    return Loc{IndexOf(p.system(), p.Describe()), p.index()};
-  };
-  auto out_loc = [&](const OutputPort& p) {
-    return Loc{IndexOf(p.system(), p.Describe()), p.index()};
-  };
+  SourceMap source_of;
+  WireConnections(diagram.get(), &source_of);
+  WireInputExports(diagram.get(), &source_of);
+  CheckEveryInputFed(source_of);
+  CheckAlgebraicLoops(*diagram);
+  for (const auto& e : output_exports_) {
+    const Loc out{IndexOf(e.output->system(), e.output->Describe()), e.output->index()};
+    diagram->AddOutputPort(e.name, e.output->info(), e.output->direct_feedthrough());
+    diagram->output_exports_.push_back(out);
+  }
+  diagram->systems_ = std::move(systems_);
+  systems_.clear();
+  connections_.clear();
+  input_exports_.clear();
+  output_exports_.clear();
+  return diagram;
+}
 
-  // Each input has exactly one source: a connection or an export.
-  std::map<Loc, std::string> source_of;
+void DiagramBuilder::WireConnections(Diagram* diagram, SourceMap* source_of) const {
   for (const auto& c : connections_) {
-    const Loc in = in_loc(*c.input);
-    if (auto it = source_of.find(in); it != source_of.end()) {
+    const Loc in{IndexOf(c.input->system(), c.input->Describe()), c.input->index()};
+    if (auto it = source_of->find(in); it != source_of->end()) {
       throw std::logic_error("DiagramBuilder: " + c.input->Describe() +
                              " is connected twice: to " + it->second + " and to " +
                              c.output->Describe());
     }
-    source_of[in] = c.output->Describe();
-    diagram->connections_[in] = out_loc(*c.output);
+    (*source_of)[in] = c.output->Describe();
+    diagram->connections_[in] =
+        Loc{IndexOf(c.output->system(), c.output->Describe()), c.output->index()};
   }
+}
+
+void DiagramBuilder::WireInputExports(Diagram* diagram, SourceMap* source_of) const {
   std::map<std::string, int> exported_index;
   for (const auto& e : input_exports_) {
-    const Loc in = in_loc(*e.input);
-    if (auto it = source_of.find(in); it != source_of.end()) {
+    const Loc in{IndexOf(e.input->system(), e.input->Describe()), e.input->index()};
+    if (auto it = source_of->find(in); it != source_of->end()) {
       throw std::logic_error("DiagramBuilder: " + e.input->Describe() +
                              " is both exported as diagram input '" + e.name +
                              "' and connected to " + it->second);
     }
-    source_of[in] = "diagram input '" + e.name + "'";
+    (*source_of)[in] = "diagram input '" + e.name + "'";
     auto [it, inserted] = exported_index.emplace(e.name, diagram->num_input_ports());
     if (inserted) {
       diagram->AddInputPort(e.name, e.input->info());
@@ -90,6 +105,9 @@ std::unique_ptr<Diagram> DiagramBuilder::Build(const std::string& name) {
     }
     diagram->input_exports_[in] = it->second;
   }
+}
+
+void DiagramBuilder::CheckEveryInputFed(const SourceMap& source_of) const {
   for (int i = 0; i < static_cast<int>(systems_.size()); ++i) {
     for (int k = 0; k < systems_[i]->num_input_ports(); ++k) {
       if (!source_of.count(Loc{i, k})) {
@@ -99,9 +117,11 @@ std::unique_ptr<Diagram> DiagramBuilder::Build(const std::string& name) {
       }
     }
   }
+}
 
-  // Algebraic loops: an output with direct feedthrough depends on all inputs
-  // of its system; follow input → source output edges looking for a cycle.
+// An output with direct feedthrough depends on all inputs of its system;
+// follow input → source output edges looking for a cycle.
+void DiagramBuilder::CheckAlgebraicLoops(const Diagram& diagram) const {
   enum class Mark { kNone, kActive, kDone };
   std::map<Loc, Mark> mark;
   std::vector<std::string> path;
@@ -112,8 +132,8 @@ std::unique_ptr<Diagram> DiagramBuilder::Build(const std::string& name) {
     if (port.direct_feedthrough()) {
       const System& sys = *systems_[out.first];
       for (int k = 0; k < sys.num_input_ports(); ++k) {
-        auto it = diagram->connections_.find(Loc{out.first, k});
-        if (it == diagram->connections_.end()) continue;
+        auto it = diagram.connections_.find(Loc{out.first, k});
+        if (it == diagram.connections_.end()) continue;
         const Loc src = it->second;
         if (mark[src] == Mark::kActive) {
           std::string cycle;
@@ -133,18 +153,6 @@ std::unique_ptr<Diagram> DiagramBuilder::Build(const std::string& name) {
       if (mark[Loc{i, k}] == Mark::kNone) visit(Loc{i, k});
     }
   }
-
-  for (const auto& e : output_exports_) {
-    const Loc out = out_loc(*e.output);
-    diagram->AddOutputPort(e.name, e.output->info(), e.output->direct_feedthrough());
-    diagram->output_exports_.push_back(out);
-  }
-  diagram->systems_ = std::move(systems_);
-  systems_.clear();
-  connections_.clear();
-  input_exports_.clear();
-  output_exports_.clear();
-  return diagram;
 }
 
 }  // namespace slung

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -44,8 +45,16 @@ class DiagramBuilder {
   std::unique_ptr<Diagram> Build(const std::string& name = "diagram");
 
  private:
+  using SourceMap = std::map<Diagram::PortLocator, std::string>;  // input → its source, described
+
   void AddSystemImpl(std::unique_ptr<System> system);
   int IndexOf(const System& system, const std::string& what) const;
+  // The steps of Build: each input gets exactly one source (a connection or
+  // an export), every input has one, and no direct-feedthrough path is a loop.
+  void WireConnections(Diagram* diagram, SourceMap* source_of) const;
+  void WireInputExports(Diagram* diagram, SourceMap* source_of) const;
+  void CheckEveryInputFed(const SourceMap& source_of) const;
+  void CheckAlgebraicLoops(const Diagram& diagram) const;
 
   struct ConnectionSpec {
     const OutputPort* output;

@@ -1,7 +1,11 @@
 #include "leaf_system.h"
 
+#include <cxxabi.h>
+
 #include <cmath>
+#include <cstdlib>
 #include <stdexcept>
+
 #include "text_format.h"
 
 namespace slung {
@@ -9,7 +13,7 @@ namespace slung {
 std::unique_ptr<Context> LeafSystem::CreateDefaultContext() const {
   auto context = std::make_unique<Context>(this);
   context->InitLeaf(num_continuous_, default_xd_, default_parameters_, num_input_ports(),
-                    num_output_ports());
+                    num_output_ports(), num_cache_entries());
   context->get_mutable_continuous_state() = default_x_;
   SetDefaultState(context.get());
   return context;
@@ -45,9 +49,104 @@ void LeafSystem::DeclareContinuousState(const Eigen::VectorXd& default_value) {
   default_x_ = default_value;
 }
 
-int LeafSystem::DeclareDiscreteState(const Eigen::VectorXd& default_value) {
+DiscreteStateIndex LeafSystem::DeclareDiscreteState(const Eigen::VectorXd& default_value) {
   default_xd_.push_back(default_value);
-  return static_cast<int>(default_xd_.size()) - 1;
+  return DiscreteStateIndex(static_cast<int>(default_xd_.size()) - 1);
+}
+
+const OutputPort& LeafSystem::DeclareStateOutputPort(std::string name, SignalInfo info,
+                                                     DiscreteStateIndex group) {
+  const int num_groups = static_cast<int>(default_xd_.size());
+  if (group < 0 || group >= num_groups) {
+    throw std::invalid_argument("system '" + this->name() + "': state output port '" + name +
+                                "' names discrete state group " + std::to_string(group) +
+                                ", but the system declares " + std::to_string(num_groups) +
+                                "; declare the group before the port");
+  }
+  if (default_xd_[group].size() != info.size()) {
+    throw std::invalid_argument("system '" + this->name() + "': state output port '" + name +
+                                "' has size " + std::to_string(info.size()) +
+                                " but discrete state group " + std::to_string(group) +
+                                " has size " + std::to_string(default_xd_[group].size()) +
+                                "; give the port the group's shape");
+  }
+  return DeclareOutputPort(
+      std::move(name), std::move(info),
+      [group](const Context& context, Eigen::VectorXd* y) {
+        *y = context.get_discrete_state(group);
+      },
+      Feedthrough::kStateOnly);
+}
+
+DiscreteStateIndex LeafSystem::DeclareStateOutputPort(std::string name, SignalInfo info,
+                                                      const Eigen::VectorXd& default_value) {
+  const DiscreteStateIndex group = DeclareDiscreteState(default_value);
+  DeclareStateOutputPort(std::move(name), std::move(info), group);
+  return group;
+}
+
+namespace {
+std::string TypeName(const std::type_info& type) {
+  int status = 0;
+  char* demangled = abi::__cxa_demangle(type.name(), nullptr, nullptr, &status);
+  std::string name = status == 0 && demangled != nullptr ? demangled : type.name();
+  std::free(demangled);
+  return name;
+}
+}  // namespace
+
+int LeafSystem::AddCacheDeclaration(CacheDeclaration declaration) {
+  for (const auto& d : cache_declarations_) {
+    if (d.description == declaration.description) {
+      throw std::invalid_argument("system '" + name() + "' already has a cache entry '" +
+                                  d.description + "'; give each entry its own description");
+    }
+  }
+  cache_declarations_.push_back(std::move(declaration));
+  return num_cache_entries() - 1;
+}
+
+int LeafSystem::FindCacheEntry(const std::string& description) const {
+  std::string names;
+  for (int i = 0; i < num_cache_entries(); ++i) {
+    if (cache_declarations_[i].description == description) return i;
+    names += (names.empty() ? "" : ", ") + cache_declarations_[i].description;
+  }
+  throw std::invalid_argument("system '" + name() + "' has no cache entry '" + description +
+                              "'; its cache entries are: " + (names.empty() ? "(none)" : names));
+}
+
+void LeafSystem::CheckCacheType(int index, const std::type_info& type) const {
+  const CacheDeclaration& d = cache_declarations_.at(index);
+  if (*d.type != type) {
+    throw std::invalid_argument("cache entry '" + d.description + "' of system '" + name() +
+                                "' holds " + TypeName(*d.type) + ", not " + TypeName(type) +
+                                "; use CacheEntry<" + TypeName(*d.type) + ">");
+  }
+}
+
+AbstractCacheValue& LeafSystem::GetCacheValue(const Context& context, int index,
+                                              const std::type_info& type, bool scratch) const {
+  const CacheDeclaration& d = cache_declarations_.at(index);
+  if (&context.system() != this) {
+    throw std::logic_error("cache entry '" + d.description + "' of system '" + name() +
+                           "' was given the context of system '" + context.system().name() +
+                           "'; evaluate it with a context of '" + name() + "'");
+  }
+  if (d.scratch != scratch) {
+    throw std::logic_error("cache entry '" + d.description + "' of system '" + name() + "' is " +
+                           (d.scratch ? "a scratch entry; use GetMutableScratch"
+                                      : "a computed entry; use Eval"));
+  }
+  CheckCacheType(index, type);
+  std::unique_ptr<AbstractCacheValue>& slot = context.cache_value_slot(index);
+  if (!slot) slot = d.make();
+  return *slot;
+}
+
+void LeafSystem::CalcCacheValue(const Context& context, int index,
+                                AbstractCacheValue* value) const {
+  cache_declarations_[index].calc(context, value);
 }
 
 void LeafSystem::DeclareNumericParameters(const Eigen::VectorXd& default_value) {

@@ -2,16 +2,21 @@
 
 #include <functional>
 #include <memory>
+#include <stdexcept>
 #include <string>
+#include <typeinfo>
 #include <vector>
 
+#include "cache_entry.h"
 #include "system.h"
 
 namespace slung {
 
 /// A System with its own state. Subclasses declare, in their constructor,
 /// input and output ports, continuous state, discrete state groups, numeric
-/// parameters, periodic events and witness functions; then override
+/// parameters, cache entries, periodic events and witness functions, keep the
+/// returned port references, group indices and cache handles as members (so no
+/// list repeats the declaration order), and then override
 /// DoCalcTimeDerivatives (if they have continuous state) and, for constrained
 /// plants, DoProjectState.
 class LeafSystem : public System {
@@ -41,6 +46,24 @@ class LeafSystem : public System {
   void GetLeaves(Context* context,
                  std::vector<std::pair<const LeafSystem*, Context*>>* leaves) const override;
 
+  int num_cache_entries() const { return static_cast<int>(cache_declarations_.size()); }
+  /// The cache or scratch entry declared with `description`, as a handle of
+  /// type T. Throws std::invalid_argument when there is none (listing the
+  /// declared ones) or when it holds another type (naming both).
+  template <typename T>
+  CacheEntry<T> GetCacheEntry(const std::string& description) const {
+    const int index = FindCacheEntry(description);
+    CheckCacheType(index, typeid(T));
+    return CacheEntry<T>(this, index);
+  }
+
+  /// Used by CacheEntry: the value of entry `index` in `context` (allocated on
+  /// first use), after checking the context, the type and the kind of entry.
+  AbstractCacheValue& GetCacheValue(const Context& context, int index, const std::type_info& type,
+                                    bool scratch) const;
+  /// Used by CacheEntry: recomputes entry `index` into `value`.
+  void CalcCacheValue(const Context& context, int index, AbstractCacheValue* value) const;
+
  protected:
   using CalcCallback = std::function<void(const Context&, Eigen::VectorXd*)>;
 
@@ -51,10 +74,42 @@ class LeafSystem : public System {
   const InputPort& DeclareInputPort(std::string name, SignalInfo info);
   const OutputPort& DeclareOutputPort(std::string name, SignalInfo info, CalcCallback calc,
                                       Feedthrough feedthrough = Feedthrough::kDependsOnInputs);
+  /// An output port whose value is discrete state group `group` (state-only:
+  /// no direct feedthrough). Throws std::invalid_argument when the group does
+  /// not exist or its size differs from `info`'s.
+  const OutputPort& DeclareStateOutputPort(std::string name, SignalInfo info,
+                                           DiscreteStateIndex group);
+  /// A discrete state group with default `default_value` exposed as a state
+  /// output port (the usual way a discrete block holds its outputs). Returns
+  /// the group.
+  DiscreteStateIndex DeclareStateOutputPort(std::string name, SignalInfo info,
+                                            const Eigen::VectorXd& default_value);
+  /// A cache entry: a value of type T computed by `calc` from the context,
+  /// once per change of the context (see CacheEntry). `model_value` is the
+  /// value it starts from, so calc can reuse its storage.
+  template <typename T, typename Calc>
+  CacheEntry<T> DeclareCacheEntry(std::string description, T model_value, Calc calc) {
+    CacheDeclaration d = MakeDeclaration<T>(
+        std::move(description), false,
+        std::function<T()>([model = std::move(model_value)]() { return model; }));
+    d.calc = [calc = std::move(calc)](const Context& c, AbstractCacheValue* v) {
+      calc(c, &static_cast<CacheValue<T>*>(v)->value);
+    };
+    return CacheEntry<T>(this, AddCacheDeclaration(std::move(d)));
+  }
+  /// A scratch entry: a per-context workspace of type T made by `make` on
+  /// first use and never invalidated (e.g. a Simbody State used to evaluate a
+  /// plant). It is not state: the system must fully overwrite what it reads.
+  template <typename T, typename Make>
+  CacheEntry<T> DeclareScratchEntry(std::string description, Make make) {
+    return CacheEntry<T>(
+        this, AddCacheDeclaration(
+                  MakeDeclaration<T>(std::move(description), true, std::function<T()>(std::move(make)))));
+  }
   /// Sets the size and default value of the continuous state.
   void DeclareContinuousState(const Eigen::VectorXd& default_value);
   /// Adds a discrete state group and returns its index.
-  int DeclareDiscreteState(const Eigen::VectorXd& default_value);
+  DiscreteStateIndex DeclareDiscreteState(const Eigen::VectorXd& default_value);
   /// Sets the default numeric parameter vector.
   void DeclareNumericParameters(const Eigen::VectorXd& default_value);
   void DeclarePeriodicDiscreteUpdate(double period_s, double offset_s,
@@ -71,7 +126,31 @@ class LeafSystem : public System {
   void DoCalcOutput(const Context& context, int index, Eigen::VectorXd* value) const override;
 
  private:
+  struct CacheDeclaration {
+    std::string description;
+    const std::type_info* type = nullptr;
+    bool scratch = false;
+    std::function<std::unique_ptr<AbstractCacheValue>()> make;
+    std::function<void(const Context&, AbstractCacheValue*)> calc;
+  };
+  template <typename T>
+  static CacheDeclaration MakeDeclaration(std::string description, bool scratch,
+                                          std::function<T()> make) {
+    CacheDeclaration d;
+    d.description = std::move(description);
+    d.type = &typeid(T);
+    d.scratch = scratch;
+    d.make = [make = std::move(make)]() -> std::unique_ptr<AbstractCacheValue> {
+      return std::make_unique<CacheValue<T>>(make());
+    };
+    return d;
+  }
+  int AddCacheDeclaration(CacheDeclaration declaration);
+  int FindCacheEntry(const std::string& description) const;
+  void CheckCacheType(int index, const std::type_info& type) const;
+
   std::vector<CalcCallback> calcs_;
+  std::vector<CacheDeclaration> cache_declarations_;
   int num_continuous_ = 0;
   Eigen::VectorXd default_x_;
   std::vector<Eigen::VectorXd> default_xd_;
@@ -79,5 +158,29 @@ class LeafSystem : public System {
   std::vector<PeriodicEvent> events_;
   std::vector<WitnessFunction> witnesses_;
 };
+
+template <typename T>
+const T& CacheEntry<T>::Eval(const Context& context) const {
+  if (system_ == nullptr) {
+    throw std::logic_error(
+        "CacheEntry::Eval on an empty handle; assign it from DeclareCacheEntry first");
+  }
+  AbstractCacheValue& value = system_->GetCacheValue(context, index_, typeid(T), false);
+  if (value.version != context.version()) {
+    system_->CalcCacheValue(context, index_, &value);
+    // Computing a cache value never changes the context.
+    value.version = context.version();
+  }
+  return static_cast<CacheValue<T>&>(value).value;
+}
+
+template <typename T>
+T& CacheEntry<T>::GetMutableScratch(const Context& context) const {
+  if (system_ == nullptr) {
+    throw std::logic_error(
+        "CacheEntry::GetMutableScratch on an empty handle; assign it from DeclareScratchEntry first");
+  }
+  return static_cast<CacheValue<T>&>(system_->GetCacheValue(context, index_, typeid(T), true)).value;
+}
 
 }  // namespace slung

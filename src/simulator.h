@@ -91,6 +91,39 @@ class Simulator {
 
  private:
   struct Impl;
+
+  // The steps of AdvanceTo, named after the contract above (simulator.cc,
+  // simulator_steps.cc).
+  /// Collects the leaves, their events and witnesses; schedules the events.
+  void CollectLeaves();
+  /// Leaf continuous states → the flat vector x, and back (with the time).
+  void GatherState();
+  void ScatterState(double t, const double* x);
+  /// Projects every constrained leaf (and, when non-null, the error estimate).
+  bool ProjectAll(Eigen::VectorXd* error);
+  /// The integrator's view of the diagram: ẋ, witness guards, projection.
+  void BuildProblem();
+  void RestartIntegrator();
+  /// The earliest scheduled event time (+inf without events).
+  double NextEventTime() const;
+  /// Everything that happens at an event instant t: projection (CVODE Adams),
+  /// the due discrete updates and publishes, then jump crossings.
+  void HandleEventsAt(double t);
+  void ProcessEvents(double t);
+  /// Witness guards of every leaf at the current context.
+  std::vector<double> EvalGuards() const;
+  /// Runs the handlers of guards that crossed between `before` and now
+  /// (except those in `skip`), i.e. across a discontinuity.
+  void FireJumpCrossings(const std::vector<double>& before, const std::vector<bool>& skip);
+  /// Runs the handlers of the roots the integrator stopped at.
+  void HandleRootsFound();
+  /// One integrator step towards t_stop; false (with *status) on failure.
+  bool IntegrateToNextStop(double t_stop, SimulatorStatus* status);
+  /// Stop flag, finite state, monitor, real-time pacing; false ends the run.
+  bool CheckAfterStep(SimulatorStatus* status);
+  /// Fills the time and the statistics into a final status.
+  SimulatorStatus Finish(SimulatorStatus status);
+
   const System& system_;
   std::unique_ptr<Context> context_;
   SimulatorConfig config_;

@@ -84,7 +84,7 @@ bool System::HasOutputPort(const std::string& name) const {
 const Eigen::VectorXd& System::EvalOutput(const Context& context, int index) const {
   CheckContext(context);
   const OutputPort& port = get_output_port(index);
-  Context::CacheEntry& entry = context.cache_entry(index);
+  Context::OutputCache& entry = context.output_cache(index);
   if (entry.version != context.version()) {
     entry.value.resize(port.size());
     DoCalcOutput(context, index, &entry.value);

@@ -31,19 +31,16 @@ BandLimitedWhiteNoise::BandLimitedWhiteNoise(std::string name, int size, double 
     throw std::invalid_argument("BandLimitedWhiteNoise '" + this->name() +
                                 "': std_dev must be finite and >= 0 in every channel");
   }
-  const int group = DeclareDiscreteState(Eigen::VectorXd::Zero(size));
-  DeclareOutputPort(
+  const DiscreteStateIndex group = DeclareStateOutputPort(
       "y", VectorSignal(size, "", "", "band-limited white noise (sigma per channel)"),
-      [group](const Context& context, Eigen::VectorXd* y) { *y = context.get_discrete_state(group); },
-      Feedthrough::kStateOnly);
+      Eigen::VectorXd::Zero(size));
+  streams_ = DeclareScratchEntry<Streams>("generator streams", [] { return Streams{}; });
   DeclarePeriodicDiscreteUpdate(
       sample_period_s, 0.0,
       [this, group](const Context& context, DiscreteValues* next) {
         // Event times are exactly k·T, so rounding recovers k.
         const auto k = static_cast<std::int64_t>(std::llround(context.get_time() / sample_period_s_));
-        std::any& slot = context.scratch();
-        if (!slot.has_value()) slot = Streams{};
-        (*next)[group] = SampleWithStreams(k, std::any_cast<Streams>(&slot));
+        (*next)[group] = SampleWithStreams(k, &streams_.GetMutableScratch(context));
       },
       "draw the sample of interval k");
 }

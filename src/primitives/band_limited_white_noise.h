@@ -55,8 +55,8 @@ class BandLimitedWhiteNoise final : public LeafSystem {
   std::uint64_t seed() const { return seed_; }
 
  private:
-  // Per-channel generators positioned at sample `next_k`, kept in the Context
-  // scratch so that sequential sampling costs O(1) per sample.
+  // Per-channel generators positioned at sample `next_k`, kept in a scratch
+  // entry of the Context so that sequential sampling costs O(1) per sample.
   struct Streams {
     std::vector<std::mt19937_64> generators;
     std::int64_t next_k = -1;
@@ -67,6 +67,7 @@ class BandLimitedWhiteNoise final : public LeafSystem {
   double sample_period_s_;
   Eigen::VectorXd std_dev_;
   std::uint64_t seed_;
+  CacheEntry<Streams> streams_;
 };
 
 }  // namespace slung

@@ -13,7 +13,8 @@ VectorLogSink::VectorLogSink(std::string name, SignalInfo info, double period_s)
     throw std::invalid_argument("VectorLogSink '" + this->name() + "': size must be > 0, got " +
                                 std::to_string(info.size()));
   }
-  DeclareInputPort("u", std::move(info));
+  const int size = DeclareInputPort("u", std::move(info)).size();
+  log_ = DeclareScratchEntry<VectorLog>("log", [size] { return VectorLog(size); });
   DeclarePeriodicPublish(
       period_s, 0.0,
       [this](const Context& context) {
@@ -28,9 +29,7 @@ void VectorLogSink::ClearLog(const Context& context) const { MutableLog(context)
 
 VectorLog& VectorLogSink::MutableLog(const Context& context) const {
   CheckContext(context);
-  std::any& slot = context.scratch();
-  if (!slot.has_value()) slot = VectorLog(get_input_port(0).size());
-  return *std::any_cast<VectorLog>(&slot);
+  return log_.GetMutableScratch(context);
 }
 
 }  // namespace slung

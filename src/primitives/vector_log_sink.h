@@ -32,6 +32,7 @@ class VectorLogSink final : public LeafSystem {
   VectorLog& MutableLog(const Context& context) const;
 
   double period_s_;
+  CacheEntry<VectorLog> log_;
 };
 
 }  // namespace slung

@@ -12,11 +12,7 @@ ZeroOrderHold::ZeroOrderHold(std::string name, SignalInfo info, double period_s,
                                 std::to_string(n) + "; give a non-empty shape");
   }
   DeclareInputPort("u", info);
-  const int group = DeclareDiscreteState(Eigen::VectorXd::Zero(n));
-  DeclareOutputPort(
-      "y", info,
-      [group](const Context& context, Eigen::VectorXd* y) { *y = context.get_discrete_state(group); },
-      Feedthrough::kStateOnly);
+  const DiscreteStateIndex group = DeclareStateOutputPort("y", info, Eigen::VectorXd::Zero(n));
   DeclarePeriodicDiscreteUpdate(
       period_s, offset_s,
       [this, group](const Context& context, DiscreteValues* next) {

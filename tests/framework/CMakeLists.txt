@@ -1,7 +1,7 @@
 # tests for framework
 
 add_executable(primitives_test primitives_test.cc)
-target_link_libraries(primitives_test PRIVATE slung_primitives GTest::gtest_main)
+target_link_libraries(primitives_test PRIVATE slung_primitives GTest::gtest_main GTest::gmock)
 gtest_discover_tests(primitives_test)
 
 add_executable(simulator_test simulator_test.cc)
@@ -27,3 +27,7 @@ gtest_discover_tests(hdf5_file_test)
 add_executable(hdf5_logger_test hdf5_logger_test.cc)
 target_link_libraries(hdf5_logger_test PRIVATE slung_hdf5 slung_primitives GTest::gtest_main)
 gtest_discover_tests(hdf5_logger_test)
+
+add_executable(leaf_system_test leaf_system_test.cc)
+target_link_libraries(leaf_system_test PRIVATE slung_systems GTest::gtest_main GTest::gmock)
+gtest_discover_tests(leaf_system_test)

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include <Eigen/Core>
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "diagram_builder.h"
@@ -22,6 +23,9 @@
 
 namespace slung {
 namespace {
+
+using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
 
 // Runs every periodic discrete update of `system` at the context's time, the
 // way the Simulator does (each update sees the pre-update context).
@@ -74,7 +78,16 @@ TEST(ZeroOrderHoldTest, InitialHeldValue) {
   EXPECT_EQ(zoh.EvalOutput(*context, 0), Eigen::VectorXd::Zero(3));
   zoh.SetInitialHeldValue(context.get(), Vec({1, 2, 3}));
   EXPECT_EQ(zoh.EvalOutput(*context, 0), Vec({1, 2, 3}));
-  EXPECT_THROW(zoh.SetInitialHeldValue(context.get(), Vec({1, 2})), std::invalid_argument);
+}
+
+// An initial held value of the wrong size is rejected, naming both sizes.
+TEST(ZeroOrderHoldTest, RejectsWrongSizeInitialHeldValue) {
+  ZeroOrderHold zoh("zoh", VectorSignal(3, "N"), 0.01);
+  auto context = zoh.CreateDefaultContext();
+  EXPECT_THAT([&] { zoh.SetInitialHeldValue(context.get(), Vec({1, 2})); },
+              ThrowsMessage<std::invalid_argument>(HasSubstr(
+                  "ZeroOrderHold 'zoh': initial held value has size 2, expected 3 (the size of "
+                  "port 'u')")));
 }
 
 // A sample copies u into y; y then ignores u until the next sample.
@@ -96,10 +109,18 @@ TEST(ZeroOrderHoldTest, SampleAndHold) {
   EXPECT_EQ(zoh.EvalOutput(*context, 0), Vec({4.0, 5.0}));
 }
 
-// A non-positive period is rejected with the field name.
-TEST(ZeroOrderHoldTest, RejectsBadPeriod) {
-  EXPECT_THROW(ZeroOrderHold("zoh", VectorSignal(1), 0.0), std::invalid_argument);
-  EXPECT_THROW(ZeroOrderHold("zoh", VectorSignal(1), 0.01, -1.0), std::invalid_argument);
+// A non-positive period is rejected with the field name and value.
+TEST(ZeroOrderHoldTest, RejectsZeroPeriod) {
+  EXPECT_THAT([] { ZeroOrderHold("zoh", VectorSignal(1), 0.0); },
+              ThrowsMessage<std::invalid_argument>(
+                  HasSubstr("system 'zoh': event period_s must be finite and >= 1e-9 s, got 0")));
+}
+
+// A negative offset is rejected with the field name and value.
+TEST(ZeroOrderHoldTest, RejectsNegativeOffset) {
+  EXPECT_THAT([] { ZeroOrderHold("zoh", VectorSignal(1), 0.01, -1.0); },
+              ThrowsMessage<std::invalid_argument>(
+                  HasSubstr("system 'zoh': event offset_s must be finite and >= 0, got -1")));
 }
 
 // ---------------------------------------------------------- ConstantVectorSource
@@ -116,7 +137,10 @@ TEST(ConstantVectorSourceTest, OutputsValueAndParameterOverride) {
 
 // A SignalInfo whose size differs from the value is rejected.
 TEST(ConstantVectorSourceTest, RejectsInfoSizeMismatch) {
-  EXPECT_THROW(ConstantVectorSource("c", Vec({1, 2}), VectorSignal(3)), std::invalid_argument);
+  EXPECT_THAT([] { ConstantVectorSource("c", Vec({1, 2}), VectorSignal(3)); },
+              ThrowsMessage<std::invalid_argument>(HasSubstr(
+                  "ConstantVectorSource 'c': value has size 2 but info.shape describes 3 scalars; "
+                  "make the shape match the value")));
 }
 
 // -------------------------------------------------------------------------- Sine
@@ -140,7 +164,9 @@ TEST(SineTest, MatchesFormula) {
 
 // A parameter vector of the wrong size is rejected.
 TEST(SineTest, RejectsSizeMismatch) {
-  EXPECT_THROW(Sine("s", Vec({1, 2}), Vec({1}), Vec({0}), 3), std::invalid_argument);
+  EXPECT_THAT([] { Sine("s", Vec({1, 2}), Vec({1}), Vec({0}), 3); },
+              ThrowsMessage<std::invalid_argument>(HasSubstr(
+                  "Sine 's': amplitude has size 2; give a scalar or a vector of size 3")));
 }
 
 // ------------------------------------------------------------------------- Pulse
@@ -183,7 +209,9 @@ TEST(PulseTest, WitnessGuards) {
 
 // t_off must come after t_on.
 TEST(PulseTest, RejectsEmptyWindow) {
-  EXPECT_THROW(Pulse("p", Vec({1}), 2.0, 2.0), std::invalid_argument);
+  EXPECT_THAT([] { Pulse("p", Vec({1}), 2.0, 2.0); },
+              ThrowsMessage<std::invalid_argument>(HasSubstr(
+                  "Pulse 'p': t_off_s = 2 must be > t_on_s = 2 (use +inf for a step)")));
 }
 
 // Integrating a pulse gives value·(t_off − t_on) exactly (the witnesses stop the
@@ -243,7 +271,13 @@ TEST(AdderTest, Sums) {
   adder.GetInputPort("u1").FixValue(context.get(), Vec({10, 20}));
   adder.GetInputPort("u2").FixValue(context.get(), Vec({-0.5, 0.25}));
   EXPECT_EQ(adder.EvalOutput(*context, 0), Vec({10.5, 22.25}));
-  EXPECT_THROW(Adder("bad", 0, 2), std::invalid_argument);
+}
+
+// An adder without inputs is rejected.
+TEST(AdderTest, RejectsZeroInputs) {
+  EXPECT_THAT([] { Adder("bad", 0, 2); },
+              ThrowsMessage<std::invalid_argument>(
+                  HasSubstr("Adder 'bad': num_inputs must be > 0, got 0")));
 }
 
 // --------------------------------------------------------- BandLimitedWhiteNoise
@@ -252,8 +286,13 @@ TEST(AdderTest, Sums) {
 TEST(BandLimitedWhiteNoiseTest, SimulinkConversion) {
   EXPECT_NEAR(BandLimitedWhiteNoise::StdDevFromSimulinkNoisePower(1e-6, 0.01), 0.01, 1e-15);
   EXPECT_NEAR(BandLimitedWhiteNoise::StdDevFromSimulinkNoisePower(1e-4, 0.01), 0.1, 1e-15);
-  EXPECT_THROW(BandLimitedWhiteNoise::StdDevFromSimulinkNoisePower(1e-6, 0.0),
-               std::invalid_argument);
+}
+
+// The conversion needs a positive sample time.
+TEST(BandLimitedWhiteNoiseTest, SimulinkConversionRejectsZeroSampleTime) {
+  EXPECT_THAT([] { BandLimitedWhiteNoise::StdDevFromSimulinkNoisePower(1e-6, 0.0); },
+              ThrowsMessage<std::invalid_argument>(
+                  HasSubstr("sample_period_s must be finite and > 0, got 0")));
 }
 
 // Sample k of channel c is σ_c·BoxMuller(draws 2k, 2k+1 of mt19937_64(seed + c)),
@@ -314,9 +353,18 @@ TEST(BandLimitedWhiteNoiseTest, Statistics) {
 }
 
 // A std_dev vector of the wrong size is rejected.
-TEST(BandLimitedWhiteNoiseTest, RejectsBadStdDev) {
-  EXPECT_THROW(BandLimitedWhiteNoise("w", 3, 0.01, Vec({1, 2}), 1), std::invalid_argument);
-  EXPECT_THROW(BandLimitedWhiteNoise("w", 3, 0.01, -1.0, 1), std::invalid_argument);
+TEST(BandLimitedWhiteNoiseTest, RejectsWrongSizeStdDev) {
+  EXPECT_THAT([] { BandLimitedWhiteNoise("w", 3, 0.01, Vec({1, 2}), 1); },
+              ThrowsMessage<std::invalid_argument>(HasSubstr(
+                  "BandLimitedWhiteNoise 'w': std_dev has size 2; give a scalar or a vector of "
+                  "size 3")));
+}
+
+// A negative std_dev is rejected.
+TEST(BandLimitedWhiteNoiseTest, RejectsNegativeStdDev) {
+  EXPECT_THAT([] { BandLimitedWhiteNoise("w", 3, 0.01, -1.0, 1); },
+              ThrowsMessage<std::invalid_argument>(HasSubstr(
+                  "BandLimitedWhiteNoise 'w': std_dev must be finite and >= 0 in every channel")));
 }
 
 // ----------------------------------------------------------------- VectorLogSink
@@ -349,7 +397,9 @@ TEST(VectorLogSinkTest, RecordsIntoContext) {
 // Appending a sample of the wrong size is rejected.
 TEST(VectorLogTest, RejectsWrongSize) {
   VectorLog log(3);
-  EXPECT_THROW(log.Append(0.0, Vec({1, 2})), std::invalid_argument);
+  EXPECT_THAT([&] { log.Append(0.0, Vec({1, 2})); },
+              ThrowsMessage<std::invalid_argument>(HasSubstr(
+                  "VectorLog::Append: value has size 2, the log holds samples of size 3")));
 }
 
 // In a diagram, a ZOH fed by a sine and logged at its own rate shows u(t_k).
