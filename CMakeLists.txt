@@ -55,6 +55,7 @@ endif()
 enable_testing()
 include(GoogleTest)
 
+add_subdirectory(src/math)
 add_subdirectory(src/sundials)
 add_subdirectory(src)
 add_subdirectory(plant)

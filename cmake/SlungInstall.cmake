@@ -3,7 +3,7 @@
 #   P/include/slung/version.h         SLUNG_VERSION_* macros
 #   P/lib/libslung_*.a, libslung_sundials.so, P/bin/slung
 #   P/lib/cmake/Slung/                SlungConfig.cmake, SlungConfigVersion.cmake, SlungTargets.cmake
-# find_package(Slung 0.2) then gives Slung::systems, Slung::primitives,
+# find_package(Slung 0.2) then gives Slung::math, Slung::systems, Slung::primitives,
 # Slung::hdf5, Slung::sundials, Slung::plant, Slung::control,
 # Slung::estimation and Slung::experiments (README: "Using Slung as a library").
 #
@@ -39,6 +39,8 @@ function(slung_export_library target export_name layer source_dir)
   set(headers ${ARGN})
   if(NOT headers)
     file(GLOB headers CONFIGURE_DEPENDS ${source_dir}/*.h)
+    # *_impl.h headers are private to a library's .cc files.
+    list(FILTER headers EXCLUDE REGEX "_impl\\.h$")
   endif()
   install(FILES ${headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/slung/${layer})
 endfunction()
@@ -58,6 +60,7 @@ endfunction()
 # SUNDIALS types) is installed, and the SUNDIALS archives it links are private.
 slung_export_library(slung_sundials sundials sundials ${PROJECT_SOURCE_DIR}/src/sundials
                      ${PROJECT_SOURCE_DIR}/src/sundials/ode_integrator.h)
+slung_export_library(slung_math math math ${PROJECT_SOURCE_DIR}/src/math)
 slung_export_library(slung_systems systems systems ${PROJECT_SOURCE_DIR}/src)
 slung_export_library(slung_primitives primitives primitives ${PROJECT_SOURCE_DIR}/src/primitives)
 slung_export_library(slung_hdf5 hdf5 hdf5 ${PROJECT_SOURCE_DIR}/src/hdf5)
@@ -71,7 +74,7 @@ slung_export_subdir(slung_control control ${PROJECT_SOURCE_DIR}/control stabilit
 slung_export_subdir(slung_experiments experiments ${PROJECT_SOURCE_DIR}/experiments viewer)
 slung_export_subdir(slung_experiments experiments ${PROJECT_SOURCE_DIR}/experiments campaign)
 
-install(TARGETS slung_sundials slung_systems slung_primitives slung_hdf5 slung_plant
+install(TARGETS slung_math slung_sundials slung_systems slung_primitives slung_hdf5 slung_plant
                 slung_control slung_estimation slung_experiments
         EXPORT SlungTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -1,9 +1,6 @@
 # slung_control: configuration, path, virtual control (outer loop), attitude reference and tracker (inner loop).
 add_library(slung_control
-  so3.cc
   control_configuration.cc
-  slung_load_measurement.cc
-  cable_kinematics.cc
   path_segment.cc
   path.cc
   path_following_gains.cc
@@ -17,4 +14,4 @@ add_library(slung_control
   px4_attitude_controller.cc
 )
 target_include_directories(slung_control PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(slung_control PUBLIC slung_systems slung_plant Eigen3::Eigen)
+target_link_libraries(slung_control PUBLIC slung_math slung_systems slung_plant Eigen3::Eigen)

@@ -10,6 +10,12 @@
 
 namespace slung::control {
 
+using math::LogSO3;
+using math::MatrixFromRowMajor;
+using math::MatrixToRowMajor;
+using math::RotationFromWxyz;
+using math::Vee;
+
 namespace {
 enum Input { kVirtualForce, kYaw, kSampleTime, kQuadQuaternion, kQuadAngularVelocity };
 constexpr int kPerQuad = 15;  // R_d (9), ω_d (3), ω̇_d (3)

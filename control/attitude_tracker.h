@@ -32,7 +32,7 @@ struct AttitudeTrackerConfig {
 };
 
 /// Inner loop: attitude reference Eq. (19) and the AGAS attitude tracker
-/// Eq. (20) with erratum #10 (docs/equations.md §9), for each quadrotor j:
+/// Eq. (20) with erratum 10 (docs/equations.md §9), for each quadrotor j:
 ///   R̃_j = R_Ij,dᵀ R_Ij, e_r,j = vee(R̃_j − R̃_jᵀ), ω̃_j = ω_j − R̃_jᵀ ω_d,j,
 ///   τ_j = −b_ω ω̃_j − b_r e_r,j − ω̃_j^× J ω̃_j + ω_j^× J ω_j
 ///         − J(ω̃_j^× R̃_jᵀ ω_d,j − R̃_jᵀ ω̇_d,j),

@@ -12,6 +12,8 @@
 
 namespace slung::control {
 
+using math::Skew;
+
 namespace {
 
 std::vector<double> WeightsOrDefault(const std::vector<Eigen::Vector3d>& anchors,

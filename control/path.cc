@@ -7,6 +7,8 @@
 
 namespace slung::control {
 
+using math::RotationZYX;
+
 Path::Path(std::vector<PathSegment> segments, PathOptions options)
     : segments_(std::move(segments)), options_(std::move(options)) {
   const int n = num_segments();

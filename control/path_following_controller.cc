@@ -8,6 +8,8 @@
 
 namespace slung::control {
 
+using math::SlungLoadMeasurement;
+
 namespace {
 enum Input {
   kPayloadPosition,

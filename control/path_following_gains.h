@@ -25,7 +25,7 @@ struct PathFollowingGains {
 
   /// Table 2 (simulation).
   static PathFollowingGains Table2() { return PathFollowingGains{}; }
-  /// Table 2 with the flight-test overrides of Sec. VI (docs/equations.md §12, erratum #21):
+  /// Table 2 with the flight-test overrides of Sec. VI (docs/equations.md §12, erratum 21):
   /// k_v = diag(0.24, 0.24, 0.7), K_0 = diag(6, 6, 9), k_r = diag(0.055, 0.055, 0.15).
   static PathFollowingGains FlightTest();
 

@@ -11,13 +11,6 @@ namespace slung::control {
 
 namespace {
 
-std::string Vec(const Eigen::Vector3d& v) {
-  std::ostringstream os;
-  os.precision(10);
-  os << "[" << v.x() << ", " << v.y() << ", " << v.z() << "]";
-  return os.str();
-}
-
 void CheckSpeed(const std::string& what, double speed_mps) {
   if (!std::isfinite(speed_mps) || speed_mps < 0.0) {
     throw std::invalid_argument(what + ": speed_mps = " + FormatNumber(speed_mps) +
@@ -33,7 +26,7 @@ void CheckYaw(const std::string& what, double yaw_rad) {
 
 void CheckPoint(const std::string& what, const Eigen::Vector3d& p) {
   if (!p.allFinite()) {
-    throw std::invalid_argument(what + ": point " + Vec(p) + " m is not finite");
+    throw std::invalid_argument(what + ": point " + FormatVector(p) + " m is not finite");
   }
 }
 
@@ -45,7 +38,7 @@ PathSegment PathSegment::Line(const Eigen::Vector3d& waypoint_I_m,
   CheckPoint("path line", waypoint_I_m);
   const double norm = direction_I.norm();
   if (!direction_I.allFinite() || !(norm > 1e-12)) {
-    throw std::invalid_argument("path line: direction " + Vec(direction_I) +
+    throw std::invalid_argument("path line: direction " + FormatVector(direction_I) +
                                 " is zero or not finite; give a nonzero direction (it is "
                                 "normalized)");
   }
@@ -153,14 +146,14 @@ std::string PathSegment::Describe() const {
   os.precision(10);
   switch (kind_) {
     case Kind::kLine:
-      os << "line from " << Vec(point_) << " along " << Vec(direction_) << " at " << speed_
+      os << "line from " << FormatVector(point_) << " along " << FormatVector(direction_) << " at " << speed_
          << " m/s";
       break;
     case Kind::kArc:
-      os << "arc about " << Vec(point_) << " radius " << radius_ << " m at " << speed_ << " m/s";
+      os << "arc about " << FormatVector(point_) << " radius " << radius_ << " m at " << speed_ << " m/s";
       break;
     case Kind::kPoint:
-      os << "point " << Vec(point_);
+      os << "point " << FormatVector(point_);
       break;
   }
   os << ", payload yaw " << yaw_ << " rad";

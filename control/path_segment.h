@@ -18,7 +18,7 @@ struct PathReference {
 /// One segment of the reference path, in F_I (NED):
 /// - Line (Sec. II.D): waypoint p, unit direction n, speed w ≥ 0.
 ///     e_p = (1 − n nᵀ)(x_p − p), v_d = w n, ė_p = (1 − n nᵀ) v_p, v̇_d = 0.
-/// - Arc (Sec. V, docs/equations.md §11, erratum #20): centre x_c, radius R > 0, speed w_c ≥ 0,
+/// - Arc (Sec. V, docs/equations.md §11, erratum 20): centre x_c, radius R > 0, speed w_c ≥ 0,
 ///   horizontal radial direction n_r = ρ_h/‖ρ_h‖ (ρ = x_p − x_c, ρ_h = [ρ_x, ρ_y, 0]),
 ///   tangent n_c = e3 × n_r (counter-clockwise seen from below, i.e. +x → +y),
 ///     e_p = (‖ρ_h‖ − R) n_r + ρ_z e3,  v_d = w_c n_c,

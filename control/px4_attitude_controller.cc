@@ -12,6 +12,8 @@
 
 namespace slung::control {
 
+using math::RotationFromWxyz;
+
 namespace {
 enum Input { kVirtualForce, kYaw, kSampleTime, kQuadQuaternion, kQuadAngularVelocity };
 

@@ -8,6 +8,11 @@
 
 namespace slung::control {
 
+using math::CableKinematics;
+using math::Skew;
+using math::SlungLoadMeasurement;
+using math::Vee;
+
 VirtualControlLaw::VirtualControlLaw(plant::SlungLoadDescription model,
                                      ControlConfiguration configuration, PathFollowingGains gains)
     : model_(std::move(model)), configuration_(std::move(configuration)), gains_(gains) {
@@ -53,7 +58,7 @@ VirtualControlResult VirtualControlLaw::Calc(const SlungLoadMeasurement& m,
                                              const Eigen::Vector3d& delta_R,
                                              const std::vector<Eigen::Vector3d>& delta_perp) const {
   const int n = configuration_.num_quads();
-  if (static_cast<int>(m.r_I_m.size()) != n || static_cast<int>(delta_perp.size()) != n) {
+  if (static_cast<int>(m.cable_tip_I_m.size()) != n || static_cast<int>(delta_perp.size()) != n) {
     throw std::invalid_argument("VirtualControlLaw::Calc: expected " + std::to_string(n) +
                                 " cables and perpendicular estimates");
   }
@@ -77,9 +82,9 @@ VirtualControlResult VirtualControlLaw::Calc(const SlungLoadMeasurement& m,
   Eigen::Vector3d R1 = Eigen::Vector3d::Zero();
   Eigen::Vector3d R2 = Eigen::Vector3d::Zero();
   for (int j = 0; j < n; ++j) {
-    cables.emplace_back(m.r_I_m[j], m.v_I_mps[j], model_.quads[j].cable_length_m);
-    mu[j] = k.k_L_per_s * (m.r_I_m[j] - out.lift.r_d_I_m[j]);
-    const Eigen::Vector3d Bvm = cables[j].B() * (m.v_I_mps[j] + mu[j]);
+    cables.emplace_back(m.cable_tip_I_m[j], m.cable_tip_velocity_I_mps[j], model_.quads[j].cable_length_m);
+    mu[j] = k.k_L_per_s * (m.cable_tip_I_m[j] - out.lift.r_d_I_m[j]);
+    const Eigen::Vector3d Bvm = cables[j].B() * (m.cable_tip_velocity_I_mps[j] + mu[j]);
     R1 += configuration_.a(j) * Bvm;
     R2 += configuration_.a(j) * configuration_.E(j).transpose() * R_PI * Bvm;
   }
@@ -99,7 +104,7 @@ VirtualControlResult VirtualControlLaw::Calc(const SlungLoadMeasurement& m,
     const double m_j = model_.quads[j].mass_kg;
     const double a_j = configuration_.a(j);
     const Eigen::Matrix3d T = Skew(configuration_.t(j));
-    const Eigen::Vector3d Bv = c.B() * m.v_I_mps[j];
+    const Eigen::Vector3d Bv = c.B() * m.cable_tip_velocity_I_mps[j];
     const Eigen::Vector3d d_RTeta = R * (W * T * eta + T * eta_dot);
     const Eigen::Vector3d f_0 =
         -m_j * (zeta_dot + k.k_L_per_s * Bv + c.BdotTimes(mu[j]) - d_RTeta);

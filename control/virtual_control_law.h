@@ -30,7 +30,7 @@ struct VirtualControlResult {
 ///   s_p = e_v + k_v e_p, s_r = ω_p + k_r e_r, μ̂_j = k_L (r_j − r̂_j,d),
 ///   R̂_1 = Σ a_j B_j(v_j + μ̂_j), R̂_2 = Σ a_j E_jᵀ R_PI B_j(v_j + μ̂_j),
 ///   F̂̇_1 = −λ_1 F̂_1 + k_r1 R̂_1, F̂̇_2 = −λ_2 F̂_2 + k_r2 R̂_2,
-///   ζ̂ = k_v e_p + F̂_1 − v_d, ζ̂̇ = k_v ė_p + F̂̇_1 − v̇_d (erratum #15),
+///   ζ̂ = k_v e_p + F̂_1 − v_d, ζ̂̇ = k_v ė_p + F̂̇_1 − v̇_d (erratum 15),
 ///   η̂ = k_r e_r + F̂_2, η̂̇ = k_r ė_r + F̂̇_2,
 ///   f̂_0,j = −m_j[ζ̂̇ + k_L B_j v_j + Ḃ_j μ̂_j − R_IP(ω_p^× t_j^× η̂ + t_j^× η̂̇)],
 ///   f_a,j = −K_0 (v_qj + ζ̂ − R_IP t_j^× η̂ + B_j μ̂_j), v_qj = v_p − R_IP t_j^× ω_p + B_j v_j,
@@ -49,9 +49,10 @@ class VirtualControlLaw {
   const ControlConfiguration& configuration() const { return configuration_; }
   const PathFollowingGains& gains() const { return gains_; }
 
-  VirtualControlResult Calc(const SlungLoadMeasurement& measurement, const PathReference& reference,
-                            const Eigen::Matrix3d& R_IP_d, const Eigen::Vector3d& F1,
-                            const Eigen::Vector3d& F2, const Eigen::Vector3d& delta_T_I_N,
+  VirtualControlResult Calc(const math::SlungLoadMeasurement& measurement,
+                            const PathReference& reference, const Eigen::Matrix3d& R_IP_d,
+                            const Eigen::Vector3d& F1, const Eigen::Vector3d& F2,
+                            const Eigen::Vector3d& delta_T_I_N,
                             const Eigen::Vector3d& delta_R_P_Nm,
                             const std::vector<Eigen::Vector3d>& delta_perp_I_N) const;
 

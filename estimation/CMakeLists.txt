@@ -5,4 +5,4 @@ add_library(slung_estimation
   disturbance_truth.cc
 )
 target_include_directories(slung_estimation PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(slung_estimation PUBLIC slung_control slung_systems slung_plant Eigen3::Eigen)
+target_link_libraries(slung_estimation PUBLIC slung_math slung_systems slung_plant Eigen3::Eigen)

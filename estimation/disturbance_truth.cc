@@ -50,7 +50,7 @@ EffectiveDisturbances DisturbanceTruth::Calc(const plant::SlungLoadDescription& 
   const Eigen::Matrix3d R_PI = R_IP.transpose();
   for (int j = 0; j < description.num_quads(); ++j) {
     const auto& q = description.quads[j];
-    const control::CableKinematics c(r[j], Eigen::Vector2d::Zero(), q.cable_length_m);
+    const math::CableKinematics c(r[j], Eigen::Vector2d::Zero(), q.cable_length_m);
     const Eigen::Vector3d perp = c.P_perp() * delta_quad[j];
     const Eigen::Vector3d par = delta_quad[j] - perp;
     d.delta_perp_I_N.push_back(perp);
@@ -70,7 +70,7 @@ EffectiveDisturbances DisturbanceTruth::CalcFromInputs(const Context& context) c
     r.push_back(tip.segment<2>(2 * j));
     delta_quad.push_back(dq.segment<3>(3 * j));
   }
-  return Calc(description_, control::MatrixFromRowMajor(EvalInput(context, kPayloadRotation), 0),
+  return Calc(description_, math::MatrixFromRowMajor(EvalInput(context, kPayloadRotation), 0),
               r, EvalInput(context, kForce), EvalInput(context, kTorque), delta_quad);
 }
 

@@ -36,7 +36,7 @@ class DisturbanceTruth : public LeafSystem {
 
   static EffectiveDisturbances Calc(const plant::SlungLoadDescription& description,
                                     const Eigen::Matrix3d& R_IP,
-                                    const std::vector<Eigen::Vector2d>& r_I_m,
+                                    const std::vector<Eigen::Vector2d>& cable_tip_I_m,
                                     const Eigen::Vector3d& delta_t_I_N,
                                     const Eigen::Vector3d& delta_r_P_Nm,
                                     const std::vector<Eigen::Vector3d>& delta_quad_I_N);

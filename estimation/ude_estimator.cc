@@ -64,7 +64,7 @@ UdeEstimator::UdeEstimator(std::string name, plant::SlungLoadDescription model,
 
 void UdeEstimator::Update(const Context& context, DiscreteValues* next) const {
   const int n = n_;
-  const control::SlungLoadMeasurement m = control::SlungLoadMeasurement::FromPortValues(
+  const math::SlungLoadMeasurement m = math::SlungLoadMeasurement::FromPortValues(
       Eigen::VectorXd::Zero(3), EvalInput(context, kPayloadVelocity),
       EvalInput(context, kPayloadRotation), EvalInput(context, kPayloadAngularVelocity),
       EvalInput(context, kCableTip), EvalInput(context, kCableTipVelocity));
@@ -73,7 +73,7 @@ void UdeEstimator::Update(const Context& context, DiscreteValues* next) const {
   std::vector<Eigen::Matrix3d> R_Ij;
   std::vector<Eigen::Vector3d> lift, a_s;
   for (int j = 0; j < n; ++j) {
-    R_Ij.push_back(control::RotationFromWxyz(q, 4 * j));
+    R_Ij.push_back(math::RotationFromWxyz(q, 4 * j));
     lift.push_back(-thrust(j) * R_Ij.back().col(2));
   }
   if (config_.use_imu) {

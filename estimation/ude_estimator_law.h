@@ -24,7 +24,7 @@ struct UdeEstimates {
 };
 
 /// The UDE disturbance estimators, Eq. (16)–(17), in the acceleration-free
-/// z-forms of docs/equations.md §6 (errata #5–#8), discretized by forward Euler with step
+/// z-forms of docs/equations.md §6 (errata 5–8), discretized by forward Euler with step
 /// T_s. With p = m_p v_p + Σ m_j v_qj (linear momentum), h = J_p ω_p + Σ m_j
 /// t_j^× R_PI v_qj (angular momentum about the payload CM, F_P), k(x) =
 /// ω_p×J_pω_p + Σ m_j t_j^×(ω_p^× R_PI v_qj), v_qj = v_p + R_IP(ω_p×t_j) + B_j v_j
@@ -36,7 +36,7 @@ struct UdeEstimates {
 ///   z_R += T_s λ_R[k(x) − Δ̂_R − Σ t_j^× R_PI(m_j g_I + f_L,j + Δ̂_⊥j)].
 /// These are exactly Δ̂̇_T = −λ_T(Δ̃_T + ΣΔ̃_⊥j), Δ̂̇_R = −λ_R(Δ̃_R + Σt_j^×R_PIΔ̃_⊥j),
 /// Δ̂̇_j = −κ P⊥j Δ̃_j in continuous time. Initialize() sets z so that all
-/// estimates are 0 at the initial state (erratum #7).
+/// estimates are 0 at the initial state (erratum 7).
 /// IMU alternative (docs/equations.md §6): z_j holds Δ̂_j itself (initially 0) and
 ///   Δ̂_j += T_s κ P⊥j(m_j R_Ij a_s,j − f_L,j − Δ̂_j), a_s,j the specific force in F_j.
 /// The masses, inertia, anchors, cable lengths and g are those of `model`.
@@ -51,24 +51,24 @@ class UdeEstimatorLaw {
   int state_size() const { return 6 + 3 * num_quads(); }
 
   /// z giving zero estimates at `measurement`.
-  Eigen::VectorXd Initialize(const control::SlungLoadMeasurement& measurement) const;
+  Eigen::VectorXd Initialize(const math::SlungLoadMeasurement& measurement) const;
   /// Estimates from z and the measured state (steps 1–3).
   UdeEstimates Estimate(const Eigen::VectorXd& z,
-                        const control::SlungLoadMeasurement& measurement) const;
+                        const math::SlungLoadMeasurement& measurement) const;
   /// z after one step (step 4), given the lift f_L,j (F_I) applied over the
   /// step and, for the IMU form, each quad's attitude R_Ij and specific force
   /// a_s,j (F_j, m/s²); both may be empty otherwise.
-  Eigen::VectorXd Step(const Eigen::VectorXd& z, const control::SlungLoadMeasurement& measurement,
+  Eigen::VectorXd Step(const Eigen::VectorXd& z, const math::SlungLoadMeasurement& measurement,
                        const std::vector<Eigen::Vector3d>& lift_I_N,
                        const std::vector<Eigen::Matrix3d>& R_Ij,
                        const std::vector<Eigen::Vector3d>& specific_force_B_mps2) const;
 
   /// Linear momentum p (F_I) and angular momentum h (F_P) of a state.
-  Eigen::Vector3d LinearMomentum(const control::SlungLoadMeasurement& measurement) const;
-  Eigen::Vector3d AngularMomentum(const control::SlungLoadMeasurement& measurement) const;
+  Eigen::Vector3d LinearMomentum(const math::SlungLoadMeasurement& measurement) const;
+  Eigen::Vector3d AngularMomentum(const math::SlungLoadMeasurement& measurement) const;
 
  private:
-  std::vector<Eigen::Vector3d> QuadVelocities(const control::SlungLoadMeasurement& m) const;
+  std::vector<Eigen::Vector3d> QuadVelocities(const math::SlungLoadMeasurement& m) const;
 
   plant::SlungLoadDescription model_;
   UdeGains gains_;

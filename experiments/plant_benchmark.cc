@@ -23,8 +23,8 @@ void RunRhs(benchmark::State& bench, const std::string& kind) {
   s.p_IP_I_m = {1.0, 2.0, -10.0};
   s.w_IP_P_radps = {u(rng), u(rng), u(rng)};
   for (int j = 0; j < n; ++j) {
-    s.r_I_m[j] = {u(rng), u(rng)};
-    s.v_I_mps[j] = {u(rng), u(rng)};
+    s.cable_tip_I_m[j] = {u(rng), u(rng)};
+    s.cable_tip_velocity_I_mps[j] = {u(rng), u(rng)};
   }
   plant->SetState(context.get(), s);
   const auto& d = plant->description();

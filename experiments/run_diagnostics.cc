@@ -92,7 +92,7 @@ bool RunDiagnostics::Check(const Context& root, std::string* reason) {
         worst_cable = j;
       }
     }
-    ratio = std::max(ratio, s.r_I_m[j].norm() / l);
+    ratio = std::max(ratio, s.cable_tip_I_m[j].norm() / l);
   }
   Update(conditions_[kConstraint].get(), violation > kConstraintTolerance_m, t, violation);
   Update(conditions_[kHorizontal].get(), ratio > kNearHorizontalRatio, t, ratio);

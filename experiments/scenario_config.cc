@@ -220,8 +220,8 @@ ScenarioConfig ParseScenario(const toml::table& table, std::vector<std::string>*
                                            FormatNumber(qd.cable_length_m) +
                                            " m (the cable cannot reach above horizontal)");
     }
-    s.r_I_m.push_back(r);
-    s.v_I_mps.push_back(q.Vector2("initial_cable_tip_velocity_mps", Eigen::Vector2d::Zero()));
+    s.cable_tip_I_m.push_back(r);
+    s.cable_tip_velocity_I_mps.push_back(q.Vector2("initial_cable_tip_velocity_mps", Eigen::Vector2d::Zero()));
     s.q_Ij.push_back(FromEulerZyxDeg(q.Vector3("initial_euler_deg", Eigen::Vector3d::Zero())));
     s.w_Ij_B_radps.push_back(q.Vector3("initial_angular_velocity_radps", Eigen::Vector3d::Zero()));
   }

@@ -5,7 +5,10 @@ add_library(slung_plant
   slung_load_plant_base.cc
   arrowhead_solve.cc
   kane_slung_load_model.cc
+  kane_slung_load_equations.cc
   simbody_slung_load_plant.cc
+  simbody_slung_load_plant_events.cc
+  simbody_slung_load_forces.cc
   sensors/sensor_noise.cc
   sensors/motion_capture.cc
   sensors/imu.cc
@@ -13,7 +16,7 @@ add_library(slung_plant
 )
 target_include_directories(slung_plant PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
   ${CMAKE_CURRENT_SOURCE_DIR}/sensors ${CMAKE_CURRENT_SOURCE_DIR}/actuators)
-target_link_libraries(slung_plant PUBLIC slung_systems Eigen3::Eigen)
+target_link_libraries(slung_plant PUBLIC slung_math slung_systems Eigen3::Eigen)
 # The Simbody plant hides Simbody behind a pimpl, so Simbody stays private.
 target_include_directories(slung_plant PRIVATE ${Simbody_INCLUDE_DIR})
 target_link_libraries(slung_plant PRIVATE ${Simbody_LIBRARIES})

@@ -10,7 +10,7 @@
 
 namespace slung::plant {
 
-/// The paper's reduced model (docs/equations.md §2, Eq. (1)–(6) with errata #1–#4):
+/// The paper's reduced model (docs/equations.md §2, Eq. (1)–(6) with errata 1–4):
 /// a rigid payload and N point-mass quadrotors on inextensible, always-taut
 /// massless cables attached at the quad CM, written in Kane's minimal
 /// coordinates. Every cable is L_j = [r_j; −s_j], s_j = sqrt(l_j² − |r_j|²),

@@ -3,229 +3,22 @@
 #include <algorithm>
 #include <any>
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 
-#include <Simbody.h>
+#include "number_format.h"
+#include "simbody_slung_load_plant_impl.h"
 
 namespace slung::plant {
 
-namespace {
+using simbody_internal::CableSpan;
+using simbody_internal::CalcCableSpan;
+using simbody_internal::ElasticTension;
+using simbody_internal::PackInputs;
+using simbody_internal::ToEigen;
 
-// Relative width of the guards' hysteresis band (see the class comment).
-constexpr double kGuardBand = 1e-9;
-
-SimTK::Vec3 ToVec3(const Eigen::Vector3d& v) { return SimTK::Vec3(v.x(), v.y(), v.z()); }
-Eigen::Vector3d ToEigen(const SimTK::Vec3& v) { return Eigen::Vector3d(v[0], v[1], v[2]); }
-
-Eigen::Matrix3d ToEigen(const SimTK::Rotation& R) {
-  Eigen::Matrix3d M;
-  for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) M(r, c) = R[r][c];
-  }
-  return M;
-}
-
-SimTK::Inertia ToInertia(const Eigen::Matrix3d& J) {
-  return SimTK::Inertia(J(0, 0), J(1, 1), J(2, 2), J(0, 1), J(0, 2), J(1, 2));
-}
-
-std::string Num(double v) {
-  std::ostringstream os;
-  os.precision(10);
-  os << v;
-  return os.str();
-}
-
-// Layout of the input vector stored in the Simbody state:
-// [f_j (N) | τ_j (3N, F_j) | Δ_t (3, F_I) | Δ_r (3, F_P) | Δ_j (3N, F_I)].
-int InputSize(int n) { return 7 * n + 6; }
-
-SimTK::Vector PackInputs(const SlungLoadInput& in, int n) {
-  SimTK::Vector v(InputSize(n), 0.0);
-  for (int j = 0; j < n; ++j) {
-    v[j] = in.thrust_N.at(j);
-    for (int k = 0; k < 3; ++k) {
-      v[n + 3 * j + k] = in.torque_B_Nm.at(j)(k);
-      v[4 * n + 6 + 3 * j + k] = in.quad_disturbance_force_I_N.at(j)(k);
-    }
-  }
-  for (int k = 0; k < 3; ++k) {
-    v[4 * n + k] = in.disturbance_force_I_N(k);
-    v[4 * n + 3 + k] = in.disturbance_torque_P_Nm(k);
-  }
-  return v;
-}
-
-// Thrust, body torques and disturbances, read from the input variable of the state.
-class InputForces : public SimTK::Force::Custom::Implementation {
- public:
-  InputForces(SimTK::Measure_<SimTK::Vector>::Variable inputs, SimTK::MobilizedBody payload,
-              std::vector<SimTK::MobilizedBody> quads)
-      : inputs_(inputs), payload_(payload), quads_(std::move(quads)) {}
-
-  void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
-                 SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector&) const override {
-    const SimTK::Vector& in = inputs_.getValue(state);
-    const int n = static_cast<int>(quads_.size());
-    const SimTK::Rotation& R_IP = payload_.getBodyRotation(state);
-    const SimTK::Vec3 dist_force_I(in[4 * n], in[4 * n + 1], in[4 * n + 2]);
-    const SimTK::Vec3 dist_torque_P(in[4 * n + 3], in[4 * n + 4], in[4 * n + 5]);
-    payload_.applyBodyForce(state, SimTK::SpatialVec(R_IP * dist_torque_P, dist_force_I),
-                            body_forces);
-    for (int j = 0; j < n; ++j) {
-      const SimTK::Rotation& R_Ij = quads_[j].getBodyRotation(state);
-      const SimTK::Vec3 tau_B(in[n + 3 * j], in[n + 3 * j + 1], in[n + 3 * j + 2]);
-      const SimTK::Vec3 dist_I(in[4 * n + 6 + 3 * j], in[4 * n + 7 + 3 * j],
-                               in[4 * n + 8 + 3 * j]);
-      // Lift along body −z: f_L,j = −f_j R_Ij e3.
-      const SimTK::Vec3 lift_I = -in[j] * (R_Ij * SimTK::Vec3(0, 0, 1));
-      quads_[j].applyBodyForce(state, SimTK::SpatialVec(R_Ij * tau_B, lift_I + dist_I),
-                               body_forces);
-    }
-  }
-  SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0.0; }
-
- private:
-  SimTK::Measure_<SimTK::Vector>::Variable inputs_;
-  SimTK::MobilizedBody payload_;
-  std::vector<SimTK::MobilizedBody> quads_;
-};
-
-struct ElasticCable {
-  SimTK::Vec3 anchor_P;
-  SimTK::Vec3 attachment_B;
-  double length_m;
-};
-
-// Distance, rate and tension T = max(0, k(d − l) + c ḋ) (0 for d ≤ l) of one elastic cable.
-struct CableKinematics {
-  SimTK::Vec3 L_I;  // anchor → attachment
-  double d = 0.0;
-  double d_dot = 0.0;
-};
-
-CableKinematics CalcCableKinematics(const SimTK::State& state, const SimTK::MobilizedBody& payload,
-                                    const SimTK::MobilizedBody& quad, const SimTK::Vec3& anchor_P,
-                                    const SimTK::Vec3& attachment_B, bool with_rate) {
-  CableKinematics k;
-  k.L_I = quad.findStationLocationInGround(state, attachment_B) -
-          payload.findStationLocationInGround(state, anchor_P);
-  k.d = k.L_I.norm();
-  if (with_rate && k.d > 0.0) {
-    const SimTK::Vec3 Ldot_I = quad.findStationVelocityInGround(state, attachment_B) -
-                               payload.findStationVelocityInGround(state, anchor_P);
-    k.d_dot = SimTK::dot(k.L_I, Ldot_I) / k.d;
-  }
-  return k;
-}
-
-double ElasticTension(const CableKinematics& k, double length_m, double stiffness,
-                      double damping) {
-  if (k.d <= length_m) return 0.0;
-  return std::max(0.0, stiffness * (k.d - length_m) + damping * k.d_dot);
-}
-
-class ElasticCableForces : public SimTK::Force::Custom::Implementation {
- public:
-  ElasticCableForces(SimTK::MobilizedBody payload, std::vector<SimTK::MobilizedBody> quads,
-                     std::vector<ElasticCable> cables, double stiffness, double damping)
-      : payload_(payload),
-        quads_(std::move(quads)),
-        cables_(std::move(cables)),
-        stiffness_(stiffness),
-        damping_(damping) {}
-
-  void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
-                 SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector&) const override {
-    for (std::size_t j = 0; j < cables_.size(); ++j) {
-      const ElasticCable& c = cables_[j];
-      const CableKinematics k = CalcCableKinematics(state, payload_, quads_[j], c.anchor_P,
-                                                    c.attachment_B, /*with_rate=*/true);
-      const double T = ElasticTension(k, c.length_m, stiffness_, damping_);
-      if (T == 0.0) continue;
-      const SimTK::Vec3 F_I = (T / k.d) * k.L_I;  // pulls the payload anchor toward the quad
-      payload_.applyForceToBodyPoint(state, c.anchor_P, F_I, body_forces);
-      quads_[j].applyForceToBodyPoint(state, c.attachment_B, -F_I, body_forces);
-    }
-  }
-  SimTK::Real calcPotentialEnergy(const SimTK::State& state) const override {
-    double e = 0.0;
-    for (std::size_t j = 0; j < cables_.size(); ++j) {
-      const ElasticCable& c = cables_[j];
-      const CableKinematics k = CalcCableKinematics(state, payload_, quads_[j], c.anchor_P,
-                                                    c.attachment_B, /*with_rate=*/false);
-      if (k.d > c.length_m) e += 0.5 * stiffness_ * (k.d - c.length_m) * (k.d - c.length_m);
-    }
-    return e;
-  }
-
- private:
-  SimTK::MobilizedBody payload_;
-  std::vector<SimTK::MobilizedBody> quads_;
-  std::vector<ElasticCable> cables_;
-  double stiffness_;
-  double damping_;
-};
-
-}  // namespace
-
-struct SimbodySlungLoadPlant::Impl {
-  explicit Impl(const SlungLoadDescription& d)
-      : matter(system),
-        forces(system),
-        inputs(forces, SimTK::Stage::Dynamics, SimTK::Vector(InputSize(d.num_quads()), 0.0)) {
-    const int n = d.num_quads();
-    SimTK::Force::UniformGravity(forces, matter, SimTK::Vec3(0, 0, d.gravity_mps2));
-    const SimTK::Body::Rigid payload_body(SimTK::MassProperties(
-        d.payload_mass_kg, SimTK::Vec3(0), ToInertia(d.payload_inertia_P_kgm2)));
-    payload = SimTK::MobilizedBody::Free(matter.Ground(), SimTK::Transform(), payload_body,
-                                         SimTK::Transform());
-    std::vector<SimTK::MobilizedBody> quad_handles;
-    std::vector<ElasticCable> cables;
-    for (int j = 0; j < n; ++j) {
-      const QuadrotorDescription& q = d.quads[j];
-      const SimTK::Body::Rigid body(
-          SimTK::MassProperties(q.mass_kg, SimTK::Vec3(0), ToInertia(q.inertia_B_kgm2)));
-      quads.push_back(SimTK::MobilizedBody::Free(matter.Ground(), SimTK::Transform(), body,
-                                                 SimTK::Transform()));
-      quad_handles.push_back(quads.back());
-      anchors_P.push_back(ToVec3(q.anchor_P_m));
-      attachments_B.push_back(ToVec3(q.attachment_B_m));
-      cables.push_back({anchors_P.back(), attachments_B.back(), q.cable_length_m});
-      if (d.cable_model == CableModel::kInextensible) {
-        rods.emplace_back(payload, anchors_P.back(), quads.back(), attachments_B.back(),
-                          q.cable_length_m);
-      }
-    }
-    SimTK::Force::Custom(forces, new InputForces(inputs, payload, quad_handles));
-    if (d.cable_model == CableModel::kElastic) {
-      SimTK::Force::Custom(forces, new ElasticCableForces(payload, quad_handles, cables,
-                                                          d.cable_stiffness_N_per_m,
-                                                          d.cable_damping_Ns_per_m));
-    }
-    system.realizeTopology();
-    const SimTK::State& s = system.getDefaultState();
-    nq = s.getNQ();
-    nu = s.getNU();
-  }
-
-  SimTK::MultibodySystem system;
-  SimTK::SimbodyMatterSubsystem matter;
-  SimTK::GeneralForceSubsystem forces;
-  SimTK::Measure_<SimTK::Vector>::Variable inputs;
-  SimTK::MobilizedBody::Free payload;
-  std::vector<SimTK::MobilizedBody::Free> quads;
-  std::vector<SimTK::Constraint::Rod> rods;  // empty for kElastic
-  std::vector<SimTK::Vec3> anchors_P;
-  std::vector<SimTK::Vec3> attachments_B;
-  int nq = 0;
-  int nu = 0;
-};
-
-struct SimbodySlungLoadPlant::Scratch {
-  SimTK::State state;
-};
+// =============================================================================
+// Construction and the Simbody scratch state
+// =============================================================================
 
 SimbodySlungLoadPlant::SimbodySlungLoadPlant(std::string name, SlungLoadDescription description)
     : SlungLoadPlantBase(std::move(name), std::move(description)),
@@ -234,33 +27,7 @@ SimbodySlungLoadPlant::SimbodySlungLoadPlant(std::string name, SlungLoadDescript
   DeclareContinuousState(Eigen::VectorXd::Zero(impl_->nq + impl_->nu));
   if (this->description().cable_model != CableModel::kInextensible) return;
   DeclareDiscreteState(Eigen::VectorXd::Ones(n));
-  double weight_N = this->description().payload_mass_kg;
-  for (const auto& q : this->description().quads) weight_N += q.mass_kg;
-  weight_N *= this->description().gravity_mps2;
-  const double tension_band_N = kGuardBand * weight_N;
-  for (int j = 0; j < n; ++j) {
-    const std::string cable = "cable " + std::to_string(j + 1);
-    WitnessFunction slack;
-    slack.description = cable + " goes slack (tension reaches 0)";
-    slack.direction = WitnessDirection::kPositiveThenNonPositive;
-    slack.guard = [this, j, tension_band_N](const Context& c) {
-      if (c.get_discrete_state(kCableModeGroup)(j) < 0.5) return 1.0;
-      return CalcRawTension(c, j) + tension_band_N;
-    };
-    slack.handler = [this, j](Context* c) { HandleSlack(c, j); };
-    DeclareWitnessFunction(std::move(slack));
-
-    WitnessFunction taut;
-    taut.description = cable + " becomes taut (distance reaches l_j)";
-    taut.direction = WitnessDirection::kPositiveThenNonPositive;
-    const double length_band_m = kGuardBand * this->description().quads[j].cable_length_m;
-    taut.guard = [this, j, length_band_m](const Context& c) {
-      if (c.get_discrete_state(kCableModeGroup)(j) > 0.5) return 1.0;
-      return this->description().quads[j].cable_length_m + length_band_m - CableDistance(c, j);
-    };
-    taut.handler = [this, j](Context* c) { HandleTaut(c, j); };
-    DeclareWitnessFunction(std::move(taut));
-  }
+  DeclareCableWitnesses();
 }
 
 SimbodySlungLoadPlant::~SimbodySlungLoadPlant() = default;
@@ -326,6 +93,10 @@ void SimbodySlungLoadPlant::WriteBack(const Scratch& scratch, Context* context) 
   for (int i = 0; i < impl_->nu; ++i) x(impl_->nq + i) = u[i];
 }
 
+// =============================================================================
+// State
+// =============================================================================
+
 SlungLoadState SimbodySlungLoadPlant::GetState(const Context& context) const {
   const int n = num_quads();
   SimTK::State& st = Prepare(context, nullptr).state;
@@ -347,8 +118,8 @@ SlungLoadState SimbodySlungLoadPlant::GetState(const Context& context) const {
                             m.payload.findStationLocationInGround(st, m.anchors_P[j]);
     const SimTK::Vec3 Ldot_I = quad.findStationVelocityInGround(st, m.attachments_B[j]) -
                                m.payload.findStationVelocityInGround(st, m.anchors_P[j]);
-    s.r_I_m[j] = Eigen::Vector2d(L_I[0], L_I[1]);
-    s.v_I_mps[j] = Eigen::Vector2d(Ldot_I[0], Ldot_I[1]);
+    s.cable_tip_I_m[j] = Eigen::Vector2d(L_I[0], L_I[1]);
+    s.cable_tip_velocity_I_mps[j] = Eigen::Vector2d(Ldot_I[0], Ldot_I[1]);
     s.q_Ij[j] = quaternion(quad);
     s.w_Ij_B_radps[j] = ToEigen(~quad.getBodyRotation(st) * quad.getBodyAngularVelocity(st));
   }
@@ -364,16 +135,16 @@ void SimbodySlungLoadPlant::SetState(Context* context, const SlungLoadState& sta
                                   " quadrotors: give one per quadrotor");
     }
   };
-  check_size("r_I_m", state.r_I_m.size());
-  check_size("v_I_mps", state.v_I_mps.size());
+  check_size("cable_tip_I_m", state.cable_tip_I_m.size());
+  check_size("cable_tip_velocity_I_mps", state.cable_tip_velocity_I_mps.size());
   check_size("q_Ij", state.q_Ij.size());
   check_size("w_Ij_B_radps", state.w_Ij_B_radps.size());
   for (int j = 0; j < n; ++j) {
     const double l = description().quads[j].cable_length_m;
-    const double r = state.r_I_m[j].norm();
+    const double r = state.cable_tip_I_m[j].norm();
     if (!(r < l)) {
-      throw std::invalid_argument("SlungLoadState.r_I_m for cable " + std::to_string(j + 1) +
-                                  ": |r_j| = " + Num(r) + " m >= cable length l_j = " + Num(l) +
+      throw std::invalid_argument("SlungLoadState.cable_tip_I_m for cable " + std::to_string(j + 1) +
+                                  ": |r_j| = " + FormatNumber(r) + " m >= cable length l_j = " + FormatNumber(l) +
                                   " m; give |r_j| < l_j (cable above the horizontal)");
     }
   }
@@ -398,6 +169,10 @@ void SimbodySlungLoadPlant::SetState(Context* context, const SlungLoadState& sta
   }
   WriteBack(GetScratch(*context), context);
 }
+
+// =============================================================================
+// Dynamics
+// =============================================================================
 
 SlungLoadAcceleration SimbodySlungLoadPlant::CalcAcceleration(const Context& context,
                                                               const SlungLoadInput& input) const {
@@ -433,8 +208,8 @@ SlungLoadAcceleration SimbodySlungLoadPlant::CalcAcceleration(const Context& con
       const SimTK::Constraint::Rod& rod = m.rods[j];
       a.tension_N[j] = rod.isDisabled(st) ? 0.0 : std::max(0.0, rod.getRodTension(st));
     } else {
-      const CableKinematics k = CalcCableKinematics(st, m.payload, quad, m.anchors_P[j],
-                                                    m.attachments_B[j], /*with_rate=*/true);
+      const CableSpan k = CalcCableSpan(st, m.payload, quad, m.anchors_P[j], m.attachments_B[j],
+                                        /*with_rate=*/true);
       a.tension_N[j] = ElasticTension(k, description().quads[j].cable_length_m,
                                       description().cable_stiffness_N_per_m,
                                       description().cable_damping_Ns_per_m);
@@ -507,14 +282,9 @@ bool SimbodySlungLoadPlant::ProjectState(Context* context, double tolerance,
   return true;
 }
 
-double SimbodySlungLoadPlant::CalcRawTension(const Context& context, int j) const {
-  const SlungLoadInput input = EvalInputs(context);
-  SimTK::State& st = Prepare(context, &input).state;
-  const SimTK::Constraint::Rod& rod = impl_->rods.at(j);
-  if (rod.isDisabled(st)) return 0.0;
-  impl_->system.realize(st, SimTK::Stage::Acceleration);
-  return rod.getRodTension(st);
-}
+// =============================================================================
+// Cable and body queries
+// =============================================================================
 
 std::vector<double> SimbodySlungLoadPlant::CalcSignedTension(const Context& context,
                                                              const SlungLoadInput& input) const {
@@ -534,16 +304,16 @@ std::vector<double> SimbodySlungLoadPlant::CalcSignedTension(const Context& cont
 double SimbodySlungLoadPlant::CableDistance(const Context& context, int j) const {
   SimTK::State& st = Prepare(context, nullptr).state;
   impl_->system.realize(st, SimTK::Stage::Position);
-  return CalcCableKinematics(st, impl_->payload, impl_->quads.at(j), impl_->anchors_P[j],
-                             impl_->attachments_B[j], /*with_rate=*/false)
+  return CalcCableSpan(st, impl_->payload, impl_->quads.at(j), impl_->anchors_P[j],
+                       impl_->attachments_B[j], /*with_rate=*/false)
       .d;
 }
 
 double SimbodySlungLoadPlant::CableDistanceRate(const Context& context, int j) const {
   SimTK::State& st = Prepare(context, nullptr).state;
   impl_->system.realize(st, SimTK::Stage::Velocity);
-  return CalcCableKinematics(st, impl_->payload, impl_->quads.at(j), impl_->anchors_P[j],
-                             impl_->attachments_B[j], /*with_rate=*/true)
+  return CalcCableSpan(st, impl_->payload, impl_->quads.at(j), impl_->anchors_P[j],
+                       impl_->attachments_B[j], /*with_rate=*/true)
       .d_dot;
 }
 
@@ -558,7 +328,7 @@ Eigen::Vector3d SimbodySlungLoadPlant::CalcLinearMomentum(const Context& context
   return p;
 }
 
-double SimbodySlungLoadPlant::CalcTotalEnergy(const Context& context) const {
+double SimbodySlungLoadPlant::CalcEnergy(const Context& context) const {
   SimTK::State& st = Prepare(context, nullptr).state;
   // Force elements report their potential energy at Stage::Dynamics.
   impl_->system.realize(st, SimTK::Stage::Dynamics);
@@ -566,88 +336,16 @@ double SimbodySlungLoadPlant::CalcTotalEnergy(const Context& context) const {
   return impl_->system.calcEnergy(st);
 }
 
-void SimbodySlungLoadPlant::CalcQuadrotorKinematics(const Context& context, int j,
-                                                    Eigen::Vector3d* p_IJ_I_m,
-                                                    Eigen::Vector3d* v_IJ_I_mps) const {
+void SimbodySlungLoadPlant::CalcQuadKinematics(const Context& context,
+                                               std::vector<Eigen::Vector3d>* p_Ij_I_m,
+                                               std::vector<Eigen::Vector3d>* v_Ij_I_mps) const {
   SimTK::State& st = Prepare(context, nullptr).state;
   impl_->system.realize(st, SimTK::Stage::Velocity);
-  *p_IJ_I_m = ToEigen(impl_->quads.at(j).getBodyOriginLocation(st));
-  *v_IJ_I_mps = ToEigen(impl_->quads.at(j).getBodyOriginVelocity(st));
-}
-
-void SimbodySlungLoadPlant::PlaceQuadrotorWithSlackCable(Context* context, int j,
-                                                         const Eigen::Vector3d& p_IJ_I_m,
-                                                         const Eigen::Vector3d& v_IJ_I_mps) const {
-  if (j < 0 || j >= num_quads()) {
-    throw std::invalid_argument("PlaceQuadrotorWithSlackCable: quadrotor index j = " +
-                                std::to_string(j) + " is out of range; give 0 <= j < " +
-                                std::to_string(num_quads()));
-  }
-  const Impl& m = *impl_;
-  {
-    SimTK::State& st = Prepare(*context, nullptr).state;
-    m.system.realize(st, SimTK::Stage::Position);
-    const SimTK::Vec3 attach_I =
-        ToVec3(p_IJ_I_m) + m.quads[j].getBodyRotation(st) * m.attachments_B[j];
-    const double d = (attach_I - m.payload.findStationLocationInGround(st, m.anchors_P[j])).norm();
-    const double l = description().quads[j].cable_length_m;
-    if (!(d < l)) {
-      throw std::invalid_argument("PlaceQuadrotorWithSlackCable: cable " + std::to_string(j + 1) +
-                                  " would span " + Num(d) + " m >= its length l_j = " + Num(l) +
-                                  " m; place the quadrotor closer to its anchor");
-    }
-  }
-  if (description().cable_model == CableModel::kInextensible) {
-    context->get_mutable_discrete_state(kCableModeGroup)(j) = 0.0;
-  }
-  Scratch& scratch = Prepare(*context, nullptr);
-  m.quads[j].setQToFitTranslation(scratch.state, ToVec3(p_IJ_I_m));
-  m.quads[j].setUToFitLinearVelocity(scratch.state, ToVec3(v_IJ_I_mps));
-  WriteBack(scratch, context);
-}
-
-void SimbodySlungLoadPlant::HandleSlack(Context* context, int j) const {
-  context->get_mutable_discrete_state(kCableModeGroup)(j) = 0.0;
-}
-
-void SimbodySlungLoadPlant::HandleTaut(Context* context, int j) const {
-  context->get_mutable_discrete_state(kCableModeGroup)(j) = 1.0;
-  Scratch& scratch = Prepare(*context, nullptr);
-  SimTK::State& st = scratch.state;
-  const Impl& m = *impl_;
-  // The root finder stops within its tolerance of d = l: put the rod on length first.
-  SimTK::ProjectOptions options(1e-12);
-  options.setOption(SimTK::ProjectOptions::DontThrow);
-  SimTK::ProjectResults results;
-  SimTK::Vector no_error_estimate;
-  m.system.realize(st, SimTK::Stage::Position);
-  m.system.projectQ(st, no_error_estimate, options, results);
-  m.system.realize(st, SimTK::Stage::Velocity);
-  // Perfectly inelastic re-tension: Δu = M⁻¹Gᵀλ with (GM⁻¹Gᵀ)λ = −G u, i.e. the
-  // velocity change of least kinetic energy that satisfies every active rod.
-  const SimTK::Vector delta_v = -st.getUErr();
-  SimTK::Vector impulse, f, du;
-  m.matter.solveForConstraintImpulses(st, delta_v, impulse);
-  m.matter.multiplyByGTranspose(st, impulse, f);
-  m.matter.multiplyByMInv(st, f, du);
-  st.updU() += du;
-  m.system.realize(st, SimTK::Stage::Velocity);
-  m.system.projectU(st, no_error_estimate, options, results);
-  WriteBack(scratch, context);
-  // A rod in compression right after the impulse means the cable only touched:
-  // the bodies now separate along it, so it stays slack.
-  if (CalcRawTension(*context, j) <= 0.0) {
-    context->get_mutable_discrete_state(kCableModeGroup)(j) = 0.0;
-  }
-}
-
-void SimbodySlungLoadPlant::CalcQuadKinematics(const Context& context,
-                                               std::vector<Eigen::Vector3d>* p_I_m,
-                                               std::vector<Eigen::Vector3d>* v_I_mps) const {
-  p_I_m->resize(num_quads());
-  v_I_mps->resize(num_quads());
+  p_Ij_I_m->resize(num_quads());
+  v_Ij_I_mps->resize(num_quads());
   for (int j = 0; j < num_quads(); ++j) {
-    CalcQuadrotorKinematics(context, j, &(*p_I_m)[j], &(*v_I_mps)[j]);
+    (*p_Ij_I_m)[j] = ToEigen(impl_->quads[j].getBodyOriginLocation(st));
+    (*v_Ij_I_mps)[j] = ToEigen(impl_->quads[j].getBodyOriginVelocity(st));
   }
 }
 

@@ -77,11 +77,15 @@ class SimbodySlungLoadPlant final : public SlungLoadPlantBase {
                                          const SlungLoadInput& input) const override;
   std::vector<bool> CableTaut(const Context& context) const override;
   double CalcElasticEnergy(const Context& context) const override;
-  /// Exact for slack and stretched cables (reads the Simbody bodies).
+  /// Quad CM positions (m, F_I) and velocities (m/s, F_I) from the Simbody
+  /// bodies, exact also for slack and stretched cables.
   using SlungLoadPlantBase::CalcQuadKinematics;
-  void CalcQuadKinematics(const Context& context, std::vector<Eigen::Vector3d>* p_I_m,
-                          std::vector<Eigen::Vector3d>* v_I_mps) const override;
-  double CalcEnergy(const Context& context) const override { return CalcTotalEnergy(context); }
+  void CalcQuadKinematics(const Context& context, std::vector<Eigen::Vector3d>* p_Ij_I_m,
+                          std::vector<Eigen::Vector3d>* v_Ij_I_mps) const override;
+  /// Kinetic + gravitational (−g Σ m z) + elastic cable energy, J, from the
+  /// Simbody bodies themselves, so exact also for slack and stretched cables
+  /// (the base's CalcMechanicalEnergy(GetState) assumes ‖L_j‖ = l_j).
+  double CalcEnergy(const Context& context) const override;
 
   bool has_state_projection() const override { return true; }
   /// Simbody's projectQ then projectU (quaternion norms and active rods) to
@@ -100,6 +104,7 @@ class SimbodySlungLoadPlant final : public SlungLoadPlantBase {
   /// Per cable, the rod tension without clamping (kInextensible: Simbody's rod
   /// tension, negative in compression; 0 while slack), as the Kane model's
   /// CalcSignedTension. kElastic: the (never negative) spring-damper tension.
+  /// The slack witness and the re-tension handler read it too.
   std::vector<double> CalcSignedTension(const Context& context, const SlungLoadInput& input) const;
 
   /// Anchor-to-attachment distance ‖L_j‖ (m) and its rate (m/s) at the context's state.
@@ -108,14 +113,6 @@ class SimbodySlungLoadPlant final : public SlungLoadPlantBase {
 
   /// Total linear momentum Σ m v_CM (N·s, F_I) at the context's state.
   Eigen::Vector3d CalcLinearMomentum(const Context& context) const;
-  /// Kinetic + gravitational (−g Σ m z) + elastic cable energy, J, from the
-  /// Simbody bodies themselves. Unlike the base `energy` output (built from
-  /// GetState, which assumes ‖L_j‖ = l_j) it is exact for slack and stretched cables.
-  double CalcTotalEnergy(const Context& context) const;
-  /// Quad j's CM position (m, F_I) and velocity (m/s, F_I) from the Simbody
-  /// bodies (exact also for slack or stretched cables).
-  void CalcQuadrotorKinematics(const Context& context, int j, Eigen::Vector3d* p_IJ_I_m,
-                               Eigen::Vector3d* v_IJ_I_mps) const;
 
   /// Index of the cable-mode discrete state group (kInextensible only).
   static constexpr int kCableModeGroup = 0;
@@ -133,8 +130,8 @@ class SimbodySlungLoadPlant final : public SlungLoadPlantBase {
   Scratch& Prepare(const Context& context, const SlungLoadInput* input) const;
   /// Writes the scratch state's q, u into the context's continuous state.
   void WriteBack(const Scratch& scratch, Context* context) const;
-  /// Signed rod tension of cable j (may be < 0 in compression; 0 when slack).
-  double CalcRawTension(const Context& context, int j) const;
+  /// The slack and taut witness functions of every cable (kInextensible).
+  void DeclareCableWitnesses();
   void HandleSlack(Context* context, int j) const;
   void HandleTaut(Context* context, int j) const;
 

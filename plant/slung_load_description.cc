@@ -84,8 +84,8 @@ SlungLoadDescription Table1Description() {
 
 SlungLoadState SlungLoadState::AtRest(int n) {
   SlungLoadState s;
-  s.r_I_m.assign(n, Eigen::Vector2d::Zero());
-  s.v_I_mps.assign(n, Eigen::Vector2d::Zero());
+  s.cable_tip_I_m.assign(n, Eigen::Vector2d::Zero());
+  s.cable_tip_velocity_I_mps.assign(n, Eigen::Vector2d::Zero());
   s.q_Ij.assign(n, Eigen::Quaterniond::Identity());
   s.w_Ij_B_radps.assign(n, Eigen::Vector3d::Zero());
   return s;

@@ -56,8 +56,8 @@ struct SlungLoadState {
   Eigen::Quaterniond q_IP = Eigen::Quaterniond::Identity();      ///< R_IP (F_P → F_I).
   Eigen::Vector3d v_IP_I_mps = Eigen::Vector3d::Zero();          ///< v_p in F_I.
   Eigen::Vector3d w_IP_P_radps = Eigen::Vector3d::Zero();        ///< ω_p in F_P.
-  std::vector<Eigen::Vector2d> r_I_m;                            ///< r_j.
-  std::vector<Eigen::Vector2d> v_I_mps;                          ///< v_j = ṙ_j.
+  std::vector<Eigen::Vector2d> cable_tip_I_m;                    ///< r_j, m, F_I x,y.
+  std::vector<Eigen::Vector2d> cable_tip_velocity_I_mps;         ///< v_j = ṙ_j, m/s, F_I x,y.
   std::vector<Eigen::Quaterniond> q_Ij;                          ///< R_Ij (F_j → F_I).
   std::vector<Eigen::Vector3d> w_Ij_B_radps;                     ///< ω_j in F_j.
 

@@ -5,8 +5,9 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "cable_kinematics.h"
 #include "slung_load_signals.h"
-#include "text_format.h"
+#include "so3.h"
 
 namespace slung::plant {
 
@@ -63,9 +64,7 @@ SlungLoadPlantBase::SlungLoadPlantBase(std::string name, SlungLoadDescription de
       [this](const Context& c, Eigen::VectorXd* y) {
         const Eigen::Matrix3d R = GetState(c).q_IP.normalized().toRotationMatrix();
         const double rad2deg = 180.0 / M_PI;
-        *y << std::atan2(R(2, 1), R(2, 2)) * rad2deg,
-            std::asin(std::clamp(-R(2, 0), -1.0, 1.0)) * rad2deg,
-            std::atan2(R(1, 0), R(0, 0)) * rad2deg;
+        *y = math::EulerZYX(R) * rad2deg;
       },
       F::kStateOnly);
   DeclareOutputPort(
@@ -108,14 +107,14 @@ SlungLoadPlantBase::SlungLoadPlantBase(std::string name, SlungLoadDescription de
       "cable_tip", signals::CableTip(n),
       [this, n](const Context& c, Eigen::VectorXd* y) {
         const SlungLoadState s = GetState(c);
-        for (int j = 0; j < n; ++j) y->segment<2>(2 * j) = s.r_I_m[j];
+        for (int j = 0; j < n; ++j) y->segment<2>(2 * j) = s.cable_tip_I_m[j];
       },
       F::kStateOnly);
   DeclareOutputPort(
       "cable_tip_velocity", signals::CableTipVelocity(n),
       [this, n](const Context& c, Eigen::VectorXd* y) {
         const SlungLoadState s = GetState(c);
-        for (int j = 0; j < n; ++j) y->segment<2>(2 * j) = s.v_I_mps[j];
+        for (int j = 0; j < n; ++j) y->segment<2>(2 * j) = s.cable_tip_velocity_I_mps[j];
       },
       F::kStateOnly);
   DeclareOutputPort(
@@ -216,26 +215,6 @@ const SlungLoadAcceleration& SlungLoadPlantBase::EvalAcceleration(const Context&
   return memo.value;
 }
 
-Eigen::Vector3d SlungLoadPlantBase::CableVector(const SlungLoadState& s, int j) const {
-  const double l = description_.quads[j].cable_length_m;
-  const Eigen::Vector2d& r = s.r_I_m[j];
-  const double s2 = l * l - r.squaredNorm();
-  if (!(s2 > 0.0)) {
-    throw std::domain_error("cable " + std::to_string(j + 1) + ": |r_j| = " +
-                            FormatNumber(r.norm()) + " m reaches the cable length l_j = " +
-                            FormatNumber(l) + " m (cable horizontal); the state is invalid");
-  }
-  return Eigen::Vector3d(r.x(), r.y(), -std::sqrt(s2));
-}
-
-Eigen::Vector3d SlungLoadPlantBase::CableVectorRate(const SlungLoadState& s, int j) const {
-  const Eigen::Vector3d L = CableVector(s, j);
-  const Eigen::Vector2d& r = s.r_I_m[j];
-  const Eigen::Vector2d& v = s.v_I_mps[j];
-  // L̇ = B_j v_j with B_j = [1; rᵀ/s], s = −L_z.
-  return Eigen::Vector3d(v.x(), v.y(), r.dot(v) / (-L.z()));
-}
-
 void SlungLoadPlantBase::CalcQuadKinematics(const SlungLoadState& s,
                                             std::vector<Eigen::Vector3d>* p_I_m,
                                             std::vector<Eigen::Vector3d>* v_I_mps) const {
@@ -250,8 +229,11 @@ void SlungLoadPlantBase::CalcQuadKinematics(const SlungLoadState& s,
     const Eigen::Vector3d t_I = R_IP * q.anchor_P_m;
     const Eigen::Vector3d d_I = R_Ij * q.attachment_B_m;
     const Eigen::Vector3d wj_I = R_Ij * s.w_Ij_B_radps[j];
-    (*p_I_m)[j] = s.p_IP_I_m + t_I + CableVector(s, j) - d_I;
-    (*v_I_mps)[j] = s.v_IP_I_mps + w_I.cross(t_I) + CableVectorRate(s, j) - wj_I.cross(d_I);
+    const math::TautCable cable = math::CalcTautCable(s.cable_tip_I_m[j], q.cable_length_m, j + 1);
+    const Eigen::Vector3d Ldot_I = math::CableVectorRate(
+        s.cable_tip_I_m[j], s.cable_tip_velocity_I_mps[j], cable.s_m);
+    (*p_I_m)[j] = s.p_IP_I_m + t_I + cable.L_I_m - d_I;
+    (*v_I_mps)[j] = s.v_IP_I_mps + w_I.cross(t_I) + Ldot_I - wj_I.cross(d_I);
   }
 }
 

@@ -70,9 +70,6 @@ class SlungLoadPlantBase : public LeafSystem {
   /// Quad CM positions and velocities in F_I implied by a state.
   void CalcQuadKinematics(const SlungLoadState& state, std::vector<Eigen::Vector3d>* p_I_m,
                           std::vector<Eigen::Vector3d>* v_I_mps) const;
-  /// Cable vector L_j = [r_j; −sqrt(l² − |r_j|²)] and its rate, F_I.
-  Eigen::Vector3d CableVector(const SlungLoadState& state, int j) const;
-  Eigen::Vector3d CableVectorRate(const SlungLoadState& state, int j) const;
 
  protected:
   /// Scratch slots 1 and 2 of the context are used by this base class;

@@ -9,7 +9,7 @@ add_library(slung_systems
   simulator.cc
 )
 target_include_directories(slung_systems PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(slung_systems PUBLIC Eigen3::Eigen PRIVATE slung_sundials)
+target_link_libraries(slung_systems PUBLIC slung_math Eigen3::Eigen PRIVATE slung_sundials)
 
 add_subdirectory(primitives)
 add_subdirectory(hdf5)

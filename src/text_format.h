@@ -1,24 +1,12 @@
 #pragma once
 
-#include <sstream>
 #include <string>
 
-#include <Eigen/Core>
+// Text for messages and command lines. FormatNumber and FormatVector (numbers
+// in messages) live in the math layer's number_format.h, included here.
+#include "number_format.h"
 
 namespace slung {
-
-/// A number for error messages: up to 10 significant digits ("0.98", "1e-300").
-inline std::string FormatNumber(double value) {
-  std::ostringstream os;
-  os.precision(10);
-  os << value;
-  return os.str();
-}
-
-/// A 3-vector for error messages: "[x, y, z]".
-inline std::string FormatVector(const Eigen::Vector3d& v) {
-  return "[" + FormatNumber(v.x()) + ", " + FormatNumber(v.y()) + ", " + FormatNumber(v.z()) + "]";
-}
 
 /// `arg` quoted for a POSIX shell: unchanged when it holds only safe
 /// characters, else in single quotes (an embedded ' becomes '\'').

@@ -1,3 +1,4 @@
+add_subdirectory(math)
 add_subdirectory(framework)
 add_subdirectory(plant)
 add_subdirectory(control)

@@ -14,6 +14,8 @@
 
 namespace slung::control::stability {
 
+using math::Skew;
+
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();

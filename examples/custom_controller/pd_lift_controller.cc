@@ -39,7 +39,7 @@ std::vector<slung::SignalInfo> OutputInfos(int n) {
 
 PdLiftCommand CalcPdLift(const slung::control::ControlConfiguration& configuration,
                          const slung::plant::SlungLoadDescription& model, const PdLiftGains& gains,
-                         const slung::control::SlungLoadMeasurement& m,
+                         const slung::math::SlungLoadMeasurement& m,
                          const slung::control::PathReference& reference,
                          const Eigen::Matrix3d& R_IP_d) {
   const int n = model.num_quads();
@@ -57,8 +57,8 @@ PdLiftCommand CalcPdLift(const slung::control::ControlConfiguration& configurati
   for (int j = 0; j < n; ++j) {
     const double m_j = model.quads[j].mass_kg;
     Eigen::Vector3d f = m_j * (out.a_d_I_mps2 - g_I) + out.lift.f_d_I_N[j];
-    f.head<2>() -= m_j * (gains.k_tip_per_s2 * (m.r_I_m[j] - out.lift.r_d_I_m[j]) +
-                          gains.k_tip_rate_per_s * m.v_I_mps[j]);
+    f.head<2>() -= m_j * (gains.k_tip_per_s2 * (m.cable_tip_I_m[j] - out.lift.r_d_I_m[j]) +
+                          gains.k_tip_rate_per_s * m.cable_tip_velocity_I_mps[j]);
     out.f_v_I_N.push_back(f);
   }
   return out;
@@ -113,7 +113,7 @@ PdLiftController::PdLiftController(std::string name, slung::plant::SlungLoadDesc
 }
 
 void PdLiftController::Update(const slung::Context& context, slung::DiscreteValues* next) const {
-  const auto m = slung::control::SlungLoadMeasurement::FromPortValues(
+  const auto m = slung::math::SlungLoadMeasurement::FromPortValues(
       EvalInput(context, kPosition), EvalInput(context, kVelocity), EvalInput(context, kRotation),
       EvalInput(context, kAngularVelocity), EvalInput(context, kCableTip),
       EvalInput(context, kCableTipVelocity));

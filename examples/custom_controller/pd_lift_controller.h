@@ -8,7 +8,7 @@
 #include "slung/control/control_configuration.h"
 #include "slung/control/equilibrium_lift.h"
 #include "slung/control/path.h"
-#include "slung/control/slung_load_measurement.h"
+#include "slung/math/slung_load_measurement.h"
 #include "slung/plant/slung_load_description.h"
 #include "slung/systems/leaf_system.h"
 
@@ -46,7 +46,7 @@ struct PdLiftCommand {
 /// estimate: a constant disturbance F leaves a position offset F/(m_p k_p).
 PdLiftCommand CalcPdLift(const slung::control::ControlConfiguration& configuration,
                          const slung::plant::SlungLoadDescription& model, const PdLiftGains& gains,
-                         const slung::control::SlungLoadMeasurement& measurement,
+                         const slung::math::SlungLoadMeasurement& measurement,
                          const slung::control::PathReference& reference,
                          const Eigen::Matrix3d& R_IP_d);
 

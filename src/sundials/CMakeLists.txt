@@ -32,7 +32,7 @@ target_include_directories(slung_sundials
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
   PRIVATE ${SLUNG_SUNDIALS_INCLUDE_DIR}
 )
-# text_format.h (messages) is header-only and needs Eigen's headers.
-target_include_directories(slung_sundials PRIVATE ${PROJECT_SOURCE_DIR}/src)
+# text_format.h and number_format.h (messages) are header-only and need Eigen's headers.
+target_include_directories(slung_sundials PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/src/math)
 target_link_libraries(slung_sundials PRIVATE ${_slung_sundials_archive_paths} Eigen3::Eigen m)
 target_link_options(slung_sundials PRIVATE "LINKER:--exclude-libs,ALL" "LINKER:--no-undefined")

@@ -11,6 +11,10 @@
 #include "so3.h"
 
 namespace slung::control {
+
+using math::LogSO3;
+using math::RotationZYX;
+using math::YawZYX;
 namespace {
 
 constexpr double kMaxTilt = 60.0 * M_PI / 180.0;

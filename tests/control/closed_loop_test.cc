@@ -15,6 +15,8 @@
 #include "ude_estimator.h"
 
 namespace slung::control {
+
+using math::RotationZYX;
 namespace {
 
 // Wires a plant → UdeEstimator → PathFollowingController → AttitudeTracker → plant with

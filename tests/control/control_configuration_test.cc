@@ -11,6 +11,8 @@
 #include "so3.h"
 
 namespace slung::control {
+
+using math::Skew;
 namespace {
 
 std::vector<Eigen::Vector3d> Table1Anchors() {

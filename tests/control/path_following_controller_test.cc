@@ -5,6 +5,10 @@
 #include "so3.h"
 
 namespace slung::control {
+
+using math::MatrixToRowMajor;
+using math::RotationZYX;
+using math::SlungLoadMeasurement;
 namespace {
 
 // Fixes the controller's measurement inputs from a SlungLoadMeasurement and the estimates.
@@ -14,8 +18,8 @@ void FixInputs(const PathFollowingController& c, Context* context, const SlungLo
   Eigen::VectorXd R(9), r(2 * n), v(2 * n);
   MatrixToRowMajor(m.R_IP, &R, 0);
   for (int j = 0; j < n; ++j) {
-    r.segment<2>(2 * j) = m.r_I_m[j];
-    v.segment<2>(2 * j) = m.v_I_mps[j];
+    r.segment<2>(2 * j) = m.cable_tip_I_m[j];
+    v.segment<2>(2 * j) = m.cable_tip_velocity_I_mps[j];
   }
   c.GetInputPort("payload_position").FixValue(context, m.p_IP_I_m);
   c.GetInputPort("payload_velocity").FixValue(context, m.v_IP_I_mps);
@@ -40,8 +44,8 @@ SlungLoadMeasurement Swinging() {
   m.v_IP_I_mps = Eigen::Vector3d(2.5, 0.3, -0.1);
   m.R_IP = RotationZYX(0.05, 0.02, 10.0 * M_PI / 180);
   m.w_IP_P_radps = Eigen::Vector3d(0.1, -0.05, 0.02);
-  m.r_I_m = {{0.1, 0.0}, {-0.05, 0.08}, {0.0, -0.1}};
-  m.v_I_mps = {{0.2, -0.1}, {0.0, 0.15}, {-0.1, 0.05}};
+  m.cable_tip_I_m = {{0.1, 0.0}, {-0.05, 0.08}, {0.0, -0.1}};
+  m.cable_tip_velocity_I_mps = {{0.2, -0.1}, {0.0, 0.15}, {-0.1, 0.05}};
   return m;
 }
 

@@ -8,6 +8,9 @@
 #include "so3.h"
 
 namespace slung::control {
+
+using math::RotationZYX;
+using math::SlungLoadMeasurement;
 namespace {
 
 std::vector<Eigen::Vector3d> Anchors(const plant::SlungLoadDescription& d) {
@@ -70,8 +73,8 @@ SlungLoadMeasurement EquilibriumMeasurement(const EquilibriumLift& lift) {
   m.p_IP_I_m = Eigen::Vector3d(10, 3, -10);
   m.v_IP_I_mps = Eigen::Vector3d(3, 0, 0);
   for (int j = 0; j < 3; ++j) {
-    m.r_I_m.push_back(lift.r_d_I_m[j]);
-    m.v_I_mps.push_back(Eigen::Vector2d::Zero());
+    m.cable_tip_I_m.push_back(lift.r_d_I_m[j]);
+    m.cable_tip_velocity_I_mps.push_back(Eigen::Vector2d::Zero());
   }
   return m;
 }
@@ -103,8 +106,8 @@ TEST(VirtualControlLaw, LateralOffsetIsRestored) {
   SlungLoadMeasurement m;
   m.p_IP_I_m = Eigen::Vector3d(10, 4, -10);
   m.v_IP_I_mps = Eigen::Vector3d(3, 0, 0);
-  m.r_I_m.assign(3, Eigen::Vector2d::Zero());
-  m.v_I_mps.assign(3, Eigen::Vector2d::Zero());
+  m.cable_tip_I_m.assign(3, Eigen::Vector2d::Zero());
+  m.cable_tip_velocity_I_mps.assign(3, Eigen::Vector2d::Zero());
   const Path path = Section5Path();
   const VirtualControlResult r =
       law.Calc(m, path.Evaluate(0, m.p_IP_I_m, m.v_IP_I_mps), Eigen::Matrix3d::Identity(),

@@ -27,7 +27,7 @@ TEST(DisturbanceTruth, SplitPreservesForceAndMoment) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (int trial = 0; trial < 100; ++trial) {
-    const Eigen::Matrix3d R = control::RotationZYX(u(rng), 0.3 * u(rng), 0.3 * u(rng));
+    const Eigen::Matrix3d R = math::RotationZYX(u(rng), 0.3 * u(rng), 0.3 * u(rng));
     std::vector<Eigen::Vector2d> r;
     std::vector<Eigen::Vector3d> dq;
     for (int j = 0; j < 3; ++j) {
@@ -57,9 +57,9 @@ TEST(DisturbanceTruth, SystemOutputs) {
   const plant::SlungLoadDescription d = plant::Table1Description();
   const DisturbanceTruth truth("truth", d);
   auto context = truth.CreateDefaultContext();
-  const Eigen::Matrix3d R = control::RotationZYX(0.3, 0.1, -0.2);
+  const Eigen::Matrix3d R = math::RotationZYX(0.3, 0.1, -0.2);
   Eigen::VectorXd Rv(9), tip(6), dq(9);
-  control::MatrixToRowMajor(R, &Rv, 0);
+  math::MatrixToRowMajor(R, &Rv, 0);
   tip << 0.1, 0.2, -0.1, 0.0, 0.05, -0.3;
   dq << 0.1, 0.2, 0.3, -0.1, -0.1, 0.25, -0.3, 0.3, -0.15;
   truth.GetInputPort("disturbance_payload_force").FixValue(context.get(), Eigen::Vector3d(1, 2, 3));

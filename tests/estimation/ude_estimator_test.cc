@@ -14,7 +14,7 @@
 namespace slung::estimation {
 namespace {
 
-using control::SlungLoadMeasurement;
+using math::SlungLoadMeasurement;
 
 // A rigid translation with constant acceleration a, consistent with the dynamics
 // under constant disturbances: cable forces on the payload u_j = a_j U + a_j R_IP E_j M
@@ -58,7 +58,7 @@ struct RigidTranslation {
     s.p_IP_I_m = x0 + v0 * time + 0.5 * a * time * time;
     s.q_IP = Eigen::Quaterniond(R_IP);
     s.v_IP_I_mps = v(time);
-    s.r_I_m = r;
+    s.cable_tip_I_m = r;
     for (int j = 0; j < 3; ++j) s.q_Ij[j] = Eigen::Quaterniond(R_Ij[j]);
     return s;
   }
@@ -69,10 +69,10 @@ void FixInputs(const UdeEstimator& e, Context* context, const plant::SlungLoadSt
                const std::vector<double>& thrust, const Eigen::VectorXd& specific_force) {
   const int n = e.num_quads();
   Eigen::VectorXd R(9), r(2 * n), v(2 * n), q(4 * n), f(n);
-  control::MatrixToRowMajor(s.q_IP.normalized().toRotationMatrix(), &R, 0);
+  math::MatrixToRowMajor(s.q_IP.normalized().toRotationMatrix(), &R, 0);
   for (int j = 0; j < n; ++j) {
-    r.segment<2>(2 * j) = s.r_I_m[j];
-    v.segment<2>(2 * j) = s.v_I_mps[j];
+    r.segment<2>(2 * j) = s.cable_tip_I_m[j];
+    v.segment<2>(2 * j) = s.cable_tip_velocity_I_mps[j];
     const Eigen::Quaterniond qj = s.q_Ij[j].normalized();
     q.segment<4>(4 * j) << qj.w(), qj.x(), qj.y(), qj.z();
     f(j) = thrust[j];
@@ -161,14 +161,14 @@ TEST(UdeEstimator, ConvergesAtRest) {
 // Accelerating rigid translation (momentum varies) with a tilted payload: converges to the truth.
 TEST(UdeEstimator, ConvergesWhileAccelerating) {
   CheckConvergence(RigidTranslation(Eigen::Vector3d(3, -1, 0.5), Eigen::Vector3d(0.3, -0.2, 0.1),
-                                    control::RotationZYX(0.4, 0.05, 10.0 * M_PI / 180)),
+                                    math::RotationZYX(0.4, 0.05, 10.0 * M_PI / 180)),
                    false);
 }
 
 // The accelerometer form of Eq. (16) converges as well.
 TEST(UdeEstimator, ImuFormConverges) {
   CheckConvergence(RigidTranslation(Eigen::Vector3d(3, -1, 0.5), Eigen::Vector3d(0.3, -0.2, 0.1),
-                                    control::RotationZYX(0.4, 0.05, 10.0 * M_PI / 180)),
+                                    math::RotationZYX(0.4, 0.05, 10.0 * M_PI / 180)),
                    true);
 }
 
@@ -176,7 +176,7 @@ TEST(UdeEstimator, ImuFormConverges) {
 // drive the estimator with a physically consistent trajectory).
 TEST(UdeEstimator, SyntheticTrajectoryIsKaneConsistent) {
   const RigidTranslation traj(Eigen::Vector3d(3, -1, 0.5), Eigen::Vector3d(0.3, -0.2, 0.1),
-                              control::RotationZYX(0.4, 0.05, 10.0 * M_PI / 180));
+                              math::RotationZYX(0.4, 0.05, 10.0 * M_PI / 180));
   const plant::KaneSlungLoadModel kane("kane", traj.d);
   auto context = kane.CreateDefaultContext();
   kane.SetState(context.get(), traj.State(1.0));
@@ -220,7 +220,7 @@ TEST(UdeEstimator, ConvergesOnSwingingKaneTrajectory) {
   auto plant_context = kane.CreateDefaultContext();
   plant::SlungLoadState s = traj.State(0.0);
   s.w_IP_P_radps = Eigen::Vector3d(0.05, -0.08, 0.1);
-  s.v_I_mps = {{0.1, 0.0}, {0.0, -0.1}, {0.05, 0.05}};
+  s.cable_tip_velocity_I_mps = {{0.1, 0.0}, {0.0, -0.1}, {0.05, 0.05}};
   kane.SetState(plant_context.get(), s);
   Eigen::VectorXd f(3), dq = Eigen::VectorXd::Zero(9);
   for (int j = 0; j < 3; ++j) f(j) = traj.thrust[j];
@@ -244,12 +244,12 @@ TEST(UdeEstimator, ConvergesOnSwingingKaneTrajectory) {
   for (int k = 0; k <= 500; ++k) {
     const double t = k * Ts;
     const plant::SlungLoadState now = kane.GetState(*plant_context);
-    for (const auto& v : now.v_I_mps) max_swing = std::max(max_swing, v.norm());
+    for (const auto& v : now.cable_tip_velocity_I_mps) max_swing = std::max(max_swing, v.norm());
     context->SetTime(t);
     FixInputs(e, context.get(), now, traj.thrust, Eigen::VectorXd());
     RunUpdate(e, context.get());
     const EffectiveDisturbances truth = DisturbanceTruth::Calc(
-        traj.d, now.q_IP.normalized().toRotationMatrix(), now.r_I_m, traj.delta_t, traj.delta_r,
+        traj.d, now.q_IP.normalized().toRotationMatrix(), now.cable_tip_I_m, traj.delta_t, traj.delta_r,
         std::vector<Eigen::Vector3d>(3, Eigen::Vector3d::Zero()));
     const Eigen::Vector3d err = Errors(e, *context, truth);
     if (k == 250) {

@@ -71,7 +71,7 @@ TEST(ArrowheadSolveTest, MatchesDenseLdltOnKaneMassMatrix) {
                                                              Uniform(rng, -1, 1)).normalized()));
       for (int j = 0; j < n; ++j) {
         const double a = Uniform(rng, 0.0, 2.0 * M_PI);
-        s.r_I_m[j] = 0.8 * plant.description().quads[j].cable_length_m * Uniform(rng, 0.0, 1.0) *
+        s.cable_tip_I_m[j] = 0.8 * plant.description().quads[j].cable_length_m * Uniform(rng, 0.0, 1.0) *
                      Vector2d(std::cos(a), std::sin(a));
       }
       const MatrixXd M = plant.CalcMassMatrix(s);

@@ -77,8 +77,8 @@ SlungLoadState RandomState(const SlungLoadDescription& d, std::mt19937& rng, dou
   for (int j = 0; j < n; ++j) {
     const double angle = Uniform(rng, 0.0, 2.0 * M_PI);
     const double radius = r_fraction * d.quads[j].cable_length_m * Uniform(rng, 0.0, 1.0);
-    s.r_I_m[j] = radius * Vector2d(std::cos(angle), std::sin(angle));
-    s.v_I_mps[j] = Normal3(rng, speed_scale).head<2>();
+    s.cable_tip_I_m[j] = radius * Vector2d(std::cos(angle), std::sin(angle));
+    s.cable_tip_velocity_I_mps[j] = Normal3(rng, speed_scale).head<2>();
     s.q_Ij[j] = RandomRotation(rng, 0.5);
     s.w_Ij_B_radps[j] = Normal3(rng, speed_scale);
   }
@@ -124,8 +124,8 @@ FullKinematics ToFullCoordinates(const SlungLoadDescription& d, const SlungLoadS
   k.R_IP = s.q_IP.normalized().toRotationMatrix();
   for (int j = 0; j < d.num_quads(); ++j) {
     const double l = d.quads[j].cable_length_m;
-    const Vector2d& r = s.r_I_m[j];
-    const Vector2d& v = s.v_I_mps[j];
+    const Vector2d& r = s.cable_tip_I_m[j];
+    const Vector2d& v = s.cable_tip_velocity_I_mps[j];
     const double sj = std::sqrt(l * l - r.squaredNorm());
     const Vector3d L(r.x(), r.y(), -sj);
     const Vector3d Ldot(v.x(), v.y(), r.dot(v) / sj);
@@ -331,7 +331,7 @@ double EnergyDrift(const SlungLoadDescription& d, unsigned seed, double h) {
                        SlungLoadState rest = s0;
                        rest.v_IP_I_mps.setZero();
                        rest.w_IP_P_radps.setZero();
-                       for (auto& v : rest.v_I_mps) v.setZero();
+                       for (auto& v : rest.cable_tip_velocity_I_mps) v.setZero();
                        for (auto& w : rest.w_Ij_B_radps) w.setZero();
                        return rest;
                      }());
@@ -412,7 +412,7 @@ TEST(KaneSlungLoadModelTest, SetStateRefusesHorizontalCable) {
   KaneSlungLoadModel plant("kane", Table1Description());
   auto context = plant.CreateDefaultContext();
   SlungLoadState s = SlungLoadState::AtRest(3);
-  s.r_I_m[1] = Vector2d(0.6, 0.8);  // |r_2| = 1.0 m > l = 0.98 m
+  s.cable_tip_I_m[1] = Vector2d(0.6, 0.8);  // |r_2| = 1.0 m > l = 0.98 m
   try {
     plant.SetState(context.get(), s);
     FAIL() << "SetState accepted |r_2| = 1 m";
@@ -420,7 +420,7 @@ TEST(KaneSlungLoadModelTest, SetStateRefusesHorizontalCable) {
     const std::string msg = e.what();
     EXPECT_NE(msg.find("cable 2: |r_j| = 1 m >= l_j = 0.98 m"), std::string::npos) << msg;
   }
-  s.r_I_m[1] = Vector2d(0.98, 0.0);  // exactly horizontal
+  s.cable_tip_I_m[1] = Vector2d(0.98, 0.0);  // exactly horizontal
   EXPECT_THROW(plant.SetState(context.get(), s), std::invalid_argument);
 }
 
@@ -455,8 +455,8 @@ TEST(KaneSlungLoadModelTest, StateRoundTrip) {
     err = std::max(err, (g.v_IP_I_mps - s.v_IP_I_mps).cwiseAbs().maxCoeff());
     err = std::max(err, (g.w_IP_P_radps - s.w_IP_P_radps).cwiseAbs().maxCoeff());
     for (int j = 0; j < 4; ++j) {
-      err = std::max(err, (g.r_I_m[j] - s.r_I_m[j]).cwiseAbs().maxCoeff());
-      err = std::max(err, (g.v_I_mps[j] - s.v_I_mps[j]).cwiseAbs().maxCoeff());
+      err = std::max(err, (g.cable_tip_I_m[j] - s.cable_tip_I_m[j]).cwiseAbs().maxCoeff());
+      err = std::max(err, (g.cable_tip_velocity_I_mps[j] - s.cable_tip_velocity_I_mps[j]).cwiseAbs().maxCoeff());
       err = std::max(err, (g.q_Ij[j].coeffs() - s.q_Ij[j].coeffs()).cwiseAbs().maxCoeff());
       err = std::max(err, (g.w_Ij_B_radps[j] - s.w_Ij_B_radps[j]).cwiseAbs().maxCoeff());
     }
@@ -581,8 +581,8 @@ TEST(KaneSlungLoadModelTest, SimulatorFailsWhenCableReachesHorizontal) {
   KaneSlungLoadModel plant("kane", Table1Description());
   auto context = plant.CreateDefaultContext();
   SlungLoadState s = SlungLoadState::AtRest(3);
-  s.r_I_m[0] = Vector2d(0.8, 0.0);
-  s.v_I_mps[0] = Vector2d(5.0, 0.0);  // outward: reaches |r_1| = l within ~0.05 s
+  s.cable_tip_I_m[0] = Vector2d(0.8, 0.0);
+  s.cable_tip_velocity_I_mps[0] = Vector2d(5.0, 0.0);  // outward: reaches |r_1| = l within ~0.05 s
   plant.SetState(context.get(), s);
   FixInputs(plant, context.get(), SlungLoadInput::Zero(3));
   Simulator simulator(plant, std::move(context));
@@ -592,7 +592,7 @@ TEST(KaneSlungLoadModelTest, SimulatorFailsWhenCableReachesHorizontal) {
   EXPECT_LT(status.time_s, 0.2);
   EXPECT_NE(status.ToString().find("cable 1"), std::string::npos) << status.ToString();
   const SlungLoadState last = plant.GetState(simulator.get_context());
-  EXPECT_LT(last.r_I_m[0].norm(), 0.98);
+  EXPECT_LT(last.cable_tip_I_m[0].norm(), 0.98);
 }
 
 }  // namespace

@@ -49,8 +49,8 @@ SlungLoadState RandomState(const SlungLoadDescription& d, std::mt19937* rng) {
   s.v_IP_I_mps = Eigen::Vector3d(u(*rng), u(*rng), u(*rng));
   s.w_IP_P_radps = Eigen::Vector3d(u(*rng), u(*rng), u(*rng));
   for (int j = 0; j < n; ++j) {
-    s.r_I_m[j] = Eigen::Vector2d(u(*rng), u(*rng)) * 0.42 * d.quads[j].cable_length_m;
-    s.v_I_mps[j] = Eigen::Vector2d(u(*rng), u(*rng));
+    s.cable_tip_I_m[j] = Eigen::Vector2d(u(*rng), u(*rng)) * 0.42 * d.quads[j].cable_length_m;
+    s.cable_tip_velocity_I_mps[j] = Eigen::Vector2d(u(*rng), u(*rng));
     s.q_Ij[j] = RandomFlightAttitude(rng);
     s.w_Ij_B_radps[j] = Eigen::Vector3d(u(*rng), u(*rng), u(*rng));
   }

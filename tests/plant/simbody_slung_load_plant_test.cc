@@ -53,8 +53,8 @@ SlungLoadState RandomState(const SlungLoadDescription& d, std::mt19937* rng, dou
   s.w_IP_P_radps = Eigen::Vector3d(u(*rng), u(*rng), u(*rng)) * speed;
   for (int j = 0; j < n; ++j) {
     const double l = d.quads[j].cable_length_m;
-    s.r_I_m[j] = Eigen::Vector2d(u(*rng), u(*rng)) * 0.5 * l;
-    s.v_I_mps[j] = Eigen::Vector2d(u(*rng), u(*rng)) * speed;
+    s.cable_tip_I_m[j] = Eigen::Vector2d(u(*rng), u(*rng)) * 0.5 * l;
+    s.cable_tip_velocity_I_mps[j] = Eigen::Vector2d(u(*rng), u(*rng)) * speed;
     s.q_Ij[j] = RandomQuaternion(rng);
     s.w_Ij_B_radps[j] = Eigen::Vector3d(u(*rng), u(*rng), u(*rng)) * speed;
   }
@@ -134,8 +134,8 @@ TEST(SimbodySlungLoadPlant, SetGetStateRoundTrip) {
       EXPECT_LT((g.v_IP_I_mps - s.v_IP_I_mps).norm(), 1e-12);
       EXPECT_LT((g.w_IP_P_radps - s.w_IP_P_radps).norm(), 1e-12);
       for (int j = 0; j < 3; ++j) {
-        EXPECT_LT((g.r_I_m[j] - s.r_I_m[j]).norm(), 1e-12);
-        EXPECT_LT((g.v_I_mps[j] - s.v_I_mps[j]).norm(), 1e-12);
+        EXPECT_LT((g.cable_tip_I_m[j] - s.cable_tip_I_m[j]).norm(), 1e-12);
+        EXPECT_LT((g.cable_tip_velocity_I_mps[j] - s.cable_tip_velocity_I_mps[j]).norm(), 1e-12);
         EXPECT_LT((g.q_Ij[j].coeffs() - s.q_Ij[j].coeffs()).norm(), 1e-12);
         EXPECT_LT((g.w_Ij_B_radps[j] - s.w_Ij_B_radps[j]).norm(), 1e-12);
         // The state is on the constraint manifold: ‖L_j‖ = l_j and d‖L_j‖/dt = 0.
@@ -144,7 +144,7 @@ TEST(SimbodySlungLoadPlant, SetGetStateRoundTrip) {
         EXPECT_TRUE(plant.CableTaut(*context)[j]);
       }
       // Simbody's own energy matches the base class formula on the manifold.
-      EXPECT_NEAR(plant.CalcTotalEnergy(*context), plant.CalcMechanicalEnergy(s), 1e-9);
+      EXPECT_NEAR(plant.CalcEnergy(*context), plant.CalcMechanicalEnergy(s), 1e-9);
     }
   }
 }
@@ -154,7 +154,7 @@ TEST(SimbodySlungLoadPlant, SetStateRejectsHorizontalCable) {
   SimbodySlungLoadPlant plant("plant", Table1Description());
   auto context = plant.CreateDefaultContext();
   SlungLoadState s = SlungLoadState::AtRest(3);
-  s.r_I_m[1] = Eigen::Vector2d(0.98, 0.0);
+  s.cable_tip_I_m[1] = Eigen::Vector2d(0.98, 0.0);
   try {
     plant.SetState(context.get(), s);
     FAIL() << "expected std::invalid_argument";
@@ -171,12 +171,12 @@ TEST(SimbodySlungLoadPlant, EnergyConservedWithZeroThrust) {
   FixInputs(plant, context.get(), SlungLoadInput::Zero(3));
   std::mt19937 rng(7);
   plant.SetState(context.get(), RandomState(d, &rng, 1.0));
-  const double e0 = plant.CalcTotalEnergy(*context);
+  const double e0 = plant.CalcEnergy(*context);
   double max_drift = 0.0;
   double max_constraint_error = 0.0;
   for (int k = 0; k < 2000; ++k) {
     Rk4Step(plant, context.get(), 1e-3);
-    max_drift = std::max(max_drift, std::abs(plant.CalcTotalEnergy(*context) - e0));
+    max_drift = std::max(max_drift, std::abs(plant.CalcEnergy(*context) - e0));
     for (int j = 0; j < 3; ++j) {
       max_constraint_error = std::max(
           max_constraint_error,
@@ -248,7 +248,7 @@ TEST(SimbodySlungLoadPlant, SimulatorMatchesRk4) {
   SlungLoadState s0 = RandomState(d, &rng, 0.3);
   for (int j = 0; j < 3; ++j) {  // level quads keep the thrust up and the cables taut
     s0.q_Ij[j] = Eigen::Quaterniond::Identity();
-    s0.r_I_m[j] *= 0.3;
+    s0.cable_tip_I_m[j] *= 0.3;
   }
   auto rk4_context = plant.CreateDefaultContext();
   FixInputs(plant, rk4_context.get(), HoverInput(d));
@@ -321,20 +321,21 @@ TEST(SimbodySlungLoadPlant, RetensionImpulseIsPerfectlyInelastic) {
   const double w = 1.5;  // quad climbing (−z), cable exactly at length
   plant.PlaceQuadrotorWithSlackCable(context.get(), 0, Eigen::Vector3d(0, 0, -l + 1e-13),
                                      Eigen::Vector3d(0, 0, -w));
-  const double ke0 = plant.CalcTotalEnergy(*context);
+  const double ke0 = plant.CalcEnergy(*context);
   const Eigen::Vector3d p0 = plant.CalcLinearMomentum(*context);
   // Witness 1 is cable 1's slack → taut witness; run its handler directly.
   plant.witness_functions().at(1).handler(context.get());
   EXPECT_TRUE(plant.CableTaut(*context)[0]);
-  Eigen::Vector3d pq, vq;
-  plant.CalcQuadrotorKinematics(*context, 0, &pq, &vq);
+  std::vector<Eigen::Vector3d> p_q, v_q;
+  plant.CalcQuadKinematics(*context, &p_q, &v_q);
+  const Eigen::Vector3d pq = p_q[0], vq = v_q[0];
   const SlungLoadState s = plant.GetState(*context);
   const Eigen::Vector3d v_common(0, 0, -mq * w / (mq + mp));
   EXPECT_LT((vq - v_common).norm(), 1e-12);
   EXPECT_LT((s.v_IP_I_mps - v_common).norm(), 1e-12);
   EXPECT_LT((plant.CalcLinearMomentum(*context) - p0).norm(), 1e-12);
   const double mu = mq * mp / (mq + mp);
-  EXPECT_NEAR(ke0 - plant.CalcTotalEnergy(*context), 0.5 * mu * w * w, 1e-9);
+  EXPECT_NEAR(ke0 - plant.CalcEnergy(*context), 0.5 * mu * w * w, 1e-9);
   // Afterwards the thrust holds both: tension m_p g, no acceleration.
   const SlungLoadAcceleration a = plant.CalcAcceleration(*context, in);
   EXPECT_NEAR(a.tension_N[0], mp * kG, 1e-9);
@@ -376,8 +377,9 @@ TEST(SimbodySlungLoadPlant, SimulatorLocatesCableCatch) {
   EXPECT_LT(max_momentum_error, 1e-7);
   const Context& c = sim.get_context();
   EXPECT_TRUE(plant.CableTaut(c)[0]);
-  Eigen::Vector3d pq, vq;
-  plant.CalcQuadrotorKinematics(c, 0, &pq, &vq);
+  std::vector<Eigen::Vector3d> p_q, v_q;
+  plant.CalcQuadKinematics(c, &p_q, &v_q);
+  const Eigen::Vector3d pq = p_q[0], vq = v_q[0];
   const Eigen::Vector3d v_common = p0 / (mq + mp);
   EXPECT_LT((vq - v_common).norm(), 1e-6);
   EXPECT_LT((plant.GetState(c).v_IP_I_mps - v_common).norm(), 1e-6);
@@ -400,8 +402,9 @@ TEST(SimbodySlungLoadPlant, SimulatorLocatesCableSlack) {
   FixInputs(plant, context.get(), in);
   auto analytic_tension = [&](const Context& c) {
     const SlungLoadState s = plant.GetState(c);
-    Eigen::Vector3d pq, vq;
-    plant.CalcQuadrotorKinematics(c, 0, &pq, &vq);
+    std::vector<Eigen::Vector3d> p_q, v_q;
+    plant.CalcQuadKinematics(c, &p_q, &v_q);
+    const Eigen::Vector3d pq = p_q[0], vq = v_q[0];
     const Eigen::Vector3d rho = pq - s.p_IP_I_m, rho_dot = vq - s.v_IP_I_mps;
     const Eigen::Vector3d f_L =
         -in.thrust_N[0] * (s.q_Ij[0].toRotationMatrix() * Eigen::Vector3d::UnitZ());
@@ -443,12 +446,12 @@ TEST(SimbodySlungLoadPlant, ElasticCableEnergy) {
     FixInputs(plant, context.get(), SlungLoadInput::Zero(3));
     std::mt19937 rng(99);
     plant.SetState(context.get(), RandomState(d, &rng, 1.0));
-    const double e0 = plant.CalcTotalEnergy(*context);
+    const double e0 = plant.CalcEnergy(*context);
     double e_prev = e0, max_drift = 0.0, max_increase = 0.0, max_elastic = 0.0;
     int taut_samples = 0;
     for (int k = 0; k < 5000; ++k) {
       Rk4Step(plant, context.get(), 1e-4);
-      const double e = plant.CalcTotalEnergy(*context);
+      const double e = plant.CalcEnergy(*context);
       max_drift = std::max(max_drift, std::abs(e - e0));
       max_increase = std::max(max_increase, e - e_prev);
       e_prev = e;

@@ -1,8 +1,9 @@
 #include "so3.h"
 
+#include <algorithm>
 #include <cmath>
 
-namespace slung::control {
+namespace slung::math {
 
 Eigen::Matrix3d Skew(const Eigen::Vector3d& x) {
   Eigen::Matrix3d S;
@@ -33,10 +34,23 @@ Eigen::Matrix3d RotationZYX(double yaw_rad, double pitch_rad, double roll_rad) {
 
 double YawZYX(const Eigen::Matrix3d& R) { return std::atan2(R(1, 0), R(0, 0)); }
 
+Eigen::Vector3d EulerZYX(const Eigen::Matrix3d& R) {
+  return Eigen::Vector3d(std::atan2(R(2, 1), R(2, 2)), std::asin(std::clamp(-R(2, 0), -1.0, 1.0)),
+                         YawZYX(R));
+}
+
 Eigen::Matrix3d RotationFromWxyz(const Eigen::VectorXd& v, int offset) {
   return Eigen::Quaterniond(v(offset), v(offset + 1), v(offset + 2), v(offset + 3))
       .normalized()
       .toRotationMatrix();
+}
+
+Eigen::Vector4d QuaternionRateWxyz(const Eigen::Vector4d& q, const Eigen::Vector3d& w_B_radps) {
+  const Eigen::Vector3d v = q.tail<3>();
+  Eigen::Vector4d qdot;
+  qdot(0) = -0.5 * v.dot(w_B_radps);
+  qdot.tail<3>() = 0.5 * (q(0) * w_B_radps + v.cross(w_B_radps));
+  return qdot;
 }
 
 Eigen::Matrix3d MatrixFromRowMajor(const Eigen::VectorXd& v, int offset) {
@@ -53,4 +67,4 @@ void MatrixToRowMajor(const Eigen::Matrix3d& M, Eigen::VectorXd* v, int offset) 
   }
 }
 
-}  // namespace slung::control
+}  // namespace slung::math

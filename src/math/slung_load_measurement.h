@@ -4,7 +4,7 @@
 
 #include <Eigen/Core>
 
-namespace slung::control {
+namespace slung::math {
 
 /// The payload and cable state the controller and the estimator sample from
 /// the plant's outputs (docs/equations.md §2, "From measurements").
@@ -13,8 +13,8 @@ struct SlungLoadMeasurement {
   Eigen::Vector3d v_IP_I_mps = Eigen::Vector3d::Zero();    ///< v_p, F_I.
   Eigen::Matrix3d R_IP = Eigen::Matrix3d::Identity();      ///< F_P → F_I.
   Eigen::Vector3d w_IP_P_radps = Eigen::Vector3d::Zero();  ///< ω_p, F_P.
-  std::vector<Eigen::Vector2d> r_I_m;                      ///< r_j, F_I x,y.
-  std::vector<Eigen::Vector2d> v_I_mps;                    ///< v_j = ṙ_j, F_I x,y.
+  std::vector<Eigen::Vector2d> cable_tip_I_m;              ///< r_j, F_I x,y.
+  std::vector<Eigen::Vector2d> cable_tip_velocity_I_mps;   ///< v_j = ṙ_j, F_I x,y.
 
   /// From the plant port vectors: payload_position (3), payload_velocity (3),
   /// payload_rotation (9, row-major R_IP), payload_angular_velocity (3),
@@ -27,4 +27,4 @@ struct SlungLoadMeasurement {
                                              const Eigen::VectorXd& cable_tip_velocity);
 };
 
-}  // namespace slung::control
+}  // namespace slung::math

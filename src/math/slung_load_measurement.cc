@@ -5,7 +5,7 @@
 
 #include "so3.h"
 
-namespace slung::control {
+namespace slung::math {
 
 SlungLoadMeasurement SlungLoadMeasurement::FromPortValues(
     const Eigen::VectorXd& payload_position, const Eigen::VectorXd& payload_velocity,
@@ -24,10 +24,10 @@ SlungLoadMeasurement SlungLoadMeasurement::FromPortValues(
   m.w_IP_P_radps = payload_angular_velocity;
   const int n = static_cast<int>(cable_tip.size() / 2);
   for (int j = 0; j < n; ++j) {
-    m.r_I_m.push_back(cable_tip.segment<2>(2 * j));
-    m.v_I_mps.push_back(cable_tip_velocity.segment<2>(2 * j));
+    m.cable_tip_I_m.push_back(cable_tip.segment<2>(2 * j));
+    m.cable_tip_velocity_I_mps.push_back(cable_tip_velocity.segment<2>(2 * j));
   }
   return m;
 }
 
-}  // namespace slung::control
+}  // namespace slung::math
