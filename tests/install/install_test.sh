@@ -6,13 +6,16 @@ build=$1 prefix=$2 version=$3
 rm -rf "$prefix"
 cmake --install "$build" --prefix "$prefix" > /dev/null
 fail() { echo "FAIL: $*"; exit 1; }
-for f in include/slung/version.h include/slung/systems/leaf_system.h include/slung/plant/simbody_slung_load_plant.h \
+for f in include/slung/version.h include/slung/math/so3.h include/slung/math/number_format.h \
+         lib/libslung_math.a include/slung/systems/leaf_system.h include/slung/plant/simbody_slung_load_plant.h \
          include/slung/control/attitude_tracker.h include/slung/estimation/ude_estimator.h \
          include/slung/experiments/slung_main.h include/slung/sundials/ode_integrator.h \
          lib/libslung_sundials.so lib/libslung_experiments.a lib/cmake/Slung/SlungConfig.cmake \
          lib/cmake/Slung/SlungConfigVersion.cmake lib/cmake/Slung/SlungTargets.cmake bin/slung; do
   [[ -e $prefix/$f ]] || fail "$prefix/$f is not installed"
 done
+# Private *_impl.h headers (the Simbody one includes Simbody.h) are not installed.
+if find "$prefix/include" -name '*_impl.h' | grep .; then fail "a private *_impl.h header is installed"; fi
 # SUNDIALS stays inside libslung_sundials.so: no SUNDIALS header, no exported N_V*.
 if grep -rlE '#include <(sundials|cvode|arkode|nvector)/' "$prefix/include"; then fail "an installed header includes SUNDIALS"; fi
 if nm -D --defined-only "$prefix/lib/libslung_sundials.so" | grep -E ' (N_V|SUN|CVode|ARKStep|ERKStep)'; then
