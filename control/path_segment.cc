@@ -146,11 +146,13 @@ std::string PathSegment::Describe() const {
   os.precision(10);
   switch (kind_) {
     case Kind::kLine:
-      os << "line from " << FormatVector(point_) << " along " << FormatVector(direction_) << " at " << speed_
+      os << "line from " << FormatVector(point_) << " along " << FormatVector(direction_) << " at "
+         << speed_
          << " m/s";
       break;
     case Kind::kArc:
-      os << "arc about " << FormatVector(point_) << " radius " << radius_ << " m at " << speed_ << " m/s";
+      os << "arc about " << FormatVector(point_) << " radius " << radius_ << " m at " << speed_
+         << " m/s";
       break;
     case Kind::kPoint:
       os << "point " << FormatVector(point_);

@@ -82,7 +82,8 @@ VirtualControlResult VirtualControlLaw::Calc(const SlungLoadMeasurement& m,
   Eigen::Vector3d R1 = Eigen::Vector3d::Zero();
   Eigen::Vector3d R2 = Eigen::Vector3d::Zero();
   for (int j = 0; j < n; ++j) {
-    cables.emplace_back(m.cable_tip_I_m[j], m.cable_tip_velocity_I_mps[j], model_.quads[j].cable_length_m);
+    cables.emplace_back(m.cable_tip_I_m[j], m.cable_tip_velocity_I_mps[j],
+                        model_.quads[j].cable_length_m);
     mu[j] = k.k_L_per_s * (m.cable_tip_I_m[j] - out.lift.r_d_I_m[j]);
     const Eigen::Vector3d Bvm = cables[j].B() * (m.cable_tip_velocity_I_mps[j] + mu[j]);
     R1 += configuration_.a(j) * Bvm;

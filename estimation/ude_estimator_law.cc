@@ -37,7 +37,8 @@ UdeEstimatorLaw::UdeEstimatorLaw(plant::SlungLoadDescription model, UdeGains gai
 std::vector<Eigen::Vector3d> UdeEstimatorLaw::QuadVelocities(const SlungLoadMeasurement& m) const {
   std::vector<Eigen::Vector3d> v;
   for (int j = 0; j < num_quads(); ++j) {
-    const CableKinematics c(m.cable_tip_I_m[j], m.cable_tip_velocity_I_mps[j], model_.quads[j].cable_length_m);
+    const CableKinematics c(m.cable_tip_I_m[j], m.cable_tip_velocity_I_mps[j],
+                            model_.quads[j].cable_length_m);
     v.push_back(m.v_IP_I_mps + m.R_IP * m.w_IP_P_radps.cross(model_.quads[j].anchor_P_m) +
                 c.Ldot());
   }
@@ -69,7 +70,8 @@ Eigen::VectorXd UdeEstimatorLaw::Initialize(const SlungLoadMeasurement& m) const
   if (!use_imu_) {
     const std::vector<Eigen::Vector3d> vq = QuadVelocities(m);
     for (int j = 0; j < n; ++j) {
-      const CableKinematics c(m.cable_tip_I_m[j], m.cable_tip_velocity_I_mps[j], model_.quads[j].cable_length_m);
+      const CableKinematics c(m.cable_tip_I_m[j], m.cable_tip_velocity_I_mps[j],
+                              model_.quads[j].cable_length_m);
       z.segment<3>(6 + 3 * j) = -gains_.kappa_per_s * c.P_perp() * model_.quads[j].mass_kg * vq[j];
     }
   }
@@ -82,7 +84,8 @@ UdeEstimates UdeEstimatorLaw::Estimate(const Eigen::VectorXd& z,
   UdeEstimates e;
   const std::vector<Eigen::Vector3d> vq = QuadVelocities(m);
   for (int j = 0; j < n; ++j) {
-    const CableKinematics c(m.cable_tip_I_m[j], m.cable_tip_velocity_I_mps[j], model_.quads[j].cable_length_m);
+    const CableKinematics c(m.cable_tip_I_m[j], m.cable_tip_velocity_I_mps[j],
+                            model_.quads[j].cable_length_m);
     Eigen::Vector3d delta_j = z.segment<3>(6 + 3 * j);
     if (!use_imu_) delta_j += gains_.kappa_per_s * c.P_perp() * model_.quads[j].mass_kg * vq[j];
     e.delta_perp_I_N.push_back(c.P_perp() * delta_j);

@@ -144,7 +144,8 @@ void SimbodySlungLoadPlant::SetState(Context* context, const SlungLoadState& sta
     const double r = state.cable_tip_I_m[j].norm();
     if (!(r < l)) {
       throw std::invalid_argument("SlungLoadState.cable_tip_I_m for cable " + std::to_string(j + 1) +
-                                  ": |r_j| = " + FormatNumber(r) + " m >= cable length l_j = " + FormatNumber(l) +
+                                  ": |r_j| = " + FormatNumber(r) +
+                                  " m >= cable length l_j = " + FormatNumber(l) +
                                   " m; give |r_j| < l_j (cable above the horizontal)");
     }
   }

@@ -104,7 +104,8 @@ void SimbodySlungLoadPlant::PlaceQuadrotorWithSlackCable(Context* context, int j
     const double l = description().quads[j].cable_length_m;
     if (!(d < l)) {
       throw std::invalid_argument("PlaceQuadrotorWithSlackCable: cable " + std::to_string(j + 1) +
-                                  " would span " + FormatNumber(d) + " m >= its length l_j = " + FormatNumber(l) +
+                                  " would span " + FormatNumber(d) +
+                                  " m >= its length l_j = " + FormatNumber(l) +
                                   " m; place the quadrotor closer to its anchor");
     }
   }

@@ -12,7 +12,8 @@ TautCable CalcTautCable(const Eigen::Vector2d& r_I_m, double length_m, int cable
   TautCable c;
   c.s_squared_m2 = length_m * length_m - r_I_m.squaredNorm();
   if (!(c.s_squared_m2 > 0.0)) {
-    const std::string cable = cable_number > 0 ? "cable " + std::to_string(cable_number) + ": " : "";
+    const std::string cable =
+        cable_number > 0 ? "cable " + std::to_string(cable_number) + ": " : "";
     throw std::domain_error(cable + "|r_j| = " + FormatNumber(r_I_m.norm()) + " m >= l_j = " +
                             FormatNumber(length_m) +
                             " m; the reduced model cannot represent a cable at or below the "

@@ -22,7 +22,8 @@ struct TautCable {
 /// cable_number > 0.
 TautCable CalcTautCable(const Eigen::Vector2d& r_I_m, double length_m, int cable_number = 0);
 
-/// L̇ = [v; rᵀv/s] (m/s, F_I), the cable vector rate of tip rate v_I_mps, for s from CalcTautCable.
+/// L̇ = [v; rᵀv/s] (m/s, F_I), the cable vector rate of tip rate v_I_mps, for
+/// s from CalcTautCable.
 Eigen::Vector3d CableVectorRate(const Eigen::Vector2d& r_I_m, const Eigen::Vector2d& v_I_mps,
                                 double s_m);
 

@@ -13,7 +13,8 @@ namespace slung {
 /// stream or printf it does not depend on the global or the C locale.
 inline std::string FormatNumber(double value, int significant_digits = 10) {
   char text[64];
-  const int digits = significant_digits < 1 ? 1 : (significant_digits > 40 ? 40 : significant_digits);
+  const int digits =
+      significant_digits < 1 ? 1 : (significant_digits > 40 ? 40 : significant_digits);
   const std::to_chars_result end =
       std::to_chars(text, text + sizeof(text), value, std::chars_format::general, digits);
   return std::string(text, end.ptr);
