@@ -8,6 +8,8 @@
 
 namespace slung::control {
 
+using math::SlungLoadMeasurement;
+
 namespace {
 std::vector<Eigen::Vector3d> Anchors(const plant::SlungLoadDescription& model) {
   std::vector<Eigen::Vector3d> t;

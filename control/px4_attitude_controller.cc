@@ -12,6 +12,8 @@
 
 namespace slung::control {
 
+using math::RotationFromWxyz;
+
 namespace {
 void Check(const std::string& field, const Eigen::Vector3d& v, bool allow_zero) {
   for (int i = 0; i < 3; ++i) {

@@ -52,7 +52,7 @@ EffectiveDisturbances DisturbanceTruth::Calc(const plant::SlungLoadDescription& 
   const Eigen::Matrix3d R_PI = R_IP.transpose();
   for (int j = 0; j < description.num_quads(); ++j) {
     const auto& q = description.quads[j];
-    const control::CableKinematics c(r[j], Eigen::Vector2d::Zero(), q.cable_length_m);
+    const math::CableKinematics c(r[j], Eigen::Vector2d::Zero(), q.cable_length_m);
     const Eigen::Vector3d perp = c.P_perp() * delta_quad[j];
     const Eigen::Vector3d par = delta_quad[j] - perp;
     d.delta_perp_I_N.push_back(perp);
@@ -72,7 +72,7 @@ EffectiveDisturbances DisturbanceTruth::CalcFromInputs(const Context& context) c
     r.push_back(tip.segment<2>(2 * j));
     delta_quad.push_back(dq.segment<3>(3 * j));
   }
-  return Calc(description_, control::MatrixFromRowMajor(in_.payload_rotation->Eval(context), 0), r,
+  return Calc(description_, math::MatrixFromRowMajor(in_.payload_rotation->Eval(context), 0), r,
               in_.disturbance_payload_force->Eval(context),
               in_.disturbance_payload_torque->Eval(context), delta_quad);
 }
