@@ -153,10 +153,10 @@ LabConfig ParseLab(const toml::table& table, const ScenarioConfig& scenario,
   ParsePx4(root.Table("px4"), controller_period_s, &lab);
   const ConfigReader att = root.Table("attachment");
   lab.attachment_below_cm_m = att.Number("below_cm_m", 0.0);
-  if (lab.attachment_below_cm_m != 0.0 && scenario.plant == "kane") {
-    att.Problem("below_cm_m", "= " + FormatNumber(lab.attachment_below_cm_m) +
-                                  " m needs plant = \"simbody\": the reduced (Kane) model ties each "
-                                  "cable to the quad CM and cannot represent d_j != 0");
+  if (lab.attachment_below_cm_m != 0.0 && (scenario.plant == "kane" || scenario.plant == "simbody-tree")) {
+    att.Problem("below_cm_m", "= " + FormatNumber(lab.attachment_below_cm_m) + " m needs plant = \"simbody\": the " +
+                                  (scenario.plant == "kane" ? "reduced (Kane) model" : "simbody-tree formulation") +
+                                  " ties each cable to the quad CM and cannot represent d_j != 0");
   }
   const auto seed = static_cast<std::uint64_t>(scenario.seed);
   lab.mocap_config.seed = seed;

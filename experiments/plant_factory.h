@@ -8,7 +8,7 @@
 
 namespace slung::experiments {
 
-/// The plant named by `kind` ("simbody" or "kane"), as a system called `name`.
+/// The plant named by `kind` ("simbody", "simbody-tree" or "kane"), as a system called `name`.
 /// Throws std::invalid_argument for another kind.
 std::unique_ptr<plant::SlungLoadPlantBase> MakePlant(const std::string& kind,
                                                      const plant::SlungLoadDescription& description,

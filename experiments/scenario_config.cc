@@ -161,7 +161,7 @@ ScenarioConfig ParseScenario(const toml::table& table, std::vector<std::string>*
   const std::int64_t seed = root.Integer("seed", 1);
   if (seed < 0) root.Problem("seed", "= " + std::to_string(seed) + "; give a seed >= 0");
   c.seed = static_cast<std::uint64_t>(seed < 0 ? 1 : seed);
-  c.plant = root.String("plant", c.plant, {"simbody", "kane"});
+  c.plant = root.String("plant", c.plant, {"simbody", "kane", "simbody-tree"});
   c.log_period_s = root.Period("log_period_s", c.log_period_s);
   c.log = ParseLogSelection(root.Table("log"), table);
 
@@ -226,17 +226,17 @@ ScenarioConfig ParseScenario(const toml::table& table, std::vector<std::string>*
     s.w_Ij_B_radps.push_back(q.Vector3("initial_angular_velocity_radps", Eigen::Vector3d::Zero()));
   }
   for (const std::string& p : d.Validate()) problems->push_back(p);
-  if (c.plant == "kane") {
+  if (c.plant == "kane" || c.plant == "simbody-tree") {
+    const std::string model = c.plant == "kane" ? "reduced model" : "tree formulation";
     for (int j = 0; j < d.num_quads(); ++j) {
       if (d.quads[j].attachment_B_m.norm() > 0.0) {
-        problems->push_back("quadrotor[" + std::to_string(j + 1) +
-                            "].attachment_m must be [0, 0, 0] with plant = \"kane\" (the reduced "
-                            "model ties each cable to the quad CM); use plant = \"simbody\"");
+        problems->push_back("quadrotor[" + std::to_string(j + 1) + "].attachment_m must be [0, 0, 0] with plant = \"" +
+                            c.plant + "\" (the " + model + " ties each cable to the quad CM); use plant = \"simbody\"");
       }
     }
     if (d.cable_model == plant::CableModel::kElastic) {
-      problems->push_back("cable.model = \"elastic\" needs plant = \"simbody\" (the reduced model "
-                          "has inextensible cables)");
+      problems->push_back("cable.model = \"elastic\" needs plant = \"simbody\" (the " + model +
+                          " has inextensible cables)");
     }
   }
 

@@ -26,7 +26,7 @@ enum class NoiseMode {
 /// Everything a slung-load experiment needs besides its controller: the plant,
 /// the initial state, the disturbances, the simulator options and the logging.
 struct ScenarioConfig {
-  std::string plant = "simbody";  ///< "simbody" | "kane"
+  std::string plant = "simbody";  ///< "simbody" | "kane" | "simbody-tree"
   plant::SlungLoadDescription description;
   plant::SlungLoadState initial_state;
   DisturbanceProfile disturbances;

@@ -6,6 +6,8 @@ add_library(slung_plant
   arrowhead_solve.cc
   kane_slung_load_model.cc
   simbody_slung_load_plant.cc
+  simbody_tree_plant.cc
+  simbody_tree_events.cc
   sensors/sensor_noise.cc
   sensors/motion_capture.cc
   sensors/imu.cc

@@ -22,3 +22,8 @@ gtest_discover_tests(rotor_actuators_test)
 add_executable(arrowhead_solve_test arrowhead_solve_test.cc)
 target_link_libraries(arrowhead_solve_test PRIVATE slung_plant GTest::gtest_main)
 gtest_discover_tests(arrowhead_solve_test)
+
+# The tree formulation of the Simbody plant against the constraint formulation.
+add_executable(simbody_tree_plant_test simbody_tree_plant_test.cc)
+target_link_libraries(simbody_tree_plant_test PRIVATE slung_plant GTest::gtest_main)
+gtest_discover_tests(simbody_tree_plant_test)

@@ -1,0 +1,434 @@
+#include "simbody_tree_plant.h"
+
+#include <any>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "simbody_tree_impl.h"
+
+namespace slung::plant {
+
+namespace {
+
+SimTK::Vec3 ToVec3(const Eigen::Vector3d& v) { return SimTK::Vec3(v.x(), v.y(), v.z()); }
+Eigen::Vector3d ToEigen(const SimTK::Vec3& v) { return Eigen::Vector3d(v[0], v[1], v[2]); }
+
+SimTK::Rotation ToRotation(const Eigen::Matrix3d& R) {
+  SimTK::Mat33 M;
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) M(r, c) = R(r, c);
+  }
+  return SimTK::Rotation(M, true);
+}
+
+Eigen::Matrix3d ToEigen(const SimTK::Rotation& R) {
+  Eigen::Matrix3d M;
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) M(r, c) = R[r][c];
+  }
+  return M;
+}
+
+SimTK::Inertia ToInertia(const Eigen::Matrix3d& J) {
+  return SimTK::Inertia(J(0, 0), J(1, 1), J(2, 2), J(0, 1), J(0, 2), J(1, 2));
+}
+
+std::string Num(double v) {
+  std::ostringstream os;
+  os.precision(10);
+  os << v;
+  return os.str();
+}
+
+// The cable ends at the quad CM on a Ball; attachment offsets and elastic
+// cables are outside the tree model.
+const SlungLoadDescription& CheckTreeDescription(const SlungLoadDescription& d) {
+  if (d.cable_model != CableModel::kInextensible) {
+    throw std::invalid_argument(
+        "cable.model = \"elastic\" is not modelled by plant = \"simbody-tree\" (rigid cables "
+        "only); use plant = \"simbody\" for elastic cables");
+  }
+  for (int j = 0; j < d.num_quads(); ++j) {
+    const Eigen::Vector3d& a = d.quads[j].attachment_B_m;
+    if (a.norm() > 0.0) {
+      throw std::invalid_argument(
+          "quadrotor[" + std::to_string(j + 1) + "].attachment_m = [" + Num(a.x()) + ", " +
+          Num(a.y()) + ", " + Num(a.z()) + "] is not modelled by plant = \"simbody-tree\" (the "
+          "cable ends at the quad CM); set it to [0, 0, 0] (and attachment.below_cm_m = 0) or use "
+          "plant = \"simbody\"");
+    }
+  }
+  return d;
+}
+
+// Layout of the input vector stored in the Simbody state:
+// [f_j (N) | τ_j (3N, F_j) | Δ_t (3, F_I) | Δ_r (3, F_P) | Δ_j (3N, F_I)].
+int InputSize(int n) { return 7 * n + 6; }
+
+SimTK::Vector PackInputs(const SlungLoadInput& in, int n) {
+  SimTK::Vector v(InputSize(n), 0.0);
+  for (int j = 0; j < n; ++j) {
+    v[j] = in.thrust_N.at(j);
+    for (int k = 0; k < 3; ++k) {
+      v[n + 3 * j + k] = in.torque_B_Nm.at(j)(k);
+      v[4 * n + 6 + 3 * j + k] = in.quad_disturbance_force_I_N.at(j)(k);
+    }
+  }
+  for (int k = 0; k < 3; ++k) {
+    v[4 * n + k] = in.disturbance_force_I_N(k);
+    v[4 * n + 3 + k] = in.disturbance_torque_P_Nm(k);
+  }
+  return v;
+}
+
+// Thrust, body torques and disturbances, read from the input variable of the state.
+class TreeInputForces : public SimTK::Force::Custom::Implementation {
+ public:
+  TreeInputForces(SimTK::Measure_<SimTK::Vector>::Variable inputs, SimTK::MobilizedBody payload,
+                  std::vector<SimTK::MobilizedBody> quads)
+      : inputs_(inputs), payload_(payload), quads_(std::move(quads)) {}
+
+  void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
+                 SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector&) const override {
+    const SimTK::Vector& in = inputs_.getValue(state);
+    const int n = static_cast<int>(quads_.size());
+    const SimTK::Rotation& R_IP = payload_.getBodyRotation(state);
+    const SimTK::Vec3 dist_force_I(in[4 * n], in[4 * n + 1], in[4 * n + 2]);
+    const SimTK::Vec3 dist_torque_P(in[4 * n + 3], in[4 * n + 4], in[4 * n + 5]);
+    payload_.applyBodyForce(state, SimTK::SpatialVec(R_IP * dist_torque_P, dist_force_I),
+                            body_forces);
+    for (int j = 0; j < n; ++j) {
+      const SimTK::Rotation& R_Ij = quads_[j].getBodyRotation(state);
+      const SimTK::Vec3 tau_B(in[n + 3 * j], in[n + 3 * j + 1], in[n + 3 * j + 2]);
+      const SimTK::Vec3 dist_I(in[4 * n + 6 + 3 * j], in[4 * n + 7 + 3 * j],
+                               in[4 * n + 8 + 3 * j]);
+      const SimTK::Vec3 lift_I = -in[j] * (R_Ij * SimTK::Vec3(0, 0, 1));
+      quads_[j].applyBodyForce(state, SimTK::SpatialVec(R_Ij * tau_B, lift_I + dist_I),
+                               body_forces);
+    }
+  }
+  SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0.0; }
+
+ private:
+  SimTK::Measure_<SimTK::Vector>::Variable inputs_;
+  SimTK::MobilizedBody payload_;
+  std::vector<SimTK::MobilizedBody> quads_;
+};
+
+}  // namespace
+
+SimbodyTreePlant::Impl::Impl(const SlungLoadDescription& d)
+    : matter(system),
+      forces(system),
+      inputs(forces, SimTK::Stage::Dynamics, SimTK::Vector(InputSize(d.num_quads()), 0.0)) {
+  SimTK::Force::UniformGravity(forces, matter, SimTK::Vec3(0, 0, d.gravity_mps2));
+  const SimTK::Body::Rigid payload_body(SimTK::MassProperties(
+      d.payload_mass_kg, SimTK::Vec3(0), ToInertia(d.payload_inertia_P_kgm2)));
+  payload = SimTK::MobilizedBody::Free(matter.Ground(), SimTK::Transform(), payload_body,
+                                       SimTK::Transform());
+  // The slider's x axis is the link's −z (the cable direction): Ry(90°) x = −z.
+  const SimTK::Transform X_link_slider(SimTK::Rotation(M_PI / 2, SimTK::YAxis), SimTK::Vec3(0));
+  std::vector<SimTK::MobilizedBody> quad_handles;
+  for (const QuadrotorDescription& q : d.quads) {
+    anchors_P.push_back(ToVec3(q.anchor_P_m));
+    lengths_m.push_back(q.cable_length_m);
+    links.emplace_back(payload, SimTK::Transform(SimTK::Rotation(), anchors_P.back()),
+                       SimTK::Body::Massless(), SimTK::Transform());
+    sliders.emplace_back(links.back(), X_link_slider, SimTK::Body::Massless(), SimTK::Transform());
+    sliders.back().setDefaultLength(q.cable_length_m);
+    const SimTK::Body::Rigid body(
+        SimTK::MassProperties(q.mass_kg, SimTK::Vec3(0), ToInertia(q.inertia_B_kgm2)));
+    quads.emplace_back(sliders.back(), SimTK::Transform(), body, SimTK::Transform());
+    quad_handles.push_back(quads.back());
+  }
+  SimTK::Force::Custom(forces, new TreeInputForces(inputs, payload, quad_handles));
+  system.realizeTopology();
+  const SimTK::State& s = system.getDefaultState();
+  nq = s.getNQ();
+  nu = s.getNU();
+  for (const auto& slider : sliders) {
+    rho_q.push_back(slider.getFirstQIndex(s));
+    rho_u.push_back(slider.getFirstUIndex(s));
+  }
+}
+
+SimbodyTreePlant::SimbodyTreePlant(std::string name, SlungLoadDescription description)
+    : SlungLoadPlantBase(std::move(name), std::move(description)),
+      impl_(std::make_unique<Impl>(CheckTreeDescription(this->description()))) {
+  DeclareContinuousState(Eigen::VectorXd::Zero(impl_->nq + impl_->nu));
+  DeclareDiscreteState(Eigen::VectorXd::Ones(num_quads()));
+  DeclareCableWitnesses();
+}
+
+SimbodyTreePlant::~SimbodyTreePlant() = default;
+
+void SimbodyTreePlant::SetDefaultState(Context* context) const {
+  SetState(context, SlungLoadState::AtRest(num_quads()));
+}
+
+SimbodyTreePlant::Scratch& SimbodyTreePlant::GetScratch(const Context& context) const {
+  std::any& slot = context.scratch(0);
+  if (!slot.has_value()) {
+    auto scratch = std::make_shared<Scratch>();
+    scratch->state = impl_->system.getDefaultState();
+    impl_->system.realizeModel(scratch->state);
+    slot = scratch;
+  }
+  return *std::any_cast<std::shared_ptr<Scratch>&>(slot);
+}
+
+SimbodyTreePlant::Scratch& SimbodyTreePlant::Prepare(const Context& context,
+                                                     const SlungLoadInput* input) const {
+  Scratch& scratch = GetScratch(context);
+  SimTK::State& st = scratch.state;
+  const Eigen::VectorXd& mode = context.get_discrete_state(kCableModeGroup);
+  for (int j = 0; j < num_quads(); ++j) {
+    const bool taut = mode(j) > 0.5;
+    const SimTK::MobilizedBody::Slider& slider = impl_->sliders[j];
+    if (taut && !slider.isLocked(st)) slider.lockAt(st, 0.0, SimTK::Motion::Velocity);
+    if (!taut && slider.isLocked(st)) slider.unlock(st);
+  }
+  // Rewriting q or u invalidates Simbody's cache, so only write what changed.
+  const Eigen::VectorXd& x = context.get_continuous_state();
+  const int nq = impl_->nq;
+  const int nu = impl_->nu;
+  bool q_same = true;
+  for (int i = 0; i < nq && q_same; ++i) q_same = st.getQ()[i] == x(i);
+  if (!q_same) {
+    SimTK::Vector& q = st.updQ();
+    for (int i = 0; i < nq; ++i) q[i] = x(i);
+  }
+  bool u_same = true;
+  for (int i = 0; i < nu && u_same; ++i) u_same = st.getU()[i] == x(nq + i);
+  if (!u_same) {
+    SimTK::Vector& u = st.updU();
+    for (int i = 0; i < nu; ++i) u[i] = x(nq + i);
+  }
+  if (input != nullptr) {
+    const SimTK::Vector packed = PackInputs(*input, num_quads());
+    const SimTK::Vector& current = impl_->inputs.getValue(st);
+    bool same = current.size() == packed.size();
+    for (int i = 0; i < packed.size() && same; ++i) same = current[i] == packed[i];
+    if (!same) impl_->inputs.setValue(st, packed);
+  }
+  return scratch;
+}
+
+void SimbodyTreePlant::WriteBack(const Scratch& scratch, Context* context) const {
+  Eigen::VectorXd& x = context->get_mutable_continuous_state();
+  const SimTK::Vector& q = scratch.state.getQ();
+  const SimTK::Vector& u = scratch.state.getU();
+  for (int i = 0; i < impl_->nq; ++i) x(i) = q[i];
+  for (int i = 0; i < impl_->nu; ++i) x(impl_->nq + i) = u[i];
+}
+
+SlungLoadState SimbodyTreePlant::GetState(const Context& context) const {
+  const int n = num_quads();
+  SimTK::State& st = Prepare(context, nullptr).state;
+  const Impl& m = *impl_;
+  m.system.realize(st, SimTK::Stage::Velocity);
+  SlungLoadState s = SlungLoadState::AtRest(n);
+  const SimTK::Vec7& qp = m.payload.getQ(st);
+  s.q_IP = Eigen::Quaterniond(qp[0], qp[1], qp[2], qp[3]).normalized();
+  const SimTK::Rotation& R_IP = m.payload.getBodyRotation(st);
+  s.p_IP_I_m = ToEigen(m.payload.getBodyOriginLocation(st));
+  s.v_IP_I_mps = ToEigen(m.payload.getBodyOriginVelocity(st));
+  s.w_IP_P_radps = ToEigen(~R_IP * m.payload.getBodyAngularVelocity(st));
+  for (int j = 0; j < n; ++j) {
+    const SimTK::MobilizedBody::Ball& quad = m.quads[j];
+    const SimTK::Vec3 L_I = quad.getBodyOriginLocation(st) -
+                            m.payload.findStationLocationInGround(st, m.anchors_P[j]);
+    const SimTK::Vec3 Ldot_I = quad.getBodyOriginVelocity(st) -
+                               m.payload.findStationVelocityInGround(st, m.anchors_P[j]);
+    s.r_I_m[j] = Eigen::Vector2d(L_I[0], L_I[1]);
+    s.v_I_mps[j] = Eigen::Vector2d(Ldot_I[0], Ldot_I[1]);
+    // The attitude is a product of joint rotations: report the quaternion with w ≥ 0.
+    Eigen::Quaterniond q(ToEigen(quad.getBodyRotation(st)));
+    if (q.w() < 0.0) q.coeffs() = -q.coeffs();
+    s.q_Ij[j] = q.normalized();
+    s.w_Ij_B_radps[j] = ToEigen(~quad.getBodyRotation(st) * quad.getBodyAngularVelocity(st));
+  }
+  return s;
+}
+
+void SimbodyTreePlant::SetCable(Scratch* scratch, int j, const Eigen::Vector3d& L_I,
+                                const Eigen::Vector3d& Ldot_I, const Eigen::Matrix3d& R_Ij,
+                                const Eigen::Vector3d& w_Ij_I, bool taut) const {
+  const Impl& m = *impl_;
+  SimTK::State& st = scratch->state;
+  m.system.realize(st, SimTK::Stage::Velocity);
+  const Eigen::Matrix3d R_IP = ToEigen(m.payload.getBodyRotation(st));
+  const Eigen::Vector3d w_I = ToEigen(m.payload.getBodyAngularVelocity(st));
+  // Cable vector and its rate seen from the payload frame.
+  const Eigen::Vector3d L_P = R_IP.transpose() * L_I;
+  const Eigen::Vector3d Ldot_P = R_IP.transpose() * (Ldot_I - w_I.cross(L_I));
+  const double rho = L_P.norm();
+  const Eigen::Vector3d c = L_P / rho;
+  if (std::abs(c.x()) > std::cos(M_PI / 180.0)) {
+    throw std::invalid_argument(
+        "cable " + std::to_string(j + 1) + " is within 1 deg of the payload x axis (c_P = [" +
+        Num(c.x()) + ", " + Num(c.y()) + ", " + Num(c.z()) + "]), the singularity of the "
+        "simbody-tree Universal joint; tilt the payload or the cable, or use plant = \"simbody\"");
+  }
+  const double rho_dot = c.dot(Ldot_P);
+  const Eigen::Vector3d c_dot = (Ldot_P - rho_dot * c) / rho;
+  // c = Rx(a) Ry(b) (0, 0, −1) = (−sin b, cos b sin a, −cos b cos a).
+  const double a = std::atan2(c.y(), -c.z());
+  const double b = std::atan2(-c.x(), std::hypot(c.y(), c.z()));
+  const double ca = std::cos(a), sa = std::sin(a), cb = std::cos(b), sb = std::sin(b);
+  const Eigen::Vector3d dc_da(0.0, ca * cb, sa * cb);  // ⊥ dc_db, |dc_da| = cos b
+  const Eigen::Vector3d dc_db(-cb, -sa * sb, ca * sb);  // |dc_db| = 1
+  m.links[j].setOneQ(st, 0, a);
+  m.links[j].setOneQ(st, 1, b);
+  m.links[j].setOneU(st, 0, dc_da.dot(c_dot) / (cb * cb));
+  m.links[j].setOneU(st, 1, dc_db.dot(c_dot));
+  m.sliders[j].setOneQ(st, 0, taut ? m.lengths_m[j] : rho);
+  m.sliders[j].setOneU(st, 0, taut ? 0.0 : rho_dot);
+  m.system.realize(st, SimTK::Stage::Velocity);
+  const SimTK::Rotation& R_I_tip = m.sliders[j].getBodyRotation(st);
+  const SimTK::Vec3 w_tip_I = m.sliders[j].getBodyAngularVelocity(st);
+  m.quads[j].setQToFitRotation(st, ~R_I_tip * ToRotation(R_Ij));
+  m.quads[j].setUToFitAngularVelocity(st, ~R_I_tip * (ToVec3(w_Ij_I) - w_tip_I));
+}
+
+void SimbodyTreePlant::SetState(Context* context, const SlungLoadState& state) const {
+  const int n = num_quads();
+  auto check_size = [&](const std::string& field, std::size_t size) {
+    if (static_cast<int>(size) != n) {
+      throw std::invalid_argument("SlungLoadState." + field + " has " + std::to_string(size) +
+                                  " entries; plant '" + name() + "' has " + std::to_string(n) +
+                                  " quadrotors: give one per quadrotor");
+    }
+  };
+  check_size("r_I_m", state.r_I_m.size());
+  check_size("v_I_mps", state.v_I_mps.size());
+  check_size("q_Ij", state.q_Ij.size());
+  check_size("w_Ij_B_radps", state.w_Ij_B_radps.size());
+  for (int j = 0; j < n; ++j) {
+    const double l = description().quads[j].cable_length_m;
+    const double r = state.r_I_m[j].norm();
+    if (!(r < l)) {
+      throw std::invalid_argument("SlungLoadState.r_I_m for cable " + std::to_string(j + 1) +
+                                  ": |r_j| = " + Num(r) + " m >= cable length l_j = " + Num(l) +
+                                  " m; give |r_j| < l_j (cable above the horizontal)");
+    }
+  }
+  context->get_mutable_discrete_state(kCableModeGroup).setOnes();
+  Scratch& scratch = Prepare(*context, nullptr);
+  SimTK::State& st = scratch.state;
+  const Eigen::Quaterniond qp = state.q_IP.normalized();
+  const Eigen::Vector3d& p = state.p_IP_I_m;
+  const Eigen::Vector3d& v = state.v_IP_I_mps;
+  const Eigen::Vector3d w_I = qp.toRotationMatrix() * state.w_IP_P_radps;
+  impl_->payload.setQ(st, SimTK::Vec7(qp.w(), qp.x(), qp.y(), qp.z(), p.x(), p.y(), p.z()));
+  impl_->payload.setU(st, SimTK::Vec6(w_I.x(), w_I.y(), w_I.z(), v.x(), v.y(), v.z()));
+  // The context may hold no valid quaternion yet (all zeros before the first SetState).
+  for (int j = 0; j < n; ++j) impl_->quads[j].setQToFitRotation(st, SimTK::Rotation());
+  for (int j = 0; j < n; ++j) {
+    const Eigen::Matrix3d R_Ij = state.q_Ij[j].normalized().toRotationMatrix();
+    SetCable(&scratch, j, CableVector(state, j), CableVectorRate(state, j), R_Ij,
+             R_Ij * state.w_Ij_B_radps[j], /*taut=*/true);
+  }
+  WriteBack(scratch, context);
+}
+
+SlungLoadAcceleration SimbodyTreePlant::CalcAcceleration(const Context& context,
+                                                         const SlungLoadInput& input) const {
+  const int n = num_quads();
+  if (static_cast<int>(input.thrust_N.size()) != n ||
+      static_cast<int>(input.torque_B_Nm.size()) != n ||
+      static_cast<int>(input.quad_disturbance_force_I_N.size()) != n) {
+    throw std::invalid_argument("SlungLoadInput: thrust_N, torque_B_Nm and "
+                                "quad_disturbance_force_I_N need " + std::to_string(n) +
+                                " entries each (one per quadrotor of plant '" + name() + "')");
+  }
+  SimTK::State& st = Prepare(context, &input).state;
+  const Impl& m = *impl_;
+  m.system.realize(st, SimTK::Stage::Acceleration);
+  SlungLoadAcceleration a;
+  const SimTK::Rotation& R_IP = m.payload.getBodyRotation(st);
+  a.a_IP_I_mps2 = ToEigen(m.payload.getBodyOriginAcceleration(st));
+  a.alpha_IP_P_radps2 = ToEigen(~R_IP * m.payload.getBodyAngularAcceleration(st));
+  a.rddot_I_mps2.resize(n);
+  a.a_Ij_I_mps2.resize(n);
+  a.alpha_Ij_B_radps2.resize(n);
+  a.tension_N.resize(n);
+  SimTK::Vector motion_forces;
+  m.matter.findMotionForces(st, motion_forces);
+  for (int j = 0; j < n; ++j) {
+    const SimTK::MobilizedBody::Ball& quad = m.quads[j];
+    const SimTK::Vec3 Lddot_I = quad.getBodyOriginAcceleration(st) -
+                                m.payload.findStationAccelerationInGround(st, m.anchors_P[j]);
+    a.rddot_I_mps2[j] = Eigen::Vector2d(Lddot_I[0], Lddot_I[1]);
+    a.a_Ij_I_mps2[j] = ToEigen(quad.getBodyOriginAcceleration(st));
+    a.alpha_Ij_B_radps2[j] =
+        ToEigen(~quad.getBodyRotation(st) * quad.getBodyAngularAcceleration(st));
+    a.tension_N[j] = m.sliders[j].isLocked(st) ? std::max(0.0, motion_forces[m.rho_u[j]]) : 0.0;
+  }
+  return a;
+}
+
+void SimbodyTreePlant::DoCalcTimeDerivatives(const Context& context, Eigen::VectorXd* xdot) const {
+  const SlungLoadInput input = EvalInputs(context);
+  SimTK::State& st = Prepare(context, &input).state;
+  impl_->system.realize(st, SimTK::Stage::Acceleration);
+  const SimTK::Vector& qdot = st.getQDot();
+  const SimTK::Vector& udot = st.getUDot();
+  for (int i = 0; i < impl_->nq; ++i) (*xdot)(i) = qdot[i];
+  for (int i = 0; i < impl_->nu; ++i) (*xdot)(impl_->nq + i) = udot[i];
+}
+
+std::vector<bool> SimbodyTreePlant::CableTaut(const Context& context) const {
+  std::vector<bool> taut(num_quads());
+  for (int j = 0; j < num_quads(); ++j) {
+    taut[j] = context.get_discrete_state(kCableModeGroup)(j) > 0.5;
+  }
+  return taut;
+}
+
+double SimbodyTreePlant::CableDistance(const Context& context, int j) const {
+  return context.get_continuous_state()(impl_->rho_q.at(j));
+}
+
+double SimbodyTreePlant::CableDistanceRate(const Context& context, int j) const {
+  return context.get_continuous_state()(impl_->nq + impl_->rho_u.at(j));
+}
+
+Eigen::Vector3d SimbodyTreePlant::CalcLinearMomentum(const Context& context) const {
+  SimTK::State& st = Prepare(context, nullptr).state;
+  impl_->system.realize(st, SimTK::Stage::Velocity);
+  Eigen::Vector3d p =
+      description().payload_mass_kg * ToEigen(impl_->payload.getBodyOriginVelocity(st));
+  for (int j = 0; j < num_quads(); ++j) {
+    p += description().quads[j].mass_kg * ToEigen(impl_->quads[j].getBodyOriginVelocity(st));
+  }
+  return p;
+}
+
+double SimbodyTreePlant::CalcTotalEnergy(const Context& context) const {
+  SimTK::State& st = Prepare(context, nullptr).state;
+  impl_->system.realize(st, SimTK::Stage::Dynamics);
+  return impl_->system.calcEnergy(st);
+}
+
+void SimbodyTreePlant::CalcQuadrotorKinematics(const Context& context, int j,
+                                               Eigen::Vector3d* p_IJ_I_m,
+                                               Eigen::Vector3d* v_IJ_I_mps) const {
+  SimTK::State& st = Prepare(context, nullptr).state;
+  impl_->system.realize(st, SimTK::Stage::Velocity);
+  *p_IJ_I_m = ToEigen(impl_->quads.at(j).getBodyOriginLocation(st));
+  *v_IJ_I_mps = ToEigen(impl_->quads.at(j).getBodyOriginVelocity(st));
+}
+
+void SimbodyTreePlant::CalcQuadKinematics(const Context& context,
+                                          std::vector<Eigen::Vector3d>* p_I_m,
+                                          std::vector<Eigen::Vector3d>* v_I_mps) const {
+  p_I_m->resize(num_quads());
+  v_I_mps->resize(num_quads());
+  for (int j = 0; j < num_quads(); ++j) {
+    CalcQuadrotorKinematics(context, j, &(*p_I_m)[j], &(*v_I_mps)[j]);
+  }
+}
+
+}  // namespace slung::plant

@@ -1,0 +1,278 @@
+// The tree formulation of the Simbody plant checked against the constraint
+// formulation (and the Kane model): two algorithms for the same physics.
+
+#include "simbody_tree_plant.h"
+
+#include <cmath>
+#include <functional>
+#include <random>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "kane_slung_load_model.h"
+#include "simbody_slung_load_plant.h"
+#include "simulator.h"
+
+namespace slung::plant {
+namespace {
+
+constexpr double kG = 9.81;
+
+void FixInputs(const SlungLoadPlantBase& plant, Context* context, const SlungLoadInput& in) {
+  const int n = plant.num_quads();
+  Eigen::VectorXd f(n), tau(3 * n), dq(3 * n);
+  for (int j = 0; j < n; ++j) {
+    f(j) = in.thrust_N[j];
+    tau.segment<3>(3 * j) = in.torque_B_Nm[j];
+    dq.segment<3>(3 * j) = in.quad_disturbance_force_I_N[j];
+  }
+  context->SetFixedInput(0, f);
+  context->SetFixedInput(1, tau);
+  context->SetFixedInput(2, in.disturbance_force_I_N);
+  context->SetFixedInput(3, in.disturbance_torque_P_Nm);
+  context->SetFixedInput(4, dq);
+}
+
+SlungLoadInput HoverInput(const SlungLoadDescription& d) {
+  SlungLoadInput in = SlungLoadInput::Zero(d.num_quads());
+  for (int j = 0; j < d.num_quads(); ++j) {
+    in.thrust_N[j] = (d.quads[j].mass_kg + d.payload_mass_kg / d.num_quads()) * d.gravity_mps2;
+  }
+  return in;
+}
+
+// N quads on a ring of radius 1.085 m (Table 1 masses), as the scaling studies use.
+SlungLoadDescription Ring(int n) {
+  SlungLoadDescription d = Table1Description();
+  const QuadrotorDescription q0 = d.quads.front();
+  d.quads.assign(n, q0);
+  for (int j = 0; j < n; ++j) {
+    const double a = 2.0 * M_PI * j / n;
+    d.quads[j].anchor_P_m = 1.085 * Eigen::Vector3d(std::cos(a), std::sin(a), 0.0);
+  }
+  return d;
+}
+
+// A rotation by at most `max_angle` about a random axis.
+Eigen::Quaterniond RandomTilt(std::mt19937* rng, double max_angle) {
+  std::normal_distribution<double> n(0.0, 1.0);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const Eigen::Vector3d axis = Eigen::Vector3d(n(*rng), n(*rng), n(*rng)).normalized();
+  return Eigen::Quaterniond(Eigen::AngleAxisd(max_angle * u(*rng), axis));
+}
+
+// A random state with cables at most 0.5 l from the vertical, payload tilted < 60°.
+SlungLoadState RandomState(const SlungLoadDescription& d, std::mt19937* rng, double speed) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const int n = d.num_quads();
+  SlungLoadState s = SlungLoadState::AtRest(n);
+  s.p_IP_I_m = Eigen::Vector3d(u(*rng), u(*rng), u(*rng)) * 3.0;
+  s.q_IP = RandomTilt(rng, M_PI / 3);
+  s.v_IP_I_mps = Eigen::Vector3d(u(*rng), u(*rng), u(*rng)) * speed;
+  s.w_IP_P_radps = Eigen::Vector3d(u(*rng), u(*rng), u(*rng)) * speed;
+  for (int j = 0; j < n; ++j) {
+    const double l = d.quads[j].cable_length_m;
+    s.r_I_m[j] = Eigen::Vector2d(u(*rng), u(*rng)) * 0.35 * l;
+    s.v_I_mps[j] = Eigen::Vector2d(u(*rng), u(*rng)) * speed;
+    s.q_Ij[j] = RandomTilt(rng, M_PI);
+    s.w_Ij_B_radps[j] = Eigen::Vector3d(u(*rng), u(*rng), u(*rng)) * speed;
+  }
+  return s;
+}
+
+SlungLoadInput RandomInput(const SlungLoadDescription& d, std::mt19937* rng) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  SlungLoadInput in = HoverInput(d);
+  for (int j = 0; j < d.num_quads(); ++j) {
+    in.thrust_N[j] *= 1.0 + 0.3 * u(*rng);
+    in.torque_B_Nm[j] = Eigen::Vector3d(u(*rng), u(*rng), u(*rng));
+    in.quad_disturbance_force_I_N[j] = Eigen::Vector3d(u(*rng), u(*rng), u(*rng));
+  }
+  in.disturbance_force_I_N = Eigen::Vector3d(u(*rng), u(*rng), u(*rng));
+  in.disturbance_torque_P_Nm = Eigen::Vector3d(u(*rng), u(*rng), u(*rng));
+  return in;
+}
+
+// Every acceleration and the tensions, stacked (SI units).
+Eigen::VectorXd Stack(const SlungLoadAcceleration& a, const std::vector<double>& tension) {
+  const int n = static_cast<int>(a.a_Ij_I_mps2.size());
+  Eigen::VectorXd v(6 + 10 * n);
+  v << a.a_IP_I_mps2, a.alpha_IP_P_radps2, Eigen::VectorXd::Zero(10 * n);
+  for (int j = 0; j < n; ++j) {
+    v.segment<2>(6 + 10 * j) = a.rddot_I_mps2[j];
+    v.segment<3>(8 + 10 * j) = a.a_Ij_I_mps2[j];
+    v.segment<3>(11 + 10 * j) = a.alpha_Ij_B_radps2[j];
+    v(14 + 10 * j) = tension[j];
+    v(15 + 10 * j) = a.tension_N[j];
+  }
+  return v;
+}
+
+double MaxRotationDifference(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) {
+  return (a.toRotationMatrix() - b.toRotationMatrix()).cwiseAbs().maxCoeff();
+}
+
+// At random taut states and inputs the tree, the constraint plant and the Kane
+// model give the same accelerations and signed tensions to 1e-12 relative.
+TEST(SimbodyTreePlant, AccelerationsMatchConstraintPlantAndKane) {
+  std::mt19937 rng(2024);
+  for (const int n : {3, 12}) {
+    const SlungLoadDescription d = Ring(n);
+    SimbodyTreePlant tree("tree", d);
+    SimbodySlungLoadPlant constraint("constraint", d);
+    KaneSlungLoadModel kane("kane", d);
+    auto ct = tree.CreateDefaultContext();
+    auto cc = constraint.CreateDefaultContext();
+    auto ck = kane.CreateDefaultContext();
+    double worst_constraint = 0.0, worst_kane = 0.0;
+    for (int trial = 0; trial < 25; ++trial) {
+      const SlungLoadState s = RandomState(d, &rng, 2.0);
+      const SlungLoadInput in = RandomInput(d, &rng);
+      tree.SetState(ct.get(), s);
+      constraint.SetState(cc.get(), s);
+      kane.SetState(ck.get(), s);
+      const Eigen::VectorXd at = Stack(tree.CalcAcceleration(*ct, in), tree.CalcSignedTension(*ct, in));
+      const Eigen::VectorXd ac = Stack(constraint.CalcAcceleration(*cc, in),
+                                       constraint.CalcSignedTension(*cc, in));
+      const Eigen::VectorXd ak = Stack(kane.CalcAcceleration(*ck, in), kane.CalcSignedTension(*ck, in));
+      const double scale = ac.cwiseAbs().maxCoeff();
+      worst_constraint = std::max(worst_constraint, (at - ac).cwiseAbs().maxCoeff() / scale);
+      worst_kane = std::max(worst_kane, (at - ak).cwiseAbs().maxCoeff() / scale);
+    }
+    std::cout << "N = " << n << ": max relative difference tree-constraint " << worst_constraint
+              << ", tree-Kane " << worst_kane << "\n";
+    EXPECT_LT(worst_constraint, 1e-12) << "N = " << n;
+    EXPECT_LT(worst_kane, 1e-12) << "N = " << n;
+  }
+}
+
+// Hover: nothing accelerates and each cable carries +m_p g/3 (tension positive in traction).
+TEST(SimbodyTreePlant, HoverIsAnEquilibriumWithPositiveTension) {
+  const SlungLoadDescription d = Table1Description();
+  SimbodyTreePlant plant("plant", d);
+  auto context = plant.CreateDefaultContext();
+  const SlungLoadAcceleration a = plant.CalcAcceleration(*context, HoverInput(d));
+  EXPECT_LT(a.a_IP_I_mps2.norm(), 1e-12);
+  for (int j = 0; j < 3; ++j) {
+    EXPECT_LT(a.a_Ij_I_mps2[j].norm(), 1e-12);
+    EXPECT_NEAR(a.tension_N[j], d.payload_mass_kg * kG / 3.0, 1e-12) << "cable " << j + 1;
+  }
+  FixInputs(plant, context.get(), HoverInput(d));
+  Eigen::VectorXd xdot;
+  plant.CalcTimeDerivatives(*context, &xdot);
+  EXPECT_LT(xdot.cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_FALSE(plant.has_state_projection());
+}
+
+// GetState(SetState(s)) = s; the quad sits exactly l_j from its anchor.
+TEST(SimbodyTreePlant, SetGetStateRoundTrip) {
+  std::mt19937 rng(5);
+  const SlungLoadDescription d = Table1Description();
+  SimbodyTreePlant plant("plant", d);
+  auto context = plant.CreateDefaultContext();
+  for (int trial = 0; trial < 50; ++trial) {
+    const SlungLoadState s = RandomState(d, &rng, 2.0);
+    plant.SetState(context.get(), s);
+    const SlungLoadState g = plant.GetState(*context);
+    EXPECT_LT((g.p_IP_I_m - s.p_IP_I_m).norm(), 1e-12);
+    EXPECT_LT(MaxRotationDifference(g.q_IP, s.q_IP), 1e-12);
+    EXPECT_LT((g.v_IP_I_mps - s.v_IP_I_mps).norm(), 1e-12);
+    EXPECT_LT((g.w_IP_P_radps - s.w_IP_P_radps).norm(), 1e-12);
+    std::vector<Eigen::Vector3d> p, v;
+    plant.CalcQuadKinematics(*context, &p, &v);
+    for (int j = 0; j < 3; ++j) {
+      EXPECT_LT((g.r_I_m[j] - s.r_I_m[j]).norm(), 1e-12);
+      EXPECT_LT((g.v_I_mps[j] - s.v_I_mps[j]).norm(), 1e-12);
+      EXPECT_LT(MaxRotationDifference(g.q_Ij[j], s.q_Ij[j]), 1e-12);
+      EXPECT_GE(g.q_Ij[j].w(), 0.0);
+      EXPECT_LT((g.w_Ij_B_radps[j] - s.w_Ij_B_radps[j]).norm(), 1e-12);
+      EXPECT_EQ(plant.CableDistance(*context, j), d.quads[j].cable_length_m);
+      EXPECT_EQ(plant.CableDistanceRate(*context, j), 0.0);
+      const Eigen::Vector3d anchor =
+          s.p_IP_I_m + s.q_IP.normalized().toRotationMatrix() * d.quads[j].anchor_P_m;
+      EXPECT_NEAR((p[j] - anchor).norm(), d.quads[j].cable_length_m, 1e-14);
+    }
+    EXPECT_NEAR(plant.CalcTotalEnergy(*context), plant.CalcMechanicalEnergy(s), 1e-9);
+  }
+}
+
+std::string ErrorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "(no std::invalid_argument)";
+}
+
+// Configurations the tree does not model are refused, naming key, value and fix.
+TEST(SimbodyTreePlant, RefusesWhatTheTreeDoesNotModel) {
+  SlungLoadDescription offset = Table1Description();
+  offset.quads[1].attachment_B_m = Eigen::Vector3d(0.0, 0.0, 0.05);
+  EXPECT_EQ(ErrorOf([&] { SimbodyTreePlant("p", offset); }),
+            "quadrotor[2].attachment_m = [0, 0, 0.05] is not modelled by plant = \"simbody-tree\" "
+            "(the cable ends at the quad CM); set it to [0, 0, 0] (and attachment.below_cm_m = 0) "
+            "or use plant = \"simbody\"");
+  SlungLoadDescription elastic = Table1Description();
+  elastic.cable_model = CableModel::kElastic;
+  EXPECT_EQ(ErrorOf([&] { SimbodyTreePlant("p", elastic); }),
+            "cable.model = \"elastic\" is not modelled by plant = \"simbody-tree\" (rigid cables "
+            "only); use plant = \"simbody\" for elastic cables");
+
+  SimbodyTreePlant plant("p", Table1Description());
+  auto context = plant.CreateDefaultContext();
+  SlungLoadState s = SlungLoadState::AtRest(3);
+  s.r_I_m[2] = Eigen::Vector2d(0.98, 0.0);
+  EXPECT_NE(ErrorOf([&] { plant.SetState(context.get(), s); })
+                .find("SlungLoadState.r_I_m for cable 3: |r_j| = 0.98 m >= cable length"),
+            std::string::npos);
+  // Cable along the payload x axis: the Universal joint's singularity.
+  s.r_I_m[2] = Eigen::Vector2d(0.0, 0.0);
+  s.q_IP = Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()));
+  EXPECT_EQ(ErrorOf([&] { plant.SetState(context.get(), s); })
+                .rfind("cable 1 is within 1 deg of the payload x axis", 0),
+            0u);
+  EXPECT_NE(ErrorOf([&] {
+              plant.PlaceQuadrotorWithSlackCable(context.get(), 0, Eigen::Vector3d(0, 0, -5),
+                                                 Eigen::Vector3d::Zero());
+            }).find("cable 1 would span"),
+            std::string::npos);
+}
+
+// Zero thrust, swinging start, RK4 (h = 1 ms, no projection) for 2 s: energy is
+// conserved and every cable stays exactly at length (zero by construction).
+TEST(SimbodyTreePlant, EnergyConservedAndRopesExactWithoutProjection) {
+  const SlungLoadDescription d = Table1Description();
+  SimbodyTreePlant plant("plant", d);
+  auto context = plant.CreateDefaultContext();
+  FixInputs(plant, context.get(), SlungLoadInput::Zero(3));
+  std::mt19937 rng(7);
+  plant.SetState(context.get(), RandomState(d, &rng, 1.0));
+  const double e0 = plant.CalcTotalEnergy(*context);
+  double max_drift = 0.0, max_rope_error = 0.0;
+  const double h = 1e-3;
+  for (int k = 0; k < 2000; ++k) {
+    const Eigen::VectorXd x0 = context->get_continuous_state();
+    Eigen::VectorXd k1, k2, k3, k4;
+    plant.CalcTimeDerivatives(*context, &k1);
+    context->get_mutable_continuous_state() = x0 + 0.5 * h * k1;
+    plant.CalcTimeDerivatives(*context, &k2);
+    context->get_mutable_continuous_state() = x0 + 0.5 * h * k2;
+    plant.CalcTimeDerivatives(*context, &k3);
+    context->get_mutable_continuous_state() = x0 + h * k3;
+    plant.CalcTimeDerivatives(*context, &k4);
+    context->get_mutable_continuous_state() = x0 + h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+    max_drift = std::max(max_drift, std::abs(plant.CalcTotalEnergy(*context) - e0));
+    for (int j = 0; j < 3; ++j) {
+      max_rope_error = std::max(max_rope_error,
+                                std::abs(plant.CableDistance(*context, j) - d.quads[j].cable_length_m));
+    }
+  }
+  std::cout << "energy drift over 2 s: " << max_drift << " J; max |rho - l| " << max_rope_error << " m\n";
+  EXPECT_LT(max_drift, 1e-7);
+  EXPECT_EQ(max_rope_error, 0.0);
+}
+
+}  // namespace
+}  // namespace slung::plant
