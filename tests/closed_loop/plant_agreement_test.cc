@@ -212,6 +212,29 @@ void CheckEnergyBalance(const std::string& plant_kind) {
   EXPECT_LT(max_error, 1e-6 * max_work);
 }
 
+// The tree formulation of the Simbody plant follows the constraint formulation on
+// the first 20 s of hover-perturbed, as `slung compare` measures it.
+TEST(PlantAgreementTest, SimbodyTreeFollowsSimbodyOnHoverPerturbed) {
+  const Trajectory a = RunHoverPerturbed("simbody", 20.0);
+  const Trajectory b = RunHoverPerturbed("simbody-tree", 20.0);
+  ASSERT_EQ(a.p_m.size(), b.p_m.size());
+  double dp = 0, dq = 0, dr = 0;
+  for (size_t k = 0; k < a.p_m.size(); ++k) {
+    dp = std::max(dp, (a.p_m[k] - b.p_m[k]).norm());
+    dq = std::max(dq, a.q[k].angularDistance(b.q[k]));
+    dr = std::max(dr, (a.r_m[k] - b.r_m[k]).cwiseAbs().maxCoeff());
+  }
+  ::testing::Test::RecordProperty("max_position_deviation_m", std::to_string(dp));
+  std::cout << "tree vs constraint, hover-perturbed 20 s: max |dp| " << dp << " m, max angle " << dq
+            << " rad, max |dr| " << dr << " m\n";
+  EXPECT_LT(dp, 1e-6);
+  EXPECT_LT(dq, 1e-6);
+  EXPECT_LT(dr, 1e-6);
+}
+
+// ΔE = work of thrust, torques and disturbances, Simbody tree formulation (2 s).
+TEST(PlantAgreementTest, SimbodyTreeEnergyBalance) { CheckEnergyBalance("simbody-tree"); }
+
 // ΔE = work of thrust, torques and disturbances, Kane model (2 s).
 TEST(PlantAgreementTest, KaneEnergyBalance) { CheckEnergyBalance("kane"); }
 

@@ -274,5 +274,133 @@ TEST(SimbodyTreePlant, EnergyConservedAndRopesExactWithoutProjection) {
   EXPECT_EQ(max_rope_error, 0.0);
 }
 
+
+// Quad 1 of Table 1, slack 1e-12 m short of its cable, separating from the anchor;
+// the others taut. Returns the context after cable 1's re-tension handler ran.
+template <typename Plant>
+std::unique_ptr<Context> RetensionedContext(const Plant& plant, Eigen::Vector3d* momentum_before,
+                                            Eigen::Vector3d* momentum_after, double* energy_loss) {
+  const SlungLoadDescription& d = plant.description();
+  auto context = plant.CreateDefaultContext();
+  FixInputs(plant, context.get(), HoverInput(d));
+  std::mt19937 rng(11);
+  plant.SetState(context.get(), RandomState(d, &rng, 0.3));
+  const SlungLoadState s = plant.GetState(*context);
+  const Eigen::Vector3d anchor = s.p_IP_I_m + s.q_IP.toRotationMatrix() * d.quads[0].anchor_P_m;
+  const Eigen::Vector3d c = Eigen::Vector3d(0.2, -0.1, -1.0).normalized();
+  const double l = d.quads[0].cable_length_m;
+  plant.PlaceQuadrotorWithSlackCable(context.get(), 0, anchor + (l - 1e-12) * c,
+                                     s.v_IP_I_mps + Eigen::Vector3d(0.4, 0.3, -0.8));
+  *momentum_before = plant.CalcLinearMomentum(*context);
+  const double e0 = plant.CalcTotalEnergy(*context);
+  plant.witness_functions().at(1).handler(context.get());  // cable 1 becomes taut
+  *momentum_after = plant.CalcLinearMomentum(*context);
+  *energy_loss = e0 - plant.CalcTotalEnergy(*context);
+  return context;
+}
+
+// The joint-space re-tension impulse is the constraint plant's: same post-impulse
+// velocities, linear momentum conserved to 1e-9, the same kinetic energy lost.
+TEST(SimbodyTreePlant, RetensionImpulseMatchesConstraintPlant) {
+  const SlungLoadDescription d = Table1Description();
+  SimbodyTreePlant tree("tree", d);
+  SimbodySlungLoadPlant constraint("constraint", d);
+  Eigen::Vector3d pt0, pt1, pc0, pc1;
+  double loss_tree = 0.0, loss_constraint = 0.0;
+  const auto ct = RetensionedContext(tree, &pt0, &pt1, &loss_tree);
+  const auto cc = RetensionedContext(constraint, &pc0, &pc1, &loss_constraint);
+  EXPECT_LT((pt1 - pt0).norm(), 1e-9 * pt0.norm());
+  EXPECT_LT((pc1 - pc0).norm(), 1e-9 * pc0.norm());
+  EXPECT_GT(loss_tree, 0.01);
+  EXPECT_NEAR(loss_tree, loss_constraint, 1e-9);
+  EXPECT_TRUE(tree.CableTaut(*ct)[0]);
+  EXPECT_TRUE(constraint.CableTaut(*cc)[0]);
+  EXPECT_EQ(tree.CableDistanceRate(*ct, 0), 0.0);
+  const SlungLoadState a = tree.GetState(*ct), b = constraint.GetState(*cc);
+  EXPECT_LT((a.v_IP_I_mps - b.v_IP_I_mps).norm(), 1e-9);
+  EXPECT_LT((a.w_IP_P_radps - b.w_IP_P_radps).norm(), 1e-9);
+  std::vector<Eigen::Vector3d> pa, va, pb, vb;
+  tree.CalcQuadKinematics(*ct, &pa, &va);
+  constraint.CalcQuadKinematics(*cc, &pb, &vb);
+  for (int j = 0; j < 3; ++j) {
+    EXPECT_LT((pa[j] - pb[j]).norm(), 1e-9) << "quad " << j + 1;
+    EXPECT_LT((va[j] - vb[j]).norm(), 1e-9) << "quad " << j + 1;
+    EXPECT_LT((a.w_Ij_B_radps[j] - b.w_Ij_B_radps[j]).norm(), 1e-9) << "quad " << j + 1;
+  }
+  std::cout << "momentum change tree " << (pt1 - pt0).norm() << " N*s, energy lost tree "
+            << loss_tree << " J, constraint " << loss_constraint << " J\n";
+}
+
+struct Switch {
+  double t_s;
+  std::vector<bool> taut;
+  Eigen::Vector3d v_payload_I_mps;
+  std::vector<Eigen::Vector3d> v_quad_I_mps;
+};
+
+// Quad 1 starts 5 cm slack, climbing; hover thrust; 1.5 s of CVODE BDF at accuracy 1e-10.
+template <typename Plant>
+std::vector<Switch> SlackEpisode(const Plant& plant, double* max_rope_error_m) {
+  const SlungLoadDescription& d = plant.description();
+  auto context = plant.CreateDefaultContext();
+  SlungLoadInput in = HoverInput(d);
+  in.torque_B_Nm[1] = Eigen::Vector3d(0.0, 0.4, 0.0);
+  FixInputs(plant, context.get(), in);
+  const Eigen::Vector3d anchor = d.quads[0].anchor_P_m;
+  plant.PlaceQuadrotorWithSlackCable(context.get(), 0, anchor + Eigen::Vector3d(0.1, 0, -0.92),
+                                     Eigen::Vector3d(0.2, 0.1, -0.6));
+  SimulatorConfig config{"cvode_bdf"};
+  config.accuracy = 1e-10;
+  Simulator sim(plant, std::move(context), config);
+  std::vector<Switch> switches;
+  std::vector<bool> last = plant.CableTaut(sim.get_context());
+  *max_rope_error_m = 0.0;
+  sim.set_monitor([&](const Context& c, std::string*) {
+    const std::vector<bool> taut = plant.CableTaut(c);
+    std::vector<Eigen::Vector3d> p, v;
+    plant.CalcQuadKinematics(c, &p, &v);
+    const SlungLoadState s = plant.GetState(c);
+    for (int j = 0; j < d.num_quads(); ++j) {
+      const Eigen::Vector3d L = p[j] - s.p_IP_I_m - s.q_IP.toRotationMatrix() * d.quads[j].anchor_P_m;
+      if (taut[j]) {
+        *max_rope_error_m = std::max(*max_rope_error_m, std::abs(L.norm() - d.quads[j].cable_length_m));
+      }
+    }
+    if (taut != last) switches.push_back({c.get_time(), taut, s.v_IP_I_mps, v});
+    last = taut;
+    return true;
+  });
+  const SimulatorStatus status = sim.AdvanceTo(1.5);
+  EXPECT_TRUE(status.succeeded()) << status.ToString();
+  return switches;
+}
+
+// A slack and re-tension episode: the same switches at the same times with the same
+// post-switch velocities as the constraint plant.
+TEST(SimbodyTreePlant, SlackEpisodeMatchesConstraintPlant) {
+  const SlungLoadDescription d = Table1Description();
+  double rope_tree = 0.0, rope_constraint = 0.0;
+  const std::vector<Switch> a = SlackEpisode(SimbodyTreePlant("tree", d), &rope_tree);
+  const std::vector<Switch> b = SlackEpisode(SimbodySlungLoadPlant("constraint", d), &rope_constraint);
+  ASSERT_EQ(a.size(), b.size());
+  ASSERT_GE(a.size(), 2u);
+  double dt = 0.0, dv = 0.0;
+  for (size_t k = 0; k < a.size(); ++k) {
+    EXPECT_EQ(a[k].taut, b[k].taut) << "switch " << k;
+    dt = std::max(dt, std::abs(a[k].t_s - b[k].t_s));
+    dv = std::max(dv, (a[k].v_payload_I_mps - b[k].v_payload_I_mps).norm());
+    for (int j = 0; j < 3; ++j) dv = std::max(dv, (a[k].v_quad_I_mps[j] - b[k].v_quad_I_mps[j]).norm());
+    std::cout << "switch " << k << " at " << a[k].t_s << " s:";
+    for (int j = 0; j < 3; ++j) std::cout << " " << a[k].taut[j];
+    std::cout << "\n";
+  }
+  std::cout << a.size() << " switches; max |dt| " << dt << " s, max |dv| " << dv
+            << " m/s; rope error while taut: tree " << rope_tree << " m, constraint "
+            << rope_constraint << " m\n";
+  EXPECT_LT(dt, 1e-6);
+  EXPECT_LT(dv, 1e-6);
+  EXPECT_LT(rope_tree, 1e-12);
+}
+
 }  // namespace
 }  // namespace slung::plant
