@@ -53,9 +53,11 @@ void RunRhs(benchmark::State& bench, const std::string& kind) {
 
 void BM_SimbodyRhs(benchmark::State& bench) { RunRhs(bench, "simbody"); }
 void BM_KaneRhs(benchmark::State& bench) { RunRhs(bench, "kane"); }
+void BM_SimbodyTreeRhs(benchmark::State& bench) { RunRhs(bench, "simbody-tree"); }
 
 BENCHMARK(BM_SimbodyRhs)->Arg(3)->Arg(6)->Arg(12)->Arg(24)->Arg(48)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_KaneRhs)->Arg(3)->Arg(6)->Arg(12)->Arg(24)->Arg(48)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_SimbodyTreeRhs)->Arg(3)->Arg(6)->Arg(12)->Arg(24)->Arg(48)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
