@@ -26,6 +26,7 @@ struct SimbodyTreePlant::Impl {
   std::vector<double> lengths_m;
   std::vector<int> rho_q;  // index of ρ_j in q
   std::vector<int> rho_u;  // index of ρ̇_j in u
+  std::vector<int> quaternion_q;  // first index of each quaternion in q (payload, quads)
   int nq = 0;
   int nu = 0;
 };

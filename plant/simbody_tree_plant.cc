@@ -151,6 +151,8 @@ SimbodyTreePlant::Impl::Impl(const SlungLoadDescription& d)
     rho_q.push_back(slider.getFirstQIndex(s));
     rho_u.push_back(slider.getFirstUIndex(s));
   }
+  quaternion_q.push_back(payload.getFirstQIndex(s));
+  for (const auto& quad : quads) quaternion_q.push_back(quad.getFirstQIndex(s));
 }
 
 SimbodyTreePlant::SimbodyTreePlant(std::string name, SlungLoadDescription description)
@@ -377,6 +379,21 @@ void SimbodyTreePlant::DoCalcTimeDerivatives(const Context& context, Eigen::Vect
   const SimTK::Vector& udot = st.getUDot();
   for (int i = 0; i < impl_->nq; ++i) (*xdot)(i) = qdot[i];
   for (int i = 0; i < impl_->nu; ++i) (*xdot)(impl_->nq + i) = udot[i];
+}
+
+bool SimbodyTreePlant::ProjectState(Context* context, double,
+                                    Eigen::VectorXd* error_estimate) const {
+  Eigen::VectorXd& x = context->get_mutable_continuous_state();
+  for (const int i : impl_->quaternion_q) {
+    const double norm = x.segment<4>(i).norm();
+    if (!(norm > 0.0)) return false;
+    x.segment<4>(i) /= norm;
+    if (error_estimate != nullptr) {
+      const Eigen::Vector4d q = x.segment<4>(i);
+      error_estimate->segment<4>(i) -= q.dot(error_estimate->segment<4>(i)) * q;
+    }
+  }
+  return true;
 }
 
 std::vector<bool> SimbodyTreePlant::CableTaut(const Context& context) const {

@@ -13,7 +13,8 @@ namespace slung::plant {
 /// The full multibody plant on Simbody in tree (joint-space) form: the same
 /// physics as SimbodySlungLoadPlant with inextensible cables, but every cable
 /// is a chain of mobilizers instead of a constraint, so there is no constraint
-/// force, no projection and the cost of a realize is O(N). F_I is Ground (NED).
+/// force, no constraint projection (only quaternion normalization) and the cost
+/// of a realize is O(N). F_I is Ground (NED).
 ///
 /// Tree, per quadrotor j (payload on a Free mobilizer from Ground):
 ///   payload --Universal at t_j--> link_j (massless) --Slider--> tip_j (massless)
@@ -70,6 +71,14 @@ class SimbodyTreePlant final : public SlungLoadPlantBase {
   void CalcQuadKinematics(const Context& context, std::vector<Eigen::Vector3d>* p_I_m,
                           std::vector<Eigen::Vector3d>* v_I_mps) const override;
   double CalcEnergy(const Context& context) const override { return CalcTotalEnergy(context); }
+
+  /// Only the quaternions (payload, quad Ball joints) are normalized, and the
+  /// radial part of their error estimate removed: Simbody forms q̇ from the
+  /// normalized quaternion, so a norm drift |q| ≠ 1 would scale the rotation rate.
+  /// There is no constraint to project on.
+  bool has_state_projection() const override { return true; }
+  bool ProjectState(Context* context, double tolerance,
+                    Eigen::VectorXd* error_estimate) const override;
 
   /// As SimbodySlungLoadPlant::PlaceQuadrotorWithSlackCable: moves quad j's CM
   /// (attitude and body rate unchanged) and marks its cable slack; throws

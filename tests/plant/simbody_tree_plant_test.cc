@@ -162,7 +162,6 @@ TEST(SimbodyTreePlant, HoverIsAnEquilibriumWithPositiveTension) {
   Eigen::VectorXd xdot;
   plant.CalcTimeDerivatives(*context, &xdot);
   EXPECT_LT(xdot.cwiseAbs().maxCoeff(), 1e-12);
-  EXPECT_FALSE(plant.has_state_projection());
 }
 
 // GetState(SetState(s)) = s; the quad sits exactly l_j from its anchor.
@@ -340,7 +339,8 @@ struct Switch {
 
 // Quad 1 starts 5 cm slack, climbing; hover thrust; 1.5 s of CVODE BDF at accuracy 1e-10.
 template <typename Plant>
-std::vector<Switch> SlackEpisode(const Plant& plant, double* max_rope_error_m) {
+std::vector<Switch> SlackEpisode(const Plant& plant, double* max_rope_error_m,
+                                 double* max_overstretch_m) {
   const SlungLoadDescription& d = plant.description();
   auto context = plant.CreateDefaultContext();
   SlungLoadInput in = HoverInput(d);
@@ -355,6 +355,7 @@ std::vector<Switch> SlackEpisode(const Plant& plant, double* max_rope_error_m) {
   std::vector<Switch> switches;
   std::vector<bool> last = plant.CableTaut(sim.get_context());
   *max_rope_error_m = 0.0;
+  *max_overstretch_m = -1.0;
   sim.set_monitor([&](const Context& c, std::string*) {
     const std::vector<bool> taut = plant.CableTaut(c);
     std::vector<Eigen::Vector3d> p, v;
@@ -364,6 +365,8 @@ std::vector<Switch> SlackEpisode(const Plant& plant, double* max_rope_error_m) {
       const Eigen::Vector3d L = p[j] - s.p_IP_I_m - s.q_IP.toRotationMatrix() * d.quads[j].anchor_P_m;
       if (taut[j]) {
         *max_rope_error_m = std::max(*max_rope_error_m, std::abs(L.norm() - d.quads[j].cable_length_m));
+      } else {
+        *max_overstretch_m = std::max(*max_overstretch_m, L.norm() - d.quads[j].cable_length_m);
       }
     }
     if (taut != last) switches.push_back({c.get_time(), taut, s.v_IP_I_mps, v});
@@ -379,9 +382,10 @@ std::vector<Switch> SlackEpisode(const Plant& plant, double* max_rope_error_m) {
 // post-switch velocities as the constraint plant.
 TEST(SimbodyTreePlant, SlackEpisodeMatchesConstraintPlant) {
   const SlungLoadDescription d = Table1Description();
-  double rope_tree = 0.0, rope_constraint = 0.0;
-  const std::vector<Switch> a = SlackEpisode(SimbodyTreePlant("tree", d), &rope_tree);
-  const std::vector<Switch> b = SlackEpisode(SimbodySlungLoadPlant("constraint", d), &rope_constraint);
+  double rope_tree = 0.0, rope_constraint = 0.0, over_tree = 0.0, over_constraint = 0.0;
+  const std::vector<Switch> a = SlackEpisode(SimbodyTreePlant("tree", d), &rope_tree, &over_tree);
+  const std::vector<Switch> b =
+      SlackEpisode(SimbodySlungLoadPlant("constraint", d), &rope_constraint, &over_constraint);
   ASSERT_EQ(a.size(), b.size());
   ASSERT_GE(a.size(), 2u);
   double dt = 0.0, dv = 0.0;
@@ -396,10 +400,12 @@ TEST(SimbodyTreePlant, SlackEpisodeMatchesConstraintPlant) {
   }
   std::cout << a.size() << " switches; max |dt| " << dt << " s, max |dv| " << dv
             << " m/s; rope error while taut: tree " << rope_tree << " m, constraint "
-            << rope_constraint << " m\n";
+            << rope_constraint << " m; max ||L|| - l while slack: tree " << over_tree
+            << " m, constraint " << over_constraint << " m\n";
   EXPECT_LT(dt, 1e-6);
   EXPECT_LT(dv, 1e-6);
   EXPECT_LT(rope_tree, 1e-12);
+  EXPECT_LT(over_tree, 1e-9);  // the slack -> taut guard fires at l (1 + 1e-9)
 }
 
 }  // namespace
