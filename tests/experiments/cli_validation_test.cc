@@ -243,6 +243,12 @@ const std::vector<Row>& Rows() {
        65, "quadrotor[1].attachment_m must be [0, 0, 0] with plant = \"kane\""},
       {"KaneWithElasticCable", Hover({"--set", "plant=kane", "--set", "cable.model=elastic"}), "",
        65, "cable.model = \"elastic\" needs plant = \"simbody\""},
+      {"TreeWithAttachmentOffset", HoverFile({"--set", "plant=\"simbody-tree\""}),
+       QuadsWith(2, "attachment_m = [0.0, 0.0, 0.0]", "attachment_m = [0.0, 0.0, 0.05]"),
+       65, "quadrotor[2].attachment_m must be [0, 0, 0] with plant = \"simbody-tree\" (the tree "
+       "formulation ties each cable to the quad CM); use plant = \"simbody\""},
+      {"TreeWithElasticCable", Hover({"--set", "plant=\"simbody-tree\"", "--set", "cable.model=elastic"}), "",
+       65, "cable.model = \"elastic\" needs plant = \"simbody\" (the tree formulation has inextensible cables)"},
       {"ZeroLogPeriod", Hover({"--set", "log_period_s=0"}), "", 65,
        "log_period_s: = 0 s; a period must be >= 1e-6 s"},
       {"LogPeriodBelowTimeResolution", Hover({"--set", "log_period_s=1e-300"}), "", 65,
