@@ -8,6 +8,7 @@ add_library(slung_plant
   simbody_slung_load_plant.cc
   simbody_tree_plant.cc
   simbody_tree_events.cc
+  simbody_tree_state.cc
   sensors/sensor_noise.cc
   sensors/motion_capture.cc
   sensors/imu.cc
