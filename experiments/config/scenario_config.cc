@@ -212,18 +212,21 @@ void ReadQuadrotors(const ConfigReader& root, ScenarioConfig* c) {
   }
 }
 
-// The reduced model's limits: cables tied to the quad CMs, inextensible.
-void CheckKaneLimits(const plant::SlungLoadDescription& d, std::vector<std::string>* problems) {
+// The limits of the plants that tie each cable to the quad CM and keep it
+// inextensible: the reduced (Kane) model and the Simbody tree formulation.
+void CheckCmTiedPlantLimits(const std::string& plant, const plant::SlungLoadDescription& d,
+                            std::vector<std::string>* problems) {
+  const std::string model = plant == "kane" ? "reduced model" : "tree formulation";
   for (int j = 0; j < d.num_quads(); ++j) {
     if (d.quads[j].attachment_B_m.norm() > 0.0) {
       problems->push_back("quadrotor[" + std::to_string(j + 1) +
-                          "].attachment_m must be [0, 0, 0] with plant = \"kane\" (the reduced "
-                          "model ties each cable to the quad CM); use plant = \"simbody\"");
+                          "].attachment_m must be [0, 0, 0] with plant = \"" + plant + "\" (the " +
+                          model + " ties each cable to the quad CM); use plant = \"simbody\"");
     }
   }
   if (d.cable_model == plant::CableModel::kElastic) {
-    problems->push_back("cable.model = \"elastic\" needs plant = \"simbody\" (the reduced model "
-                        "has inextensible cables)");
+    problems->push_back("cable.model = \"elastic\" needs plant = \"simbody\" (the " + model +
+                        " has inextensible cables)");
   }
 }
 
@@ -274,14 +277,16 @@ ScenarioConfig ParseScenario(const toml::table& table, std::vector<std::string>*
   const std::int64_t seed = root.Integer("seed", 1);
   if (seed < 0) root.Problem("seed", "= " + std::to_string(seed) + "; give a seed >= 0");
   c.seed = static_cast<std::uint64_t>(seed < 0 ? 1 : seed);
-  c.plant = root.String("plant", c.plant, {"simbody", "kane"});
+  c.plant = root.String("plant", c.plant, {"simbody", "kane", "simbody-tree"});
   c.log_period_s = root.Period("log_period_s", c.log_period_s);
   c.log = ParseLogSelection(root.Table("log"), table);
   c.simulator = ReadSimulator(root.Table("simulator"));
   ReadPayload(root, &c);
   ReadQuadrotors(root, &c);
   for (const std::string& p : c.description.Validate()) problems->push_back(p);
-  if (c.plant == "kane") CheckKaneLimits(c.description, problems);
+  if (c.plant == "kane" || c.plant == "simbody-tree") {
+    CheckCmTiedPlantLimits(c.plant, c.description, problems);
+  }
   c.disturbances = ReadDisturbances(root.Table("disturbance"), table, c.description.num_quads(), problems);
   c.noise = schema::ReadConfig<NoiseConfig>(root.Table("noise"));
   c.monitors = schema::ReadConfig<MonitorLimits>(root.Table("monitors"));
