@@ -39,6 +39,7 @@ add_library(slung_experiments
   campaign/campaign_engines.cc
   campaign/campaign_summary.cc
   campaign/campaign_command.cc
+  campaign/campaign_worker.cc
   stop_signals.cc
   monitor_limits.cc
   sanity_monitor.cc

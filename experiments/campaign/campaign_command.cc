@@ -12,8 +12,10 @@
 #include "campaign_sampler.h"
 #include "campaign_spec.h"
 #include "campaign_summary.h"
+#include "campaign_worker.h"
 #include "config_builder.h"
 #include "exit_codes.h"
+#include "slung_main.h"
 
 namespace slung::experiments::campaign {
 
@@ -141,7 +143,9 @@ struct CampaignCommand::Options {
   CLI::App* run = nullptr;
   CLI::App* status = nullptr;
   CLI::App* summarize = nullptr;
+  CLI::App* worker = nullptr;
   std::string spec_path, out, dir;
+  int report_fd = -1;
   bool force = false, retry_failed = false;
   EngineOptions engine;
 };
@@ -164,12 +168,20 @@ CampaignCommand::CampaignCommand(CLI::App* app) : options_(std::make_unique<Opti
   o.run->add_option("--time-limit", o.engine.time_limit_min,
                     "Per-run wall limit, min (slurm --time; `slung run --max-wall-s` where available)")
       ->check(CLI::PositiveNumber);
+  o.run->add_flag("--process-per-run", o.engine.process_per_run,
+                 "local: one `slung run` process per run (default: each of the -j workers runs a queue of runs)");
   o.run->add_flag("--force", o.force, "Discard a different campaign in DIR");
   o.run->add_flag("--retry-failed", o.retry_failed, "Run failed runs again (they are kept by default)");
   o.status = o.campaign->add_subcommand("status", "Count ok / failed / invalid / missing runs of DIR");
   o.status->add_option("dir", o.dir, "Campaign directory")->required();
   o.summarize = o.campaign->add_subcommand("summarize", "(Re)write DIR/summary.csv and DIR/summary.h5");
   o.summarize->add_option("dir", o.dir, "Campaign directory")->required();
+  // The local engine's worker (not for users): runs the run indices it reads on stdin.
+  o.worker = o.campaign->add_subcommand("worker", "")->group("");
+  o.worker->add_option("dir", o.dir, "Campaign directory")->required();
+  o.worker->add_option("--experiment", o.engine.experiment, "Experiment")->required();
+  o.worker->add_option("--report-fd", o.report_fd, "File descriptor for the reports")->required();
+  o.worker->add_option("--time-limit", o.engine.time_limit_min, "Per-run wall limit, min");
 }
 
 CampaignCommand::~CampaignCommand() = default;
@@ -180,6 +192,12 @@ int CampaignCommand::Run() const {
   const Options& o = *options_;
   std::string text;
   CampaignSpec spec;
+  if (o.worker->parsed()) {
+    EngineOptions engine = o.engine;
+    engine.slung = Absolute(std::filesystem::read_symlink("/proc/self/exe").string());
+    return RunWorker(Layout{Absolute(o.dir)}, engine, o.report_fd,
+                     [](int argc, char** argv) { return SlungMain(argc, argv); });
+  }
   if (!o.run->parsed()) {
     Layout layout{Absolute(o.dir)};
     if (int code = LoadSpec(layout.Spec(), &text, &spec); code != exit_code::kOk) return code;
@@ -217,8 +235,10 @@ int CampaignCommand::Run() const {
       return exit_code::kOk;
     } else if (engine.engine == "parallel") {
       code = RunParallel(layout, pending, engine);
-    } else {
+    } else if (engine.process_per_run) {
       code = RunLocal(layout, pending, engine, done);
+    } else {
+      code = RunLocalWorkers(layout, pending, engine, done);
     }
   }
   const StatusCounts counts = WriteCampaignSummary(spec, layout);

@@ -18,6 +18,7 @@
 #include <sstream>
 #include <thread>
 
+#include "campaign_progress.h"
 #include "text_format.h"
 
 namespace slung::experiments::campaign {
@@ -76,18 +77,6 @@ int RunChild(const std::vector<std::string>& argv, const EngineOptions& options)
   return 128 + WTERMSIG(status);
 }
 
-std::string FormatDuration(double s) {
-  char text[32];
-  if (!std::isfinite(s)) return "?";
-  const long t = std::lround(s);
-  if (t >= 3600) {
-    std::snprintf(text, sizeof(text), "%ldh%02ldm", t / 3600, (t / 60) % 60);
-  } else {
-    std::snprintf(text, sizeof(text), "%ldm%02lds", t / 60, t % 60);
-  }
-  return text;
-}
-
 void WritePending(const std::string& path, const std::vector<std::int64_t>& pending) {
   std::ostringstream text;
   for (std::int64_t run : pending) text << RunName(run) << "\n";
@@ -125,27 +114,10 @@ int RunLocal(const Layout& layout, const std::vector<std::int64_t>& pending, con
              std::int64_t already_done) {
   const std::size_t jobs = static_cast<std::size_t>(
       options.jobs > 0 ? options.jobs : std::max(1u, std::thread::hardware_concurrency()));
-  const bool tty = isatty(STDERR_FILENO) != 0;
-  const auto start = std::chrono::steady_clock::now();
-  auto last_report = start - std::chrono::seconds(10);
+  Progress progress(already_done, pending.size());
   std::map<pid_t, std::int64_t> running;
-  std::size_t next = 0, finished = 0, failed = 0;
+  std::size_t next = 0;
   bool forwarded = false;
-  auto report = [&](bool final_line) {
-    const auto now = std::chrono::steady_clock::now();
-    if (!final_line && now - last_report < std::chrono::seconds(1)) return;
-    last_report = now;
-    const double elapsed = std::chrono::duration<double>(now - start).count();
-    const double eta = finished > 0 ? elapsed / static_cast<double>(finished) *
-                                          static_cast<double>(pending.size() - finished)
-                                    : NAN;
-    std::fprintf(stderr, "%s[campaign] done %lld/%lld, failed %zu, running %zu, elapsed %s, ETA %s%s",
-                 tty ? "\r" : "", static_cast<long long>(already_done + static_cast<std::int64_t>(finished)),
-                 static_cast<long long>(already_done + static_cast<std::int64_t>(pending.size())), failed,
-                 running.size(), FormatDuration(elapsed).c_str(), FormatDuration(eta).c_str(),
-                 tty && !final_line ? "   " : "\n");
-    std::fflush(stderr);
-  };
   while (true) {
     const int stop = StopSignal(options);
     if (stop != 0 && !forwarded) {
@@ -157,12 +129,12 @@ int RunLocal(const Layout& layout, const std::vector<std::int64_t>& pending, con
       const pid_t pid = Spawn(RunCommand(layout, options, run), layout.Log(run));
       if (pid < 0) {
         std::cerr << "slung campaign: cannot fork: " << std::strerror(errno) << "\n";
-        ++failed;
+        ++progress.failed;
         continue;
       }
       running[pid] = run;
     }
-    report(false);
+    progress.Report(running.size(), false);
     if (running.empty()) break;
     int status = 0;
     const pid_t pid = waitpid(-1, &status, 0);
@@ -171,13 +143,9 @@ int RunLocal(const Layout& layout, const std::vector<std::int64_t>& pending, con
       break;
     }
     if (running.erase(pid) == 0) continue;
-    const bool interrupted = (WIFEXITED(status) && WEXITSTATUS(status) >= 128) || WIFSIGNALED(status);
-    if (!interrupted) {
-      ++finished;
-      if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) ++failed;
-    }
+    progress.Count(WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status));
   }
-  report(true);
+  progress.Report(0, true);
   const int stop = StopSignal(options);
   return stop != 0 ? 128 + stop : 0;
 }

@@ -15,6 +15,7 @@ struct EngineOptions {
   std::string engine = "local";  ///< local | parallel | slurm
   int jobs = 0;                  ///< concurrent runs (0: the number of cores)
   bool dry_run = false;
+  bool process_per_run = false;  ///< local: one `slung run` process per run instead of workers
   std::string sshloginfile;      ///< parallel: passed through as --sshloginfile
   std::string partition;         ///< slurm: #SBATCH --partition
   double time_limit_min = 0.0;   ///< slurm --time; and the per-run wall limit when `slung run` has --max-wall-s
