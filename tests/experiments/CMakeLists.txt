@@ -80,6 +80,13 @@ target_link_libraries(campaign_run_test PRIVATE slung_hdf5 GTest::gtest_main)
 target_compile_definitions(campaign_run_test PRIVATE SLUNG_BINARY="$<TARGET_FILE:slung>")
 add_dependencies(campaign_run_test slung)
 gtest_discover_tests(campaign_run_test PROPERTIES LABELS integration)
+# The local engine's worker mode against one process per run.
+add_executable(campaign_worker_test campaign_worker_test.cc)
+target_include_directories(campaign_worker_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/framework)
+target_link_libraries(campaign_worker_test PRIVATE slung_hdf5 GTest::gtest_main)
+target_compile_definitions(campaign_worker_test PRIVATE SLUNG_BINARY="$<TARGET_FILE:slung>")
+add_dependencies(campaign_worker_test slung)
+gtest_discover_tests(campaign_worker_test PROPERTIES LABELS integration)
 
 # A real one-node Slurm cluster (scripts/slurm-up, slurm-down): the slurm
 # engine's run files equal the local engine's.

@@ -188,11 +188,13 @@ TEST(CampaignRunTest, ParallelEngineMatchesLocal) {
 // Interrupts the driver mid-campaign with `signal`, then resumes: every run
 // that had finished keeps its file (none runs twice), every run ends ok (none
 // is lost), and the summary has every row.
-void InterruptAndResume(int signal, const std::string& tag) {
+void InterruptAndResume(int signal, const std::string& tag, const std::vector<std::string>& engine_args = {}) {
   TempDir dir(tag);
   const std::string spec = WriteSpec(dir.File("spec.toml"), 12, 15.0);
   const std::string c = dir.File("c");
-  const pid_t driver = SpawnCampaign({"run", spec, "--out", c, "-j", "2"}, dir.File("driver.log"));
+  std::vector<std::string> args = {"run", spec, "--out", c, "-j", "2"};
+  args.insert(args.end(), engine_args.begin(), engine_args.end());
+  const pid_t driver = SpawnCampaign(args, dir.File("driver.log"));
   ASSERT_TRUE(WaitForFile(RunPath(c, 1, ".h5"))) << ReadText(dir.File("driver.log"));
   ASSERT_EQ(kill(driver, signal), 0);
   int status = 0;
@@ -226,6 +228,9 @@ void InterruptAndResume(int signal, const std::string& tag) {
 
 TEST(CampaignRunTest, SigintThenResume) { InterruptAndResume(SIGINT, "campaign_sigint"); }
 TEST(CampaignRunTest, SigkillThenResume) { InterruptAndResume(SIGKILL, "campaign_sigkill"); }
+TEST(CampaignRunTest, SigkillThenResumeProcessPerRun) {
+  InterruptAndResume(SIGKILL, "campaign_sigkill_ppr", {"--process-per-run"});
+}
 
 }  // namespace
 }  // namespace slung::experiments::campaign
