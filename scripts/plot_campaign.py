@@ -89,8 +89,10 @@ def failures(status, messages):
         if s in ("failed", "invalid"):
             t = re.search(r"at t = ([0-9.eE+-]+) s", msg)
             flag = re.match(r"failed: (\S+)", msg)
-            inner = re.search(r"\(([^()]*)\)\)?$", msg)  # the plant's reason, e.g. a cable past horizontal
-            cause = (flag.group(1) + ": " if flag else "") + (inner.group(1) if inner else msg)
+            bare = re.sub(r"\s*\(raise [^()]*\)$", "", msg)  # drop a monitor's hint
+            inner = re.search(r"\(([^()]*)\)\)?$", bare)  # the plant's reason, e.g. a cable past horizontal
+            text = inner.group(1) if inner else re.sub(r"^failed: \S+:?\s*", "", bare)
+            cause = (flag.group(1) + " " if flag else "") + re.sub(r"\s*at t = [0-9.eE+-]+ s", "", text)
             cause = re.sub(r"\d+\.?\d*(e[-+]?\d+)?", "#", cause)[:140]
             causes[(s, cause)].append(float(t.group(1)) if t else float("nan"))
     for (s, cause), times in sorted(causes.items(), key=lambda kv: -len(kv[1])):
