@@ -43,6 +43,7 @@ add_library(slung_experiments
   campaign/campaign_engines.cc
   campaign/campaign_summary.cc
   campaign/campaign_command.cc
+  campaign/campaign_worker.cc
 )
 set(SLUNG_EXPERIMENT_ROOMS cli scenarios scenarios/demo scenarios/hover scenarios/sec5
     scenarios/sec6 CACHE INTERNAL "experiments/ sub-folders whose headers are installed flat")
