@@ -2,6 +2,8 @@
 
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
+#include <stdexcept>
 
 #include "exit_codes.h"
 #include "hdf5_error.h"
@@ -59,6 +61,18 @@ int RunContext::Simulate(Simulator* simulator, double t_final_s) {
     return signal > 0 ? 128 + signal : exit_code::kSigInt;
   }
   if (file_) file_->Flush();  // the skeleton: a readable file before the first step
+  if (const char* env = std::getenv("SLUNG_FLUSH_INTERVAL_S"); env != nullptr && file_) {
+    // For instruction counts (scripts/bench --callgrind): a wall-clock flush
+    // under a 50x slower profiler would make the count depend on the machine.
+    char* end = nullptr;
+    const double seconds = std::strtod(env, &end);
+    if (end == env || *end != '\0' || !(seconds > 0.0)) {
+      throw std::invalid_argument(std::string("SLUNG_FLUSH_INTERVAL_S = '") + env +
+                                  "' is not a positive number of seconds; unset it (default 1 s) "
+                                  "or give e.g. 1e9 to flush only at the end");
+    }
+    file_->set_flush_interval_s(seconds);
+  }
   pending_status_.clear();
   simulator->set_stop_flag(options_.stop_flag);
   simulator->set_monitor([this, t_final_s](const Context& context, std::string* reason) {

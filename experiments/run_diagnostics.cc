@@ -27,7 +27,18 @@ struct RunDiagnostics::Condition {
 
 RunDiagnostics::RunDiagnostics(const Diagram& diagram, const plant::SlungLoadPlantBase& plant,
                                const System* tracker, std::shared_ptr<Hdf5File> file)
-    : diagram_(diagram), plant_(plant), tracker_(tracker), file_(std::move(file)) {
+    : diagram_(diagram),
+      plant_(plant),
+      tracker_(tracker),
+      file_(std::move(file)),
+      cable_vector_port_(plant.GetOutputPort("cable_vector")),
+      cable_taut_port_(plant.GetOutputPort("cable_taut")),
+      tension_signed_port_(plant.HasOutputPort("cable_tension_signed")
+                               ? &plant.GetOutputPort("cable_tension_signed")
+                               : nullptr),
+      saturated_port_(tracker && tracker->HasOutputPort("thrust_saturated")
+                          ? &tracker->GetOutputPort("thrust_saturated")
+                          : nullptr) {
   const std::pair<const char*, SignalInfo> specs[] = {
       {"quaternion_drift", SignalInfo{{}, "1", "", "max |norm(q) - 1| over payload and quads"}},
       {"constraint_violation", SignalInfo{{}, "m", "", "max ||L_j| - l_j| over taut cables"}},
@@ -72,6 +83,35 @@ void RunDiagnostics::Update(Condition* c, bool now, double t, double value) {
 bool RunDiagnostics::Check(const Context& root, std::string* reason) {
   const double t = root.get_time();
   const Context& pc = diagram_.GetSubsystemContext(plant_, root);
+  // The state-only conditions repeat exactly at an unchanged state (a check
+  // after the discrete updates of the instant just checked), and Update is
+  // idempotent for a repeated (t, value): skip them.
+  if (!snapshot_.Unchanged(pc)) CheckStateConditions(pc, t);
+
+  if (tension_signed_port_ != nullptr) {
+    const double min_tension = tension_signed_port_->Eval(pc).minCoeff();
+    Update(conditions_[kTension].get(), min_tension < 0.0, t, -min_tension);
+  }
+
+  if (saturated_port_ != nullptr) {
+    const Context& tc = diagram_.GetSubsystemContext(*tracker_, root);
+    const bool saturated = saturated_port_->Eval(tc).maxCoeff() > 0.5;
+    if (!saturated) saturated_since_s_ = -1.0;
+    if (saturated && saturated_since_s_ < 0.0) saturated_since_s_ = t;
+    const double duration = saturated ? t - saturated_since_s_ : 0.0;
+    Update(conditions_[kSaturation].get(), duration > kSaturationDuration_s, t, duration);
+  }
+
+  if (violation_m_ > kConstraintFatal_m) {
+    *reason = "the rope constraint of cable " + std::to_string(worst_cable_ + 1) +
+              " is violated by " + std::to_string(violation_m_) + " m (tolerance " +
+              std::to_string(kConstraintFatal_m) + " m)";
+    return false;
+  }
+  return true;
+}
+
+void RunDiagnostics::CheckStateConditions(const Context& pc, double t) {
   const plant::SlungLoadState s = plant_.GetState(pc);
   const int n = plant_.num_quads();
 
@@ -79,8 +119,8 @@ bool RunDiagnostics::Check(const Context& root, std::string* reason) {
   for (const auto& q : s.q_Ij) drift = std::max(drift, std::abs(q.norm() - 1.0));
   Update(conditions_[kQuaternion].get(), drift > kQuaternionTolerance, t, drift);
 
-  const Eigen::VectorXd& L = plant_.GetOutputPort("cable_vector").Eval(pc);
-  const Eigen::VectorXd& taut = plant_.GetOutputPort("cable_taut").Eval(pc);
+  const Eigen::VectorXd& L = cable_vector_port_.Eval(pc);
+  const Eigen::VectorXd& taut = cable_taut_port_.Eval(pc);
   double violation = 0.0, ratio = 0.0;
   int worst_cable = 0;
   for (int j = 0; j < n; ++j) {
@@ -96,28 +136,8 @@ bool RunDiagnostics::Check(const Context& root, std::string* reason) {
   }
   Update(conditions_[kConstraint].get(), violation > kConstraintTolerance_m, t, violation);
   Update(conditions_[kHorizontal].get(), ratio > kNearHorizontalRatio, t, ratio);
-
-  if (plant_.HasOutputPort("cable_tension_signed")) {
-    const double min_tension = plant_.GetOutputPort("cable_tension_signed").Eval(pc).minCoeff();
-    Update(conditions_[kTension].get(), min_tension < 0.0, t, -min_tension);
-  }
-
-  if (tracker_ && tracker_->HasOutputPort("thrust_saturated")) {
-    const Context& tc = diagram_.GetSubsystemContext(*tracker_, root);
-    const bool saturated = tracker_->GetOutputPort("thrust_saturated").Eval(tc).maxCoeff() > 0.5;
-    if (!saturated) saturated_since_s_ = -1.0;
-    if (saturated && saturated_since_s_ < 0.0) saturated_since_s_ = t;
-    const double duration = saturated ? t - saturated_since_s_ : 0.0;
-    Update(conditions_[kSaturation].get(), duration > kSaturationDuration_s, t, duration);
-  }
-
-  if (violation > kConstraintFatal_m) {
-    *reason = "the rope constraint of cable " + std::to_string(worst_cable + 1) +
-              " is violated by " + std::to_string(violation) + " m (tolerance " +
-              std::to_string(kConstraintFatal_m) + " m)";
-    return false;
-  }
-  return true;
+  violation_m_ = violation;
+  worst_cable_ = worst_cable;
 }
 
 }  // namespace slung::experiments

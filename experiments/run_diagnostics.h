@@ -7,6 +7,7 @@
 #include "diagram.h"
 #include "hdf5_file.h"
 #include "slung_load_plant_base.h"
+#include "state_snapshot.h"
 
 namespace slung::experiments {
 
@@ -43,13 +44,22 @@ class RunDiagnostics {
  private:
   struct Condition;
   void Update(Condition* c, bool now, double t, double value);
+  // Quaternion drift, constraint violation, near-horizontal cables.
+  void CheckStateConditions(const Context& plant_context, double t);
 
   const Diagram& diagram_;
   const plant::SlungLoadPlantBase& plant_;
   const System* tracker_;
   std::shared_ptr<Hdf5File> file_;
+  const OutputPort& cable_vector_port_;
+  const OutputPort& cable_taut_port_;
+  const OutputPort* tension_signed_port_;  ///< null when the plant has none.
+  const OutputPort* saturated_port_;       ///< null without a tracker port.
   std::vector<std::unique_ptr<Condition>> conditions_;
   double saturated_since_s_ = -1.0;
+  StateSnapshot snapshot_;  ///< the plant state of the last state-condition check.
+  double violation_m_ = 0.0;
+  int worst_cable_ = 0;
 };
 
 }  // namespace slung::experiments

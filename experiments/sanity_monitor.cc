@@ -17,7 +17,12 @@ std::string Diverged(const std::string& what, double t, const std::string& key) 
 
 SanityMonitor::SanityMonitor(const Diagram& diagram, const plant::SlungLoadPlantBase& plant,
                              const MonitorLimits& limits, const Simulator* simulator)
-    : diagram_(diagram), plant_(plant), limits_(limits), simulator_(simulator) {
+    : diagram_(diagram),
+      plant_(plant),
+      limits_(limits),
+      simulator_(simulator),
+      tension_port_(plant.GetOutputPort("cable_tension")),
+      cable_vector_port_(plant.GetOutputPort("cable_vector")) {
   const auto& d = plant.description();
   double mass_kg = d.payload_mass_kg;
   for (const auto& q : d.quads) mass_kg += q.mass_kg;
@@ -26,8 +31,7 @@ SanityMonitor::SanityMonitor(const Diagram& diagram, const plant::SlungLoadPlant
 
 double SanityMonitor::InputPower(const Context& pc, const plant::SlungLoadState& s) const {
   const plant::SlungLoadInput in = plant_.EvalInputs(pc);
-  std::vector<Eigen::Vector3d> p_I, v_I;
-  plant_.CalcQuadKinematics(pc, &p_I, &v_I);
+  const std::vector<Eigen::Vector3d>& v_I = quad_velocity_I_mps_;
   double power = in.disturbance_force_I_N.dot(s.v_IP_I_mps) +
                  in.disturbance_torque_P_Nm.dot(s.w_IP_P_radps);
   for (int j = 0; j < plant_.num_quads(); ++j) {
@@ -76,10 +80,20 @@ bool SanityMonitor::CheckStall(double t, std::string* reason) {
 bool SanityMonitor::Check(const Context& root, std::string* reason) {
   const double t = root.get_time();
   const Context& pc = diagram_.GetSubsystemContext(plant_, root);
-  const plant::SlungLoadState s = plant_.GetState(pc);
   const bool energy_on = limits_.max_energy_excess_J > 0.0;
+  // A check after the discrete updates of the instant just checked sees the
+  // same state: keep the state-only values (bit-identical to recomputing).
+  const bool same_state = snapshot_.Unchanged(pc);
+  if (!same_state) {
+    state_ = plant_.GetState(pc);
+    if (energy_on) {
+      plant_.CalcQuadKinematics(pc, &quad_position_I_m_, &quad_velocity_I_mps_);
+      energy_J_ = plant_.CalcEnergy(pc);
+    }
+  }
+  const plant::SlungLoadState& s = state_;
   const double power = energy_on ? InputPower(pc, s) : 0.0;
-  const double energy = energy_on ? plant_.CalcEnergy(pc) : 0.0;
+  const double energy = energy_on ? energy_J_ : 0.0;
   if (!started_) {
     started_ = true;
     energy0_J_ = energy;
@@ -99,7 +113,7 @@ bool SanityMonitor::Check(const Context& root, std::string* reason) {
     return false;
   }
   if (limits_.tension_weight_multiple > 0.0) {
-    const Eigen::VectorXd& tension = plant_.GetOutputPort("cable_tension").Eval(pc);
+    const Eigen::VectorXd& tension = tension_port_.Eval(pc);
     Eigen::Index j = 0;
     const double max_N = tension.size() > 0 ? tension.maxCoeff(&j) : 0.0;
     if (max_N > limits_.tension_weight_multiple * fleet_weight_N_) {
@@ -122,7 +136,9 @@ bool SanityMonitor::Check(const Context& root, std::string* reason) {
                        t, "max_payload_spin_radps");
     return false;
   }
-  const Eigen::VectorXd& L = plant_.GetOutputPort("cable_vector").Eval(pc);
+  // Below-horizontal tracking repeats exactly at an unchanged (t, state).
+  if (same_state) return CheckStall(t, reason);
+  const Eigen::VectorXd& L = cable_vector_port_.Eval(pc);
   int below = -1;
   for (int j = 0; j < plant_.num_quads() && below < 0 && limits_.below_horizontal_grace_s > 0.0; ++j) {
     if (L(3 * j + 2) > 0.0) below = j;

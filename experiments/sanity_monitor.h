@@ -2,11 +2,13 @@
 
 #include <chrono>
 #include <string>
+#include <vector>
 
 #include "diagram.h"
 #include "monitor_limits.h"
 #include "simulator.h"
 #include "slung_load_plant_base.h"
+#include "state_snapshot.h"
 
 namespace slung::experiments {
 
@@ -39,6 +41,13 @@ class SanityMonitor {
   const plant::SlungLoadPlantBase& plant_;
   MonitorLimits limits_;
   const Simulator* simulator_;
+  const OutputPort& tension_port_;
+  const OutputPort& cable_vector_port_;
+  // State-only values of the last state seen (see StateSnapshot).
+  StateSnapshot snapshot_;
+  plant::SlungLoadState state_;
+  std::vector<Eigen::Vector3d> quad_position_I_m_, quad_velocity_I_mps_;
+  double energy_J_ = 0.0;
   double fleet_weight_N_ = 0.0;
   bool started_ = false;
   double energy0_J_ = 0.0, work_J_ = 0.0, last_t_ = 0.0, last_power_W_ = 0.0;

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <any>
 #include <cmath>
+#include <cstring>
 #include <sstream>
 #include <stdexcept>
 
@@ -85,7 +86,8 @@ struct KaneSlungLoadModel::Workspace {
         a_q_I(n),
         alpha_q_B(n),
         lambda(n),
-        input(n) {}
+        input(n),
+        results_input(n) {}
   Eigen::Matrix3d R_IP;
   Eigen::Vector3d w_P;
   std::vector<Quad> quad;
@@ -95,7 +97,22 @@ struct KaneSlungLoadModel::Workspace {
   std::vector<Eigen::Vector3d> alpha_q_B;  // ω̇_j
   std::vector<double> lambda;              // λ_j, 1/s² (force λ_j L_j)
   PackedInput input;
+  // The (x, input) of the results above. The monitors and the integrator's
+  // first stage after an event evaluate the same point: compute it once.
+  bool results_valid = false;
+  Eigen::VectorXd results_x;
+  PackedInput results_input;
 };
+
+namespace {
+bool SameBits(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+  return a.size() == b.size() &&
+         std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<size_t>(a.size())) == 0;
+}
+bool SameBits(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return std::memcmp(a.data(), b.data(), sizeof(double) * 3) == 0;
+}
+}  // namespace
 
 KaneSlungLoadModel::KaneSlungLoadModel(std::string name, SlungLoadDescription description,
                                        bool ignore_attachment_offsets)
@@ -312,6 +329,14 @@ void KaneSlungLoadModel::AssembleGeneralizedForces(const Eigen::VectorXd& x,
 void KaneSlungLoadModel::CalcDynamics(const Eigen::VectorXd& x, const PackedInput& in,
                                       Workspace* ws) const {
   const int n = num_quads();
+  const PackedInput& last = ws->results_input;
+  if (ws->results_valid && SameBits(x, ws->results_x) && SameBits(in.thrust_N, last.thrust_N) &&
+      SameBits(in.torque_B_Nm, last.torque_B_Nm) && SameBits(in.quad_force_I_N, last.quad_force_I_N) &&
+      SameBits(in.payload_force_I_N, last.payload_force_I_N) &&
+      SameBits(in.payload_torque_P_Nm, last.payload_torque_P_Nm)) {
+    return;
+  }
+  ws->results_valid = false;
   CalcKinematics(x, ws);
   AssembleMassMatrix(ws);
   AssembleVelocityProducts(ws);
@@ -330,6 +355,9 @@ void KaneSlungLoadModel::CalcDynamics(const Eigen::VectorXd& x, const PackedInpu
     ws->alpha_q_B[j] = quad_inertia_inverse_[j] *
                        (in.torque_B_Nm.segment<3>(3 * j) - w.cross(d.inertia_B_kgm2 * w));
   }
+  ws->results_x = x;
+  ws->results_input = in;
+  ws->results_valid = true;
 }
 
 KaneSlungLoadModel::Workspace& KaneSlungLoadModel::GetWorkspace(const Context& context) const {
