@@ -12,6 +12,7 @@ add_library(slung_control
   path_following_controller.cc
   attitude_reference.cc
   attitude_tracker.cc
+  continuous_attitude_tracker.cc
   stability/theorem1.cc
   stability/theorem1_report.cc
   px4_attitude_controller.cc

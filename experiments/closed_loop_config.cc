@@ -52,7 +52,8 @@ toml::table DefaultClosedLoopTable() {
                                    {"b_r", a.b_r},
                                    {"b_omega", a.b_omega},
                                    {"max_tilt_deg", 60.0},
-                                   {"max_thrust_N", 0.0}});
+                                   {"max_thrust_N", 0.0},
+                                   {"continuous", false}});
   t.insert("controller_model", toml::table{{"payload_mass_kg", 0.0}});
   toml::array segments;
   segments.push_back(Segment("line", Array3(0, 3, -10), Array3(1, 0, 0), 0.0, 0.0));
@@ -155,6 +156,11 @@ ClosedLoopConfig ParseClosedLoop(const toml::table& table, const ScenarioConfig&
   }
 
   c.lab = ParseLab(table, scenario, c.controller.period_s, problems);
+  c.continuous_attitude = att.Boolean("continuous", c.continuous_attitude);
+  if (c.continuous_attitude && c.lab.px4) {
+    att.Problem("continuous", "= true replaces the AGAS tracker, but lab.px4 = true selects the "
+                              "PX4 attitude loop, which has no continuous form; set one of them to false");
+  }
   c.lab.px4_config.max_tilt_rad = c.attitude.max_tilt_rad;
   c.lab.px4_config.max_thrust_N = c.attitude.max_thrust_N;
 

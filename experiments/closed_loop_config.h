@@ -23,6 +23,10 @@ struct ClosedLoopConfig {
   control::PathOptions path_options;
   control::PathFollowingControllerConfig controller;
   control::AttitudeTrackerConfig attitude;
+  /// [attitude] continuous: Eq. (20) as a continuous block
+  /// (ContinuousAttitudeTracker, its reference updated at the outer-loop
+  /// period) instead of the sampled AttitudeTracker at attitude.period_s.
+  bool continuous_attitude = false;
   estimation::UdeEstimatorConfig estimator;
   plant::SlungLoadDescription model;
   LabConfig lab;  ///< sensors, actuators, PX4 loop, attachment (all off by default).

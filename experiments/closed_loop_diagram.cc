@@ -2,6 +2,7 @@
 
 #include <vector>
 
+#include "continuous_attitude_tracker.h"
 #include "diagram_builder.h"
 #include "hdf5_logger_builder.h"
 #include "px4_attitude_controller.h"
@@ -48,6 +49,13 @@ ClosedLoopDiagram BuildClosedLoopDiagram(const ScenarioConfig& scenario,
     inner = &builder.AddSystem<control::Px4AttitudeController>("px4_attitude", closed_loop.model,
                                                               lab.px4_config);
     inner_period_s = lab.px4_config.period_s;
+  } else if (closed_loop.continuous_attitude) {
+    control::AttitudeTrackerConfig continuous = closed_loop.attitude;
+    continuous.period_s = closed_loop.controller.period_s;  // the reference's update
+    continuous.offset_s = closed_loop.controller.offset_s;
+    inner = &builder.AddSystem<control::ContinuousAttitudeTracker>("attitude_tracker",
+                                                                   closed_loop.model, continuous);
+    inner_period_s = continuous.period_s;
   } else {
     inner = &builder.AddSystem<control::AttitudeTracker>("attitude_tracker", closed_loop.model,
                                                          closed_loop.attitude);

@@ -1,0 +1,156 @@
+#include "continuous_attitude_tracker.h"
+
+#include <any>
+#include <cstdint>
+
+#include "attitude_reference.h"
+#include "slung_load_signals.h"
+#include "so3.h"
+
+namespace slung::control {
+
+namespace {
+enum Input { kVirtualForce, kYaw, kSampleTime, kQuadQuaternion, kQuadAngularVelocity };
+constexpr int kPerQuad = 15;  // previous sample: R_d (9), ω_d (3), ω̇_d (3)
+
+// AttitudeTracker's constructor holds the validation rules (and their messages).
+AttitudeTrackerConfig Validated(const plant::SlungLoadDescription& model,
+                                const AttitudeTrackerConfig& config) {
+  AttitudeTracker check("validation", model, config);
+  return check.config();
+}
+}  // namespace
+
+ContinuousAttitudeTracker::ContinuousAttitudeTracker(std::string name,
+                                                     plant::SlungLoadDescription model,
+                                                     AttitudeTrackerConfig config)
+    : LeafSystem(std::move(name)),
+      n_(model.num_quads()),
+      model_(std::move(model)),
+      config_(Validated(model_, config)) {
+  const int n = n_;
+  const std::string fI = plant::signals::kInertialFrame;
+  DeclareInputPort("virtual_force", SignalInfo{{n, 3}, "N", fI, "virtual control force f_v,j"});
+  DeclareInputPort("quad_yaw_command", SignalInfo{{n}, "rad", "", "yaw command psi_j"});
+  DeclareInputPort("reference_sample_time",
+                   SignalInfo{{1}, "s", "", "time of the outer-loop update behind f_v (-1: none)"});
+  DeclareInputPort("quad_quaternion", plant::signals::QuadQuaternion(n));
+  DeclareInputPort("quad_angular_velocity", plant::signals::QuadAngularVelocity(n));
+
+  using Fill = std::function<void(const Quad&, Eigen::VectorXd*, int j)>;
+  auto out = [&](const std::string& port, SignalInfo info, Fill fill) {
+    DeclareOutputPort(port, std::move(info), [this, fill](const Context& c, Eigen::VectorXd* y) {
+      const std::vector<Quad>& quads = Eval(c);
+      for (int j = 0; j < n_; ++j) fill(quads[j], y, j);
+    });
+  };
+  out("thrust", plant::signals::Thrust(n),
+      [](const Quad& q, Eigen::VectorXd* y, int j) { (*y)(j) = q.thrust_N; });
+  out("torque", plant::signals::Torque(n),
+      [](const Quad& q, Eigen::VectorXd* y, int j) { y->segment<3>(3 * j) = q.torque; });
+  out("attitude_error",
+      SignalInfo{{n, 3}, "1", plant::signals::kQuadFrame, "attitude error e_r,j = vee(R~ - R~^T)"},
+      [](const Quad& q, Eigen::VectorXd* y, int j) { y->segment<3>(3 * j) = q.e_r; });
+  out("desired_angular_velocity",
+      SignalInfo{{n, 3}, "rad/s", "F_j,d", "numerically differentiated omega_d,j"},
+      [](const Quad& q, Eigen::VectorXd* y, int j) { y->segment<3>(3 * j) = q.w_d; });
+  out("desired_attitude",
+      SignalInfo{{n, 3, 3}, "1", "F_j,d -> F_I", "desired attitude R_Ij,d, row-major"},
+      [](const Quad& q, Eigen::VectorXd* y, int j) { MatrixToRowMajor(q.R_d, y, 9 * j); });
+  out("tilt_saturated", SignalInfo{{n}, "1", "", "1 when the tilt limit is active"},
+      [](const Quad& q, Eigen::VectorXd* y, int j) { (*y)(j) = q.tilt_saturated ? 1.0 : 0.0; });
+  out("thrust_saturated", SignalInfo{{n}, "1", "", "1 when the thrust limit is active"},
+      [](const Quad& q, Eigen::VectorXd* y, int j) { (*y)(j) = q.thrust_saturated ? 1.0 : 0.0; });
+
+  // [previous sample per quad; t_prev, count].
+  Eigen::VectorXd previous = Eigen::VectorXd::Zero(kPerQuad * n + 2);
+  for (int j = 0; j < n; ++j) MatrixToRowMajor(Eigen::Matrix3d::Identity(), &previous, kPerQuad * j);
+  previous(kPerQuad * n) = -1.0;
+  DeclareDiscreteState(previous);
+  DeclarePeriodicDiscreteUpdate(
+      config_.period_s, config_.offset_s,
+      [this](const Context& c, DiscreteValues* next) { Update(c, next); },
+      "stores the outer-loop sample behind the attitude reference");
+}
+
+const std::vector<ContinuousAttitudeTracker::Quad>& ContinuousAttitudeTracker::Eval(
+    const Context& context) const {
+  struct Memo {
+    std::uint64_t version = ~std::uint64_t{0};
+    std::vector<Quad> quads;
+  };
+  std::any& slot = context.scratch(0);
+  if (!slot.has_value()) slot = Memo{};
+  auto& memo = std::any_cast<Memo&>(slot);
+  if (memo.version != context.version()) {
+    Calc(context, &memo.quads);
+    memo.version = context.version();
+  }
+  return memo.quads;
+}
+
+void ContinuousAttitudeTracker::Calc(const Context& context, std::vector<Quad>* quads) const {
+  const int n = n_;
+  const Eigen::VectorXd& f_v = EvalInput(context, kVirtualForce);
+  const Eigen::VectorXd& yaw = EvalInput(context, kYaw);
+  const double sample_time = EvalInput(context, kSampleTime)(0);
+  const Eigen::VectorXd& q = EvalInput(context, kQuadQuaternion);
+  const Eigen::VectorXd& w = EvalInput(context, kQuadAngularVelocity);
+  const Eigen::VectorXd& prev = context.get_discrete_state(0);
+  const double t_prev = prev(kPerQuad * n);
+  const double count = prev(kPerQuad * n + 1);
+  // AttitudeTracker's cases: no sample yet / first sample (ω_d = ω̇_d = 0), the
+  // stored sample itself, a new sample differenced against the stored one.
+  const bool no_rate = sample_time < 0.0 || count == 0.0;
+  const bool stored = !no_rate && sample_time == t_prev;
+  const double dt = sample_time - t_prev;
+  quads->resize(n);
+  for (int j = 0; j < n; ++j) {
+    Quad& out = (*quads)[j];
+    const AttitudeReference a =
+        CalcAttitudeReference(f_v.segment<3>(3 * j), yaw(j), config_.max_tilt_rad);
+    const int at = kPerQuad * j;
+    if (no_rate) {
+      out.R_d = a.R_Ij_d;
+      out.w_d.setZero();
+      out.w_d_dot.setZero();
+    } else if (stored) {
+      out.R_d = MatrixFromRowMajor(prev, at);
+      out.w_d = prev.segment<3>(at + 9);
+      out.w_d_dot = prev.segment<3>(at + 12);
+    } else {
+      Eigen::Vector3d w_new = LogSO3(MatrixFromRowMajor(prev, at).transpose() * a.R_Ij_d) / dt;
+      if (w_new.norm() > config_.max_desired_rate_radps) {
+        w_new *= config_.max_desired_rate_radps / w_new.norm();
+      }
+      out.R_d = a.R_Ij_d;
+      out.w_d_dot = (w_new - prev.segment<3>(at + 9)) / dt;
+      out.w_d = w_new;
+    }
+    out.torque = AttitudeTracker::CalcTorque(model_.quads[j].inertia_B_kgm2, config_.b_r,
+                                             config_.b_omega, RotationFromWxyz(q, 4 * j),
+                                             w.segment<3>(3 * j), out.R_d, out.w_d, out.w_d_dot,
+                                             &out.e_r);
+    out.thrust_saturated = a.thrust_N > config_.max_thrust_N;
+    out.thrust_N = out.thrust_saturated ? config_.max_thrust_N : a.thrust_N;
+    out.tilt_saturated = a.tilt_saturated;
+  }
+}
+
+void ContinuousAttitudeTracker::Update(const Context& context, DiscreteValues* next) const {
+  const int n = n_;
+  const double sample_time = EvalInput(context, kSampleTime)(0);
+  Eigen::VectorXd& prev = (*next)[0];
+  const double count = prev(kPerQuad * n + 1);
+  if (sample_time < 0.0 || (count > 0.0 && sample_time == prev(kPerQuad * n))) return;
+  const std::vector<Quad>& quads = Eval(context);
+  for (int j = 0; j < n; ++j) {
+    MatrixToRowMajor(quads[j].R_d, &prev, kPerQuad * j);
+    prev.segment<3>(kPerQuad * j + 9) = quads[j].w_d;
+    prev.segment<3>(kPerQuad * j + 12) = quads[j].w_d_dot;
+  }
+  prev(kPerQuad * n) = sample_time;
+  prev(kPerQuad * n + 1) = count + 1.0;
+}
+
+}  // namespace slung::control
