@@ -158,7 +158,7 @@ ClosedLoopConfig ParseClosedLoop(const toml::table& table, const ScenarioConfig&
   c.lab = ParseLab(table, scenario, c.controller.period_s, problems);
   c.continuous_attitude = att.Boolean("continuous", c.continuous_attitude);
   if (c.continuous_attitude && c.lab.px4) {
-    att.Problem("continuous", "= true replaces the AGAS tracker, but lab.px4 = true selects the "
+    att.Problem("continuous", "= true replaces the AGAS tracker, but px4.enabled = true selects the "
                               "PX4 attitude loop, which has no continuous form; set one of them to false");
   }
   c.lab.px4_config.max_tilt_rad = c.attitude.max_tilt_rad;

@@ -310,6 +310,8 @@ const std::vector<Row>& Rows() {
        "attitude.period_s: = 0.003 s must divide controller.period_s = 0.01 s"},
       {"Sec5TiltAt90", Sec5({"--set", "attitude.max_tilt_deg=90"}), "", 65,
        "attitude.max_tilt_deg: = 90 deg must be < 90"},
+      {"Sec5ContinuousWithPx4", Sec5({"--set", "attitude.continuous=true", "--set", "px4.enabled=true"}),
+       "", 65, "attitude.continuous: = true replaces the AGAS tracker, but px4.enabled = true selects the PX4 attitude loop, which has no continuous form; set one of them to false"},
       {"Sec5TwoQuadrotors", Sec5File(),
        Quad(kAnchor1) + Quad("[-1.085, 0.0, 0.0]") +
            "[disturbance]\nquad_force_N = [[0.0, 0.0, 0.0], [0.0, 0.0, 0.0]]\n",
