@@ -1,4 +1,5 @@
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 
 #include "cable_kinematics.h"
@@ -101,11 +102,29 @@ void KaneSlungLoadModel::AssembleGeneralizedForces(const Eigen::VectorXd& x,
   }
 }
 
+namespace {
+bool SameBits(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+  return a.size() == b.size() &&
+         std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<size_t>(a.size())) == 0;
+}
+bool SameBits(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return std::memcmp(a.data(), b.data(), sizeof(double) * 3) == 0;
+}
+}  // namespace
+
 // Eq. (2): M u̇ + h = Q for the payload and cables (u of Eq. (3)), and
 // J_j ω̇_j + ω_j × J_j ω_j = τ_j for each quadrotor.
 void KaneSlungLoadModel::CalcDynamics(const Eigen::VectorXd& x, const PackedInput& in,
                                       Workspace* ws) const {
   const int n = num_quads();
+  const PackedInput& last = ws->results_input;
+  if (ws->results_valid && SameBits(x, ws->results_x) && SameBits(in.thrust_N, last.thrust_N) &&
+      SameBits(in.torque_B_Nm, last.torque_B_Nm) && SameBits(in.quad_force_I_N, last.quad_force_I_N) &&
+      SameBits(in.payload_force_I_N, last.payload_force_I_N) &&
+      SameBits(in.payload_torque_P_Nm, last.payload_torque_P_Nm)) {
+    return;
+  }
+  ws->results_valid = false;
   CalcKinematics(x, ws);
   AssembleMassMatrix(ws);
   AssembleVelocityProducts(ws);
@@ -124,6 +143,9 @@ void KaneSlungLoadModel::CalcDynamics(const Eigen::VectorXd& x, const PackedInpu
     ws->alpha_q_B[j] = quad_inertia_inverse_[j] *
                        (in.torque_B_Nm.segment<3>(3 * j) - w.cross(d.inertia_B_kgm2 * w));
   }
+  ws->results_x = x;
+  ws->results_input = in;
+  ws->results_valid = true;
 }
 
 // =============================================================================

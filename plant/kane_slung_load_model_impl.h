@@ -39,7 +39,8 @@ struct KaneSlungLoadModel::Workspace {
         a_q_I(n),
         alpha_q_B(n),
         lambda(n),
-        input(n) {}
+        input(n),
+        results_input(n) {}
   Eigen::Matrix3d R_IP;
   Eigen::Vector3d w_P;
   std::vector<Quad> quad;
@@ -49,6 +50,11 @@ struct KaneSlungLoadModel::Workspace {
   std::vector<Eigen::Vector3d> alpha_q_B;  // ω̇_j
   std::vector<double> lambda;              // λ_j, 1/s² (force λ_j L_j)
   PackedInput input;
+  // The (x, input) of the results above. The monitors and the integrator's
+  // first stage after an event evaluate the same point: compute it once.
+  bool results_valid = false;
+  Eigen::VectorXd results_x;
+  PackedInput results_input;
 };
 
 }  // namespace slung::plant

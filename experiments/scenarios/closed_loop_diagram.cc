@@ -5,6 +5,7 @@
 
 #include "diagram_builder.h"
 #include "hdf5_logger_builder.h"
+#include "continuous_attitude_tracker.h"
 #include "px4_attitude_controller.h"
 
 namespace slung::experiments {
@@ -48,6 +49,13 @@ Blocks AddBlocks(const ScenarioConfig& scenario, const ClosedLoopConfig& closed_
     b.tracker = &builder->AddSystem<control::Px4AttitudeController>("px4_attitude", closed_loop.model,
                                                                    lab.px4_config);
     b.inner_period_s = lab.px4_config.period_s;
+  } else if (closed_loop.continuous_attitude) {
+    control::AttitudeTrackerConfig continuous = closed_loop.attitude;
+    continuous.period_s = closed_loop.controller.period_s;  // the reference's update
+    continuous.offset_s = closed_loop.controller.offset_s;
+    b.tracker = &builder->AddSystem<control::ContinuousAttitudeTracker>("attitude_tracker",
+                                                                       closed_loop.model, continuous);
+    b.inner_period_s = continuous.period_s;
   } else {
     b.tracker = &builder->AddSystem<control::AttitudeTracker>("attitude_tracker", closed_loop.model,
                                                               closed_loop.attitude);
