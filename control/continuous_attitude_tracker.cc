@@ -1,7 +1,5 @@
 #include "continuous_attitude_tracker.h"
 
-#include <any>
-#include <cstdint>
 
 #include "attitude_reference.h"
 #include "slung_load_signals.h"
@@ -9,8 +7,12 @@
 
 namespace slung::control {
 
+using math::LogSO3;
+using math::MatrixFromRowMajor;
+using math::MatrixToRowMajor;
+using math::RotationFromWxyz;
+
 namespace {
-enum Input { kVirtualForce, kYaw, kSampleTime, kQuadQuaternion, kQuadAngularVelocity };
 constexpr int kPerQuad = 15;  // previous sample: R_d (9), ω_d (3), ω̇_d (3)
 
 // AttitudeTracker's constructor holds the validation rules (and their messages).
@@ -30,17 +32,23 @@ ContinuousAttitudeTracker::ContinuousAttitudeTracker(std::string name,
       config_(Validated(model_, config)) {
   const int n = n_;
   const std::string fI = plant::signals::kInertialFrame;
-  DeclareInputPort("virtual_force", SignalInfo{{n, 3}, "N", fI, "virtual control force f_v,j"});
-  DeclareInputPort("quad_yaw_command", SignalInfo{{n}, "rad", "", "yaw command psi_j"});
-  DeclareInputPort("reference_sample_time",
-                   SignalInfo{{1}, "s", "", "time of the outer-loop update behind f_v (-1: none)"});
-  DeclareInputPort("quad_quaternion", plant::signals::QuadQuaternion(n));
-  DeclareInputPort("quad_angular_velocity", plant::signals::QuadAngularVelocity(n));
+  in_.virtual_force =
+      &DeclareInputPort("virtual_force", SignalInfo{{n, 3}, "N", fI, "virtual control force f_v,j"});
+  in_.quad_yaw_command =
+      &DeclareInputPort("quad_yaw_command", SignalInfo{{n}, "rad", "", "yaw command psi_j"});
+  in_.reference_sample_time = &DeclareInputPort(
+      "reference_sample_time",
+      SignalInfo{{1}, "s", "", "time of the outer-loop update behind f_v (-1: none)"});
+  in_.quad_quaternion = &DeclareInputPort("quad_quaternion", plant::signals::QuadQuaternion(n));
+  in_.quad_angular_velocity =
+      &DeclareInputPort("quad_angular_velocity", plant::signals::QuadAngularVelocity(n));
+  quads_ = DeclareCacheEntry("reference and law per quad", std::vector<Quad>(n),
+                             [this](const Context& c, std::vector<Quad>* q) { Calc(c, q); });
 
   using Fill = std::function<void(const Quad&, Eigen::VectorXd*, int j)>;
   auto out = [&](const std::string& port, SignalInfo info, Fill fill) {
     DeclareOutputPort(port, std::move(info), [this, fill](const Context& c, Eigen::VectorXd* y) {
-      const std::vector<Quad>& quads = Eval(c);
+      const std::vector<Quad>& quads = quads_.Eval(c);
       for (int j = 0; j < n_; ++j) fill(quads[j], y, j);
     });
   };
@@ -73,29 +81,14 @@ ContinuousAttitudeTracker::ContinuousAttitudeTracker(std::string name,
       "stores the outer-loop sample behind the attitude reference");
 }
 
-const std::vector<ContinuousAttitudeTracker::Quad>& ContinuousAttitudeTracker::Eval(
-    const Context& context) const {
-  struct Memo {
-    std::uint64_t version = ~std::uint64_t{0};
-    std::vector<Quad> quads;
-  };
-  std::any& slot = context.scratch(0);
-  if (!slot.has_value()) slot = Memo{};
-  auto& memo = std::any_cast<Memo&>(slot);
-  if (memo.version != context.version()) {
-    Calc(context, &memo.quads);
-    memo.version = context.version();
-  }
-  return memo.quads;
-}
 
 void ContinuousAttitudeTracker::Calc(const Context& context, std::vector<Quad>* quads) const {
   const int n = n_;
-  const Eigen::VectorXd& f_v = EvalInput(context, kVirtualForce);
-  const Eigen::VectorXd& yaw = EvalInput(context, kYaw);
-  const double sample_time = EvalInput(context, kSampleTime)(0);
-  const Eigen::VectorXd& q = EvalInput(context, kQuadQuaternion);
-  const Eigen::VectorXd& w = EvalInput(context, kQuadAngularVelocity);
+  const Eigen::VectorXd& f_v = in_.virtual_force->Eval(context);
+  const Eigen::VectorXd& yaw = in_.quad_yaw_command->Eval(context);
+  const double sample_time = in_.reference_sample_time->Eval(context)(0);
+  const Eigen::VectorXd& q = in_.quad_quaternion->Eval(context);
+  const Eigen::VectorXd& w = in_.quad_angular_velocity->Eval(context);
   const Eigen::VectorXd& prev = context.get_discrete_state(0);
   const double t_prev = prev(kPerQuad * n);
   const double count = prev(kPerQuad * n + 1);
@@ -139,11 +132,11 @@ void ContinuousAttitudeTracker::Calc(const Context& context, std::vector<Quad>* 
 
 void ContinuousAttitudeTracker::Update(const Context& context, DiscreteValues* next) const {
   const int n = n_;
-  const double sample_time = EvalInput(context, kSampleTime)(0);
+  const double sample_time = in_.reference_sample_time->Eval(context)(0);
   Eigen::VectorXd& prev = (*next)[0];
   const double count = prev(kPerQuad * n + 1);
   if (sample_time < 0.0 || (count > 0.0 && sample_time == prev(kPerQuad * n))) return;
-  const std::vector<Quad>& quads = Eval(context);
+  const std::vector<Quad>& quads = quads_.Eval(context);
   for (int j = 0; j < n; ++j) {
     MatrixToRowMajor(quads[j].R_d, &prev, kPerQuad * j);
     prev.segment<3>(kPerQuad * j + 9) = quads[j].w_d;

@@ -50,14 +50,21 @@ class ContinuousAttitudeTracker : public LeafSystem {
     double thrust_N = 0.0;
     bool tilt_saturated = false, thrust_saturated = false;
   };
-  // Reference and law at the context's inputs, memoized per context version.
-  const std::vector<Quad>& Eval(const Context& context) const;
+  struct Inputs {
+    const InputPort* virtual_force;
+    const InputPort* quad_yaw_command;
+    const InputPort* reference_sample_time;
+    const InputPort* quad_quaternion;
+    const InputPort* quad_angular_velocity;
+  };
   void Calc(const Context& context, std::vector<Quad>* quads) const;
   void Update(const Context& context, DiscreteValues* next) const;
 
   int n_;
   plant::SlungLoadDescription model_;
   AttitudeTrackerConfig config_;
+  Inputs in_{};
+  CacheEntry<std::vector<Quad>> quads_;  ///< reference and law at the context's inputs
 };
 
 }  // namespace slung::control

@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "cable_kinematics.h"
 #include "simbody_tree_impl.h"
 
 namespace slung::plant {
@@ -143,8 +144,11 @@ void SimbodyTreePlant::SetState(Context* context, const SlungLoadState& state) c
   for (int j = 0; j < n; ++j) impl_->quads[j].setQToFitRotation(st, SimTK::Rotation());
   for (int j = 0; j < n; ++j) {
     const Eigen::Matrix3d R_Ij = state.q_Ij[j].normalized().toRotationMatrix();
-    SetCable(&scratch, j, CableVector(state, j), CableVectorRate(state, j), R_Ij,
-             R_Ij * state.w_Ij_B_radps[j], /*taut=*/true);
+    const double l_m = description().quads[j].cable_length_m;
+    const math::TautCable cable = math::CalcTautCable(state.cable_tip_I_m[j], l_m, j + 1);
+    const Eigen::Vector3d Ldot_I = math::CableVectorRate(
+        state.cable_tip_I_m[j], state.cable_tip_velocity_I_mps[j], cable.s_m);
+    SetCable(&scratch, j, cable.L_I_m, Ldot_I, R_Ij, R_Ij * state.w_Ij_B_radps[j], /*taut=*/true);
   }
   WriteBack(scratch, context);
 }

@@ -79,7 +79,7 @@ TEST(ContinuousAttitudeTracker, MatchesTheSampledTrackerAtEachOuterSample) {
     }
   }
   // Between samples: same reference, torque of the current state (Eq. 20).
-  const Eigen::Matrix3d R_d = MatrixFromRowMajor(continuous.GetOutputPort("desired_attitude").Eval(*cc), 0);
+  const Eigen::Matrix3d R_d = math::MatrixFromRowMajor(continuous.GetOutputPort("desired_attitude").Eval(*cc), 0);
   const Eigen::Vector3d w_d = continuous.GetOutputPort("desired_angular_velocity").Eval(*cc).head<3>();
   const Eigen::VectorXd& ref = sc->get_discrete_state(AttitudeTracker::kReferenceGroup);
   const Eigen::Vector3d w_d_dot = ref.segment<3>(12);
