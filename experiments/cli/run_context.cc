@@ -61,20 +61,33 @@ int RunContext::Simulate(Simulator* simulator, double t_final_s) {
     return signal > 0 ? 128 + signal : exit_code::kSigInt;
   }
   if (file_) file_->Flush();  // the skeleton: a readable file before the first step
-  if (const char* env = std::getenv("SLUNG_FLUSH_INTERVAL_S"); env != nullptr && file_) {
-    // For instruction counts (scripts/bench --callgrind): a wall-clock flush
-    // under a 50x slower profiler would make the count depend on the machine.
-    char* end = nullptr;
-    const double seconds = std::strtod(env, &end);
-    if (end == env || *end != '\0' || !(seconds > 0.0)) {
-      throw std::invalid_argument(std::string("SLUNG_FLUSH_INTERVAL_S = '") + env +
-                                  "' is not a positive number of seconds; unset it (default 1 s) "
-                                  "or give e.g. 1e9 to flush only at the end");
-    }
-    file_->set_flush_interval_s(seconds);
-  }
+  ApplyFlushIntervalFromEnvironment();
   pending_status_.clear();
   simulator->set_stop_flag(options_.stop_flag);
+  InstallMonitor(simulator, t_final_s);
+  const SimulatorStatus result = simulator->AdvanceTo(t_final_s);
+  simulator->set_monitor(nullptr);
+  const int code = SetStatusFrom(result);
+  if (options_.timing && options_.report != nullptr) WriteTiming(*simulator, result);
+  return code;
+}
+
+void RunContext::ApplyFlushIntervalFromEnvironment() {
+  const char* env = std::getenv("SLUNG_FLUSH_INTERVAL_S");
+  if (env == nullptr || !file_) return;
+  // For instruction counts (scripts/bench --callgrind): a wall-clock flush
+  // under a 50x slower profiler would make the count depend on the machine.
+  char* end = nullptr;
+  const double seconds = std::strtod(env, &end);
+  if (end == env || *end != '\0' || !(seconds > 0.0)) {
+    throw std::invalid_argument(std::string("SLUNG_FLUSH_INTERVAL_S = '") + env +
+                                "' is not a positive number of seconds; unset it (default 1 s) "
+                                "or give e.g. 1e9 to flush only at the end");
+  }
+  file_->set_flush_interval_s(seconds);
+}
+
+void RunContext::InstallMonitor(Simulator* simulator, double t_final_s) {
   simulator->set_monitor([this, t_final_s](const Context& context, std::string* reason) {
     ReportProgress(context.get_time(), t_final_s);
     try {
@@ -97,54 +110,52 @@ int RunContext::Simulate(Simulator* simulator, double t_final_s) {
     }
     return true;
   });
-  const SimulatorStatus result = simulator->AdvanceTo(t_final_s);
-  simulator->set_monitor(nullptr);
+}
 
-  int code = exit_code::kOk;
+int RunContext::SetStatusFrom(const SimulatorStatus& result) {
   switch (result.outcome) {
     case SimulatorStatus::Outcome::kReachedBoundaryTime:
       status_ = "ok";
-      break;
+      return exit_code::kOk;
     case SimulatorStatus::Outcome::kStopRequested: {
       status_ = "interrupted";
       const int signal = options_.stop_signal != nullptr ? options_.stop_signal->load() : 0;
-      code = signal > 0 ? 128 + signal : exit_code::kSigInt;
-      break;
+      return signal > 0 ? 128 + signal : exit_code::kSigInt;
     }
     case SimulatorStatus::Outcome::kFailed:
-      status_ = result.ToString();
-      code = exit_code::kNumericalFailure;
-      if (!pending_status_.empty()) {
-        status_ = pending_status_;
-        code = pending_code_;
-        if (options_.progress != nullptr) *options_.progress << "slung: " << result.message << "\n";
-      } else if (file_ && !file_->write_error().empty()) {
-        status_ = "failed: I/O error: " + file_->write_error();
-        code = exit_code::kIoError;
-      } else if (result.flag_name == "MONITOR" && result.message.rfind("DIVERGED: ", 0) == 0) {
-        status_ = "failed: " + result.message;
-      }
       break;
   }
-  if (options_.timing && options_.report != nullptr) {
-    const SimulatorStatistics& s = simulator->statistics();
-    std::ostream& out = *options_.report;
-    out << "sim_time_s: " << result.time_s << "\n"
-        << "steps: " << s.steps << "\n"
-        << "rhs_evaluations: " << s.rhs_evaluations << "\n"
-        << "jacobian_evaluations: " << s.jacobian_evaluations << "\n"
-        << "error_test_failures: " << s.error_test_failures << "\n"
-        << "discrete_updates: " << s.discrete_updates << "\n"
-        << "publishes: " << s.publishes << "\n"
-        << "witness_triggers: " << s.witness_triggers << "\n"
-        << "projections: " << s.projections << "\n"
-        << "integrator_restarts: " << s.integrator_restarts << "\n"
-        << "wall_time_s: " << s.wall_time_s << "\n"
-        << "realtime_factor: " << (s.wall_time_s > 0 ? result.time_s / s.wall_time_s : 0.0)
-        << "\n"
-        << std::flush;
+  status_ = result.ToString();
+  int code = exit_code::kNumericalFailure;
+  if (!pending_status_.empty()) {
+    status_ = pending_status_;
+    code = pending_code_;
+    if (options_.progress != nullptr) *options_.progress << "slung: " << result.message << "\n";
+  } else if (file_ && !file_->write_error().empty()) {
+    status_ = "failed: I/O error: " + file_->write_error();
+    code = exit_code::kIoError;
+  } else if (result.flag_name == "MONITOR" && result.message.rfind("DIVERGED: ", 0) == 0) {
+    status_ = "failed: " + result.message;
   }
   return code;
+}
+
+void RunContext::WriteTiming(const Simulator& simulator, const SimulatorStatus& result) const {
+  const SimulatorStatistics& s = simulator.statistics();
+  std::ostream& out = *options_.report;
+  out << "sim_time_s: " << result.time_s << "\n"
+      << "steps: " << s.steps << "\n"
+      << "rhs_evaluations: " << s.rhs_evaluations << "\n"
+      << "jacobian_evaluations: " << s.jacobian_evaluations << "\n"
+      << "error_test_failures: " << s.error_test_failures << "\n"
+      << "discrete_updates: " << s.discrete_updates << "\n"
+      << "publishes: " << s.publishes << "\n"
+      << "witness_triggers: " << s.witness_triggers << "\n"
+      << "projections: " << s.projections << "\n"
+      << "integrator_restarts: " << s.integrator_restarts << "\n"
+      << "wall_time_s: " << s.wall_time_s << "\n"
+      << "realtime_factor: " << (s.wall_time_s > 0 ? result.time_s / s.wall_time_s : 0.0) << "\n"
+      << std::flush;
 }
 
 }  // namespace slung::experiments

@@ -73,6 +73,11 @@ class RunContext {
   double ElapsedWallTime() const;
 
  private:
+  // The named steps of Simulate().
+  void ApplyFlushIntervalFromEnvironment();
+  void InstallMonitor(Simulator* simulator, double t_final_s);
+  int SetStatusFrom(const SimulatorStatus& result);
+  void WriteTiming(const Simulator& simulator, const SimulatorStatus& result) const;
   std::shared_ptr<Hdf5File> file_;
   Options options_;
   std::string status_ = "ok";
