@@ -191,8 +191,9 @@ struct CompareTolerances {
 // Runs the experiment on the Simbody plant and on the Kane model (same
 // configuration otherwise, so the same inputs for an open-loop experiment)
 // and writes both trajectories and their deviations into `out`.
+// Both runs use `accuracy`, so their integration errors stay below the plant deviation.
 int Compare(const ConfigOptions& options, const std::string& out, bool force, bool timing,
-            const CompareTolerances& tol, const std::string& command_line) {
+            double accuracy, const CompareTolerances& tol, const std::string& command_line) {
   StopSignals::Install();
   const Experiment* experiment = nullptr;
   toml::table config;
@@ -202,6 +203,14 @@ int Compare(const ConfigOptions& options, const std::string& out, bool force, bo
               << "' has no 'plant' key, so it cannot be compared across plants\n";
     return exit_code::kUsage;
   }
+  for (const std::string& set : options.sets) {
+    if (set.rfind("simulator.accuracy", 0) == 0) {
+      std::cerr << "slung: compare sets simulator.accuracy itself; use --accuracy instead of --set "
+                << set << "\n";
+      return exit_code::kUsage;
+    }
+  }
+  if (auto* sim = config["simulator"].as_table()) sim->insert_or_assign("accuracy", accuracy);
   if (int code = CheckOutput(out, force); code != exit_code::kOk) return code;
   const std::string labels[2] = {"simbody", "kane"};
   std::string runs[2];
@@ -276,6 +285,7 @@ struct CompareOptions {
   std::string out;
   bool force = false;
   bool timing = false;
+  double accuracy = 1e-9;
   CompareTolerances tolerances;
 };
 
@@ -286,6 +296,10 @@ CLI::App* AddCompareCommand(CLI::App& app, CompareOptions* o) {
   compare->add_option("--out,-o", o->out, "Output HDF5 file (/simbody, /kane, /deviation)")->required();
   compare->add_flag("--force", o->force, "Overwrite an existing output");
   compare->add_flag("--timing", o->timing, "Print simulator statistics of each run");
+  compare->add_option("--accuracy", o->accuracy,
+                      "simulator.accuracy of both runs (default 1e-9: each run's own integration "
+                      "error stays below the plant deviation; overrides --config)")
+      ->check(CLI::PositiveNumber);
   auto finite_positive = [](const std::string& text) -> std::string {
     try {
       const double v = std::stod(text);
@@ -377,7 +391,7 @@ int SlungMain(int argc, char** argv, std::vector<std::unique_ptr<Experiment>> ex
   }
   if (app.got_subcommand(compare)) {
     const CompareOptions& o = compare_options;
-    return Compare(o.config, o.out, o.force, o.timing, o.tolerances, command_line);
+    return Compare(o.config, o.out, o.force, o.timing, o.accuracy, o.tolerances, command_line);
   }
   if (app.got_subcommand(view)) return RunView(view_options);
   return RunInspect(inspect_path);

@@ -17,8 +17,10 @@ struct Result {
   std::string out;
 };
 
-Result Slung(const std::string& args) {
-  const std::string command = std::string(SLUNG_EXECUTABLE) + " " + args + " 2>/dev/null";
+// stdout of `slung ARGS`, and with `with_stderr` its stderr too.
+Result Slung(const std::string& args, bool with_stderr = false) {
+  const std::string command =
+      std::string(SLUNG_EXECUTABLE) + " " + args + (with_stderr ? " 2>&1" : " 2>/dev/null");
   FILE* pipe = popen(command.c_str(), "r");
   std::string out;
   char buffer[512];
@@ -63,6 +65,23 @@ TEST(CompareCliTest, ExceededToleranceFails) {
   const Result r = Slung("compare hover-perturbed --t-final 1 --out " + out + " --force --tol-position 1e-300");
   EXPECT_EQ(r.exit_code, 1) << r.out;
   EXPECT_GT(Value(r.out, "max_position_deviation_m"), 0.0);
+}
+
+// The runs' accuracy is compare's own option (--accuracy, default 1e-9); a
+// --set of it is refused with a pointer to the option, and the option is used.
+TEST(CompareCliTest, AccuracyIsTheCompareOption) {
+  const std::string out = TempPath("accuracy.h5");
+  const Result refused =
+      Slung("compare hover-perturbed --t-final 1 --out " + out + " --set simulator.accuracy=1e-8", true);
+  EXPECT_EQ(refused.exit_code, 64) << refused.out;
+  EXPECT_NE(refused.out.find("use --accuracy instead of --set simulator.accuracy=1e-8"),
+            std::string::npos) << refused.out;
+  const Result loose = Slung("compare hover-perturbed --t-final 1 --out " + out + " --force --accuracy 1e-5");
+  const Result tight = Slung("compare hover-perturbed --t-final 1 --out " + out + " --force");
+  ASSERT_EQ(loose.exit_code, 0) << loose.out;
+  ASSERT_EQ(tight.exit_code, 0) << tight.out;
+  EXPECT_LT(Value(tight.out, "max_position_deviation_m"),
+            0.1 * Value(loose.out, "max_position_deviation_m"));
 }
 
 }  // namespace
