@@ -179,10 +179,14 @@ TEST(FaultTest, RandomSignalsLeaveAFileWithStatusOrNothing) {
     const std::string out = dir.File("s" + std::to_string(trial) + ".h5");
     const int sig = signals[trial % 3];
     const bool twice = (trial / 3) % 2 == 1;
-    // 0-40 ms: set-up; up to 400 ms: mid-run and closing (the run takes ~0.3 s).
-    const int delay_ms = std::uniform_int_distribution<int>(0, trial < 18 ? 40 : 400)(rng);
+    // Trials 0-17: 0-40 ms after the start, in set-up. The others: 0-400 ms after
+    // the .partial appears, mid-run or closing (the run takes ~0.3 s), so a slow,
+    // loaded machine shifts the start but not which phase the signal hits.
+    const bool setup = trial < 18;
+    const int delay_ms = std::uniform_int_distribution<int>(0, setup ? 40 : 400)(rng);
     const pid_t pid = Spawn({"run", "hover-perturbed", "--out", out, "--t-final", "12", "--set", "plant=kane"},
                             out + ".log");
+    if (!setup) WaitForFile(out + ".partial");
     std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
     ::kill(pid, sig);
     if (twice) {
