@@ -5,7 +5,8 @@
 add_test(NAME regression_bitwise_datasets
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/regression-check
                  --slung $<TARGET_FILE:slung>)
-set_tests_properties(regression_bitwise_datasets PROPERTIES LABELS integration TIMEOUT 900)
+set_tests_properties(regression_bitwise_datasets PROPERTIES LABELS integration TIMEOUT 900
+                     SKIP_RETURN_CODE 77)
 
 # Size rules: no source file over 400 lines, no function over 80 (scripts/check-sizes).
 add_test(NAME source_sizes_within_limits
