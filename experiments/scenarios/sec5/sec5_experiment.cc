@@ -62,7 +62,8 @@ std::vector<Metric> Sec5Experiment::ExperimentMetrics(const std::map<std::string
       {"max_path_error_gust_m", gust_seen ? MaxNormOver(ep, gd_on, gd_off + 5.0) : kNaN, "m",
        "max |e_p| from the gust onset to 5 s after it ends"},
       {"max_path_error_after_P3_m", MaxNormOver(ep, t_p3, kInf), "m", "max |e_p| after the P3 switch"},
-      {"max_path_error_m", MaxNormOver(ep, -kInf, kInf), "m", "max |e_p| over the run"},
+      {"max_path_error_arc_to_P3_m", MaxNormOver(ep, t_arc, std::isnan(t_p3) ? kInf : t_p3), "m",
+       "max |e_p| from the arc switch to P3 (after the initial convergence from x_p(0))"},
   };
 }
 
