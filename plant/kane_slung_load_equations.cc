@@ -176,7 +176,8 @@ Eigen::VectorXd KaneSlungLoadModel::CalcGeneralizedForces(const SlungLoadState& 
   Workspace ws(num_quads());
   const Eigen::VectorXd x = StateToVector(state);
   CalcKinematics(x, &ws);
-  AssembleGeneralizedForces(x, Pack(input), &ws);
+  Pack(input, &ws.input);
+  AssembleGeneralizedForces(x, ws.input, &ws);
   return ws.Q;
 }
 

@@ -145,7 +145,7 @@ std::vector<bool> KaneSlungLoadModel::CableTaut(const Context&) const {
 // Inputs, workspace and outputs
 // =============================================================================
 
-KaneSlungLoadModel::PackedInput KaneSlungLoadModel::Pack(const SlungLoadInput& in) const {
+void KaneSlungLoadModel::Pack(const SlungLoadInput& in, PackedInput* p) const {
   const int n = num_quads();
   if (static_cast<int>(in.thrust_N.size()) != n || static_cast<int>(in.torque_B_Nm.size()) != n ||
       static_cast<int>(in.quad_disturbance_force_I_N.size()) != n) {
@@ -155,15 +155,13 @@ KaneSlungLoadModel::PackedInput KaneSlungLoadModel::Pack(const SlungLoadInput& i
         ", " + std::to_string(in.quad_disturbance_force_I_N.size()) +
         " entries; give one per quadrotor (" + std::to_string(n) + ")");
   }
-  PackedInput p(n);
   for (int j = 0; j < n; ++j) {
-    p.thrust_N(j) = in.thrust_N[j];
-    p.torque_B_Nm.segment<3>(3 * j) = in.torque_B_Nm[j];
-    p.quad_force_I_N.segment<3>(3 * j) = in.quad_disturbance_force_I_N[j];
+    p->thrust_N(j) = in.thrust_N[j];
+    p->torque_B_Nm.segment<3>(3 * j) = in.torque_B_Nm[j];
+    p->quad_force_I_N.segment<3>(3 * j) = in.quad_disturbance_force_I_N[j];
   }
-  p.payload_force_I_N = in.disturbance_force_I_N;
-  p.payload_torque_P_Nm = in.disturbance_torque_P_Nm;
-  return p;
+  p->payload_force_I_N = in.disturbance_force_I_N;
+  p->payload_torque_P_Nm = in.disturbance_torque_P_Nm;
 }
 
 KaneSlungLoadModel::Workspace& KaneSlungLoadModel::GetWorkspace(const Context& context) const {
@@ -187,7 +185,8 @@ void KaneSlungLoadModel::FillAcceleration(const Workspace& ws, SlungLoadAccelera
 SlungLoadAcceleration KaneSlungLoadModel::CalcAcceleration(const Context& context,
                                                            const SlungLoadInput& input) const {
   Workspace& ws = GetWorkspace(context);
-  CalcDynamics(context.get_continuous_state(), Pack(input), &ws);
+  Pack(input, &ws.input);
+  CalcDynamics(context.get_continuous_state(), ws.input, &ws);
   SlungLoadAcceleration acc;
   FillAcceleration(ws, &acc);
   return acc;
@@ -196,7 +195,8 @@ SlungLoadAcceleration KaneSlungLoadModel::CalcAcceleration(const Context& contex
 std::vector<double> KaneSlungLoadModel::CalcSignedTension(const Context& context,
                                                           const SlungLoadInput& input) const {
   Workspace& ws = GetWorkspace(context);
-  CalcDynamics(context.get_continuous_state(), Pack(input), &ws);
+  Pack(input, &ws.input);
+  CalcDynamics(context.get_continuous_state(), ws.input, &ws);
   std::vector<double> tension(num_quads());
   for (int j = 0; j < num_quads(); ++j) {
     tension[j] = ws.lambda[j] * description().quads[j].cable_length_m;

@@ -129,7 +129,7 @@ class KaneSlungLoadModel : public SlungLoadPlantBase {
   // Everything: u̇, quad accelerations, λ_j, ω̇_j (into ws).
   void CalcDynamics(const Eigen::VectorXd& x, const PackedInput& in, Workspace* ws) const;
   Workspace& GetWorkspace(const Context& context) const;
-  PackedInput Pack(const SlungLoadInput& input) const;
+  void Pack(const SlungLoadInput& input, PackedInput* packed) const;
   void FillAcceleration(const Workspace& ws, SlungLoadAcceleration* acc) const;
 
   std::vector<Eigen::Matrix3d> quad_inertia_inverse_;

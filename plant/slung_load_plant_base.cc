@@ -25,6 +25,8 @@ SlungLoadPlantBase::SlungLoadPlantBase(std::string name, SlungLoadDescription de
       "quad kinematics", QuadKinematics{}, [this](const Context& c, QuadKinematics* k) {
         CalcQuadKinematics(c, &k->p_I_m, &k->v_I_mps);
       });
+  inputs_ = DeclareCacheEntry("inputs", SlungLoadInput::Zero(n),
+                              [this](const Context& c, SlungLoadInput* in) { CalcInputs(c, in); });
   acceleration_ = DeclareCacheEntry(
       "acceleration", SlungLoadAcceleration{}, [this](const Context& c, SlungLoadAcceleration* a) {
         *a = CalcAcceleration(c, EvalInputs(c));
@@ -207,9 +209,13 @@ double SlungLoadPlantBase::CalcEnergy(const Context& context) const {
   return CalcMechanicalEnergy(GetState(context)) + CalcElasticEnergy(context);
 }
 
-SlungLoadInput SlungLoadPlantBase::EvalInputs(const Context& context) const {
+const SlungLoadInput& SlungLoadPlantBase::EvalInputs(const Context& context) const {
+  return inputs_.Eval(context);
+}
+
+void SlungLoadPlantBase::CalcInputs(const Context& context, SlungLoadInput* in_ptr) const {
   const int n = num_quads();
-  SlungLoadInput in = SlungLoadInput::Zero(n);
+  SlungLoadInput& in = *in_ptr;
   const Eigen::VectorXd& f = in_.thrust->Eval(context);
   const Eigen::VectorXd& tau = in_.torque->Eval(context);
   in.disturbance_force_I_N = in_.disturbance_payload_force->Eval(context);
@@ -220,7 +226,6 @@ SlungLoadInput SlungLoadPlantBase::EvalInputs(const Context& context) const {
     in.torque_B_Nm[j] = tau.segment<3>(3 * j);
     in.quad_disturbance_force_I_N[j] = dq.segment<3>(3 * j);
   }
-  return in;
 }
 
 const SlungLoadAcceleration& SlungLoadPlantBase::EvalAcceleration(const Context& context) const {

@@ -61,8 +61,9 @@ class SlungLoadPlantBase : public LeafSystem {
   /// uses GetState (taut cables); override for exact values with slack cables.
   virtual double CalcEnergy(const Context& context) const;
 
-  /// The inputs currently seen by this plant, as a struct.
-  SlungLoadInput EvalInputs(const Context& context) const;
+  /// The inputs currently seen by this plant, as a struct, read through the
+  /// diagram once per context change.
+  const SlungLoadInput& EvalInputs(const Context& context) const;
   /// CalcAcceleration at the current inputs, computed once per context change.
   const SlungLoadAcceleration& EvalAcceleration(const Context& context) const;
   /// GetState, computed once per context change (every state output reads it).
@@ -96,9 +97,11 @@ class SlungLoadPlantBase : public LeafSystem {
   void DeclarePayloadOutputs();
   void DeclareQuadAndCableOutputs();
   void DeclareAccelerationOutputs();
+  void CalcInputs(const Context& context, SlungLoadInput* in) const;
 
   SlungLoadDescription description_;
   Inputs in_{};
+  CacheEntry<SlungLoadInput> inputs_;
   CacheEntry<SlungLoadState> state_;
   CacheEntry<QuadKinematics> quad_kinematics_;
   CacheEntry<SlungLoadAcceleration> acceleration_;

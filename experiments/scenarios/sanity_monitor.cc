@@ -30,7 +30,7 @@ SanityMonitor::SanityMonitor(const Diagram& diagram, const plant::SlungLoadPlant
 }
 
 double SanityMonitor::InputPower(const Context& pc, const plant::SlungLoadState& s) const {
-  const plant::SlungLoadInput in = plant_.EvalInputs(pc);
+  const plant::SlungLoadInput& in = plant_.EvalInputs(pc);
   const std::vector<Eigen::Vector3d>& v_I = quad_velocity_I_mps_;
   double power = in.disturbance_force_I_N.dot(s.v_IP_I_mps) +
                  in.disturbance_torque_P_Nm.dot(s.w_IP_P_radps);

@@ -64,29 +64,27 @@ DisturbanceSource::DisturbanceSource(std::string name, DisturbanceProfile profil
   const int n = num_quads_;
   DeclareInputPort("noise", SignalInfo{{3 + 3 * n}, "N", plant::signals::kInertialFrame,
                                        "payload force noise, then per-quad force noise"});
+  // The three outputs share one evaluation of the deterministic part.
+  deterministic_ = DeclareCacheEntry(
+      "deterministic disturbance",
+      Deterministic{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(),
+                    std::vector<Eigen::Vector3d>(n, Eigen::Vector3d::Zero())},
+      [this](const Context& c, Deterministic* d) {
+        CalcDeterministic(c, &d->payload_force_I_N, &d->payload_torque_P_Nm, &d->quad_force_I_N);
+      });
   DeclareOutputPort(
       "payload_force", plant::signals::PayloadDisturbanceForce(),
       [this](const Context& c, Eigen::VectorXd* y) {
-        Eigen::Vector3d f, tau;
-        std::vector<Eigen::Vector3d> q;
-        CalcDeterministic(c, &f, &tau, &q);
-        *y = f + EvalInput(c, 0).head<3>();
+        *y = deterministic_.Eval(c).payload_force_I_N + EvalInput(c, 0).head<3>();
       });
   DeclareOutputPort(
       "payload_torque", plant::signals::PayloadDisturbanceTorque(),
-      [this](const Context& c, Eigen::VectorXd* y) {
-        Eigen::Vector3d f, tau;
-        std::vector<Eigen::Vector3d> q;
-        CalcDeterministic(c, &f, &tau, &q);
-        *y = tau;
-      },
+      [this](const Context& c, Eigen::VectorXd* y) { *y = deterministic_.Eval(c).payload_torque_P_Nm; },
       Feedthrough::kStateOnly);
   DeclareOutputPort(
       "quad_force", plant::signals::QuadDisturbanceForce(n),
       [this, n](const Context& c, Eigen::VectorXd* y) {
-        Eigen::Vector3d f, tau;
-        std::vector<Eigen::Vector3d> q;
-        CalcDeterministic(c, &f, &tau, &q);
+        const std::vector<Eigen::Vector3d>& q = deterministic_.Eval(c).quad_force_I_N;
         const Eigen::VectorXd& noise = EvalInput(c, 0);
         for (int j = 0; j < n; ++j) y->segment<3>(3 * j) = q[j] + noise.segment<3>(3 + 3 * j);
       });

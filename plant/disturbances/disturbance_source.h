@@ -70,8 +70,14 @@ class DisturbanceSource final : public LeafSystem {
                          std::vector<Eigen::Vector3d>* quad_force_I_N) const;
 
  private:
+  struct Deterministic {
+    Eigen::Vector3d payload_force_I_N;
+    Eigen::Vector3d payload_torque_P_Nm;
+    std::vector<Eigen::Vector3d> quad_force_I_N;
+  };
   DisturbanceProfile profile_;
   int num_quads_;
+  CacheEntry<Deterministic> deterministic_;
 };
 
 }  // namespace slung::plant

@@ -20,6 +20,7 @@ add_library(slung_sundials SHARED
   callback_guard.cc
   integrator_support.cc
   sundials_integrator_base.cc
+  serial_vector_ops.cc
   cvode_integrator.cc
   arkode_erk_integrator.cc
 )

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "integrator_support.h"
+#include "serial_vector_ops.h"
 #include "text_format.h"
 
 namespace slung::sundials::internal {
@@ -63,6 +64,7 @@ void SundialsIntegratorBase::Build(double t0, const double* x0) {
 
   const int n = problem_.num_states;
   x_.reset(CheckNotNull(N_VNew_Serial(n, context_.get()), "N_VNew_Serial"));
+  InstallOptimizedSerialOps(x_.get());
   std::copy(x0, x0 + n, N_VGetArrayPointer(x_.get()));
   t_ = t0;
   roots_found_.assign(problem_.num_roots, 0);

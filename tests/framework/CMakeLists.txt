@@ -31,3 +31,14 @@ gtest_discover_tests(hdf5_logger_test)
 add_executable(leaf_system_test leaf_system_test.cc)
 target_link_libraries(leaf_system_test PRIVATE slung_systems GTest::gtest_main GTest::gmock)
 gtest_discover_tests(leaf_system_test)
+
+# The optimized serial N_Vector kernels against Debian's stock ones, bitwise.
+# Built from the kernel source and SUNDIALS' static archive (slung_sundials
+# hides both).
+add_executable(serial_vector_ops_test serial_vector_ops_test.cc
+  ${PROJECT_SOURCE_DIR}/src/sundials/serial_vector_ops.cc)
+target_include_directories(serial_vector_ops_test PRIVATE
+  ${PROJECT_SOURCE_DIR}/src/sundials ${SLUNG_SUNDIALS_INCLUDE_DIR})
+target_link_libraries(serial_vector_ops_test PRIVATE
+  ${SLUNG_SUNDIALS_nvecserial_ARCHIVE} m GTest::gtest_main)
+gtest_discover_tests(serial_vector_ops_test)
