@@ -202,11 +202,11 @@ double SlungLoadPlantBase::CalcElasticEnergy(const Context&) const { return 0.0;
 void SlungLoadPlantBase::CalcQuadKinematics(const Context& context,
                                             std::vector<Eigen::Vector3d>* p_I_m,
                                             std::vector<Eigen::Vector3d>* v_I_mps) const {
-  CalcQuadKinematics(GetState(context), p_I_m, v_I_mps);
+  CalcQuadKinematics(EvalState(context), p_I_m, v_I_mps);
 }
 
 double SlungLoadPlantBase::CalcEnergy(const Context& context) const {
-  return CalcMechanicalEnergy(GetState(context)) + CalcElasticEnergy(context);
+  return CalcMechanicalEnergy(EvalState(context)) + CalcElasticEnergy(context);
 }
 
 const SlungLoadInput& SlungLoadPlantBase::EvalInputs(const Context& context) const {

@@ -112,7 +112,7 @@ bool RunDiagnostics::Check(const Context& root, std::string* reason) {
 }
 
 void RunDiagnostics::CheckStateConditions(const Context& pc, double t) {
-  const plant::SlungLoadState s = plant_.GetState(pc);
+  const plant::SlungLoadState& s = plant_.EvalState(pc);
   const int n = plant_.num_quads();
 
   double drift = std::abs(s.q_IP.norm() - 1.0);

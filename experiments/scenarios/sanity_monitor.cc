@@ -85,7 +85,7 @@ bool SanityMonitor::Check(const Context& root, std::string* reason) {
   // same state: keep the state-only values (bit-identical to recomputing).
   const bool same_state = snapshot_.Unchanged(pc);
   if (!same_state) {
-    state_ = plant_.GetState(pc);
+    state_ = plant_.EvalState(pc);
     if (energy_on) {
       plant_.CalcQuadKinematics(pc, &quad_position_I_m_, &quad_velocity_I_mps_);
       energy_J_ = plant_.CalcEnergy(pc);
