@@ -29,7 +29,7 @@ import numpy as np  # noqa: E402
 FIXED = {"run", "status", "message", "seed"}
 # The metrics drawn against the keys (all metrics get a histogram).
 MAIN = ["mean_path_error_last5s_L1_m", "mean_path_error_last5s_L2_m", "mean_path_error_last5s_run_m",
-        "max_path_error_arc_m", "max_path_error_arc_to_P3_m", "max_path_error_gust_m",
+        "max_path_error_arc_m", "max_path_error_sinusoids_m", "max_path_error_gust_m",
         "max_path_error_after_P3_m",
         "final_delta_T_error_N", "min_tension_N", "max_cable_tip_m", "time_saturated_s"]
 COST = {"rhs_evaluations", "steps", "wall_time_s"}

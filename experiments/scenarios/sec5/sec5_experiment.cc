@@ -42,11 +42,13 @@ std::vector<Metric> Sec5Experiment::ExperimentMetrics(const std::map<std::string
   const auto switch_time = [&](std::size_t i) { return i < sw.size() ? sw[i] : kNaN; };
   const double t_arc = switch_time(0), t_l2 = switch_time(1), t_p3 = switch_time(2);
   const double t_end = ep.samples() > 0 ? ep.t_s.back() : kNaN;
+  const double sd_on = config["disturbance"]["sinusoid_on_s"].value<double>().value_or(kNaN);
   const double sd_off = config["disturbance"]["sinusoid_off_s"].value<double>().value_or(kNaN);
   const double gd_on = config["disturbance"]["gust_on_s"].value<double>().value_or(kNaN);
   const double gd_off = config["disturbance"]["gust_off_s"].value<double>().value_or(kNaN);
   const double l2_end = std::min(t_p3, kL2WindowEnd_s);
   const bool gust_seen = !std::isnan(MaxNormOver(ep, gd_on, gd_off));
+  const bool sd_seen = !std::isnan(MaxNormOver(ep, sd_on, sd_off));
   return {
       {"switch_time_arc_s", t_arc, "s", "L1 -> arc"},
       {"switch_time_L2_s", t_l2, "s", "arc -> L2"},
@@ -62,8 +64,8 @@ std::vector<Metric> Sec5Experiment::ExperimentMetrics(const std::map<std::string
       {"max_path_error_gust_m", gust_seen ? MaxNormOver(ep, gd_on, gd_off + 5.0) : kNaN, "m",
        "max |e_p| from the gust onset to 5 s after it ends"},
       {"max_path_error_after_P3_m", MaxNormOver(ep, t_p3, kInf), "m", "max |e_p| after the P3 switch"},
-      {"max_path_error_arc_to_P3_m", MaxNormOver(ep, t_arc, std::isnan(t_p3) ? kInf : t_p3), "m",
-       "max |e_p| from the arc switch to P3 (after the initial convergence from x_p(0))"},
+      {"max_path_error_sinusoids_m", sd_seen ? MaxNormOver(ep, sd_on, sd_off + 5.0) : kNaN, "m",
+       "max |e_p| from the sinusoids' onset to 5 s after they end"},
   };
 }
 
