@@ -156,10 +156,15 @@ void ConfigBuilder::MergeFile(const std::string& path) {
                              (::access(path.c_str(), R_OK) != 0 ? "permission denied" : "open failed") +
                              "); check its permissions");
   }
-  // Read at most one byte past the limit (a FIFO or a device may never end).
-  std::string text(kMaxConfigBytes + 1, '\0');
-  in.read(text.data(), static_cast<std::streamsize>(text.size()));
-  text.resize(static_cast<std::size_t>(in.gcount()));
+  // Read at most one byte past the limit (a FIFO or a device may never end),
+  // in blocks, so a small file does not cost a zeroed buffer of the limit.
+  std::string text;
+  char block[4096];
+  while (text.size() <= kMaxConfigBytes && in) {
+    const std::size_t want = std::min(sizeof(block), kMaxConfigBytes + 1 - text.size());
+    in.read(block, static_cast<std::streamsize>(want));
+    text.append(block, static_cast<std::size_t>(in.gcount()));
+  }
   MergeText(text, path);
 }
 
