@@ -6,6 +6,8 @@ add_library(slung_plant
   arrowhead_solve.cc
   kane_slung_load_model.cc
   kane_slung_load_equations.cc
+  simbody_plant_base.cc
+  simbody_plant_base_system.cc
   simbody_slung_load_plant.cc
   simbody_slung_load_plant_events.cc
   simbody_slung_load_forces.cc

@@ -3,69 +3,14 @@
 
 #include "simbody_slung_load_plant_impl.h"
 
-// The Simbody system of SimbodySlungLoadPlant: bodies, rods and the force
-// elements for the inputs and the elastic cables (class comment of
+// The Simbody system of SimbodySlungLoadPlant: the quadrotors as free bodies,
+// the rods and the elastic cables' force element (class comment of
 // SimbodySlungLoadPlant).
 
 namespace slung::plant {
 namespace simbody_internal {
 
-// =============================================================================
-// Inputs
-// =============================================================================
-
-SimTK::Vector PackInputs(const SlungLoadInput& in, int n) {
-  SimTK::Vector v(InputSize(n), 0.0);
-  for (int j = 0; j < n; ++j) {
-    v[j] = in.thrust_N.at(j);
-    for (int k = 0; k < 3; ++k) {
-      v[n + 3 * j + k] = in.torque_B_Nm.at(j)(k);
-      v[4 * n + 6 + 3 * j + k] = in.quad_disturbance_force_I_N.at(j)(k);
-    }
-  }
-  for (int k = 0; k < 3; ++k) {
-    v[4 * n + k] = in.disturbance_force_I_N(k);
-    v[4 * n + 3 + k] = in.disturbance_torque_P_Nm(k);
-  }
-  return v;
-}
-
 namespace {
-
-// Thrust, body torques and disturbances, read from the input variable of the state.
-class InputForces : public SimTK::Force::Custom::Implementation {
- public:
-  InputForces(SimTK::Measure_<SimTK::Vector>::Variable inputs, SimTK::MobilizedBody payload,
-              std::vector<SimTK::MobilizedBody> quads)
-      : inputs_(inputs), payload_(payload), quads_(std::move(quads)) {}
-
-  void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
-                 SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector&) const override {
-    const SimTK::Vector& in = inputs_.getValue(state);
-    const int n = static_cast<int>(quads_.size());
-    const SimTK::Rotation& R_IP = payload_.getBodyRotation(state);
-    const SimTK::Vec3 dist_force_I(in[4 * n], in[4 * n + 1], in[4 * n + 2]);
-    const SimTK::Vec3 dist_torque_P(in[4 * n + 3], in[4 * n + 4], in[4 * n + 5]);
-    payload_.applyBodyForce(state, SimTK::SpatialVec(R_IP * dist_torque_P, dist_force_I),
-                            body_forces);
-    for (int j = 0; j < n; ++j) {
-      const SimTK::Rotation& R_Ij = quads_[j].getBodyRotation(state);
-      const SimTK::Vec3 tau_B(in[n + 3 * j], in[n + 3 * j + 1], in[n + 3 * j + 2]);
-      const SimTK::Vec3 dist_I(in[4 * n + 6 + 3 * j], in[4 * n + 7 + 3 * j],
-                               in[4 * n + 8 + 3 * j]);
-      // Lift along body −z: f_L,j = −f_j R_Ij e3.
-      const SimTK::Vec3 lift_I = -in[j] * (R_Ij * SimTK::Vec3(0, 0, 1));
-      quads_[j].applyBodyForce(state, SimTK::SpatialVec(R_Ij * tau_B, lift_I + dist_I),
-                               body_forces);
-    }
-  }
-  SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0.0; }
-
- private:
-  SimTK::Measure_<SimTK::Vector>::Variable inputs_;
-  SimTK::MobilizedBody payload_;
-  std::vector<SimTK::MobilizedBody> quads_;
-};
 
 // =============================================================================
 // Elastic cables
@@ -143,9 +88,6 @@ class ElasticCableForces : public SimTK::Force::Custom::Implementation {
   double damping_;
 };
 
-SimTK::Inertia ToInertia(const Eigen::Matrix3d& J) {
-  return SimTK::Inertia(J(0, 0), J(1, 1), J(2, 2), J(0, 1), J(0, 2), J(1, 2));
-}
 
 }  // namespace
 }  // namespace simbody_internal
@@ -156,30 +98,17 @@ SimTK::Inertia ToInertia(const Eigen::Matrix3d& J) {
 
 using simbody_internal::ElasticCable;
 using simbody_internal::ElasticCableForces;
-using simbody_internal::InputForces;
-using simbody_internal::InputSize;
 using simbody_internal::ToInertia;
 using simbody_internal::ToVec3;
 
 SimbodySlungLoadPlant::Impl::Impl(const SlungLoadDescription& d)
-    : matter(system),
-      forces(system),
-      inputs(forces, SimTK::Stage::Dynamics, SimTK::Vector(InputSize(d.num_quads()), 0.0)) {
-  const int n = d.num_quads();
-  SimTK::Force::UniformGravity(forces, matter, SimTK::Vec3(0, 0, d.gravity_mps2));
-  const SimTK::Body::Rigid payload_body(SimTK::MassProperties(
-      d.payload_mass_kg, SimTK::Vec3(0), ToInertia(d.payload_inertia_P_kgm2)));
-  payload = SimTK::MobilizedBody::Free(matter.Ground(), SimTK::Transform(), payload_body,
-                                       SimTK::Transform());
-  std::vector<SimTK::MobilizedBody> quad_handles;
+    : SimbodySystem(d), description(d) {
   std::vector<ElasticCable> cables;
-  for (int j = 0; j < n; ++j) {
-    const QuadrotorDescription& q = d.quads[j];
+  for (const QuadrotorDescription& q : d.quads) {
     const SimTK::Body::Rigid body(
         SimTK::MassProperties(q.mass_kg, SimTK::Vec3(0), ToInertia(q.inertia_B_kgm2)));
     quads.push_back(SimTK::MobilizedBody::Free(matter.Ground(), SimTK::Transform(), body,
                                                SimTK::Transform()));
-    quad_handles.push_back(quads.back());
     anchors_P.push_back(ToVec3(q.anchor_P_m));
     attachments_B.push_back(ToVec3(q.attachment_B_m));
     cables.push_back({anchors_P.back(), attachments_B.back(), q.cable_length_m});
@@ -188,16 +117,13 @@ SimbodySlungLoadPlant::Impl::Impl(const SlungLoadDescription& d)
                         q.cable_length_m);
     }
   }
-  SimTK::Force::Custom(forces, new InputForces(inputs, payload, quad_handles));
+  AddInputForces();
   if (d.cable_model == CableModel::kElastic) {
-    SimTK::Force::Custom(forces, new ElasticCableForces(payload, quad_handles, cables,
+    SimTK::Force::Custom(forces, new ElasticCableForces(payload, quads, cables,
                                                         d.cable_stiffness_N_per_m,
                                                         d.cable_damping_Ns_per_m));
   }
-  system.realizeTopology();
-  const SimTK::State& s = system.getDefaultState();
-  nq = s.getNQ();
-  nu = s.getNU();
+  RealizeTopology();
 }
 
 }  // namespace slung::plant

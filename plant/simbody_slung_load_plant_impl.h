@@ -1,28 +1,15 @@
 #pragma once
 
-// Private to the Simbody plant's .cc files (not installed): the Simbody system
-// behind SimbodySlungLoadPlant's pimpl, its force elements and conversions.
+// Private to the constraint plant's .cc files (not installed): the Simbody
+// system behind SimbodySlungLoadPlant's pimpl, its cables and their forces.
 
 #include <vector>
 
-#include <Eigen/Core>
-#include <Simbody.h>
-
+#include "simbody_plant_base_impl.h"
 #include "simbody_slung_load_plant.h"
 
 namespace slung::plant {
 namespace simbody_internal {
-
-// Relative width of the guards' hysteresis band (see the class comment).
-inline constexpr double kGuardBand = 1e-9;
-
-inline SimTK::Vec3 ToVec3(const Eigen::Vector3d& v) { return SimTK::Vec3(v.x(), v.y(), v.z()); }
-inline Eigen::Vector3d ToEigen(const SimTK::Vec3& v) { return Eigen::Vector3d(v[0], v[1], v[2]); }
-
-// Layout of the input vector stored in the Simbody state:
-// [f_j (N) | τ_j (3N, F_j) | Δ_t (3, F_I) | Δ_r (3, F_P) | Δ_j (3N, F_I)].
-inline int InputSize(int n) { return 7 * n + 6; }
-SimTK::Vector PackInputs(const SlungLoadInput& in, int n);
 
 // Anchor-to-attachment vector L (F_I), its length d and rate ḋ (0 unless with_rate) of one cable.
 struct CableSpan {
@@ -39,25 +26,18 @@ double ElasticTension(const CableSpan& k, double length_m, double stiffness, dou
 
 }  // namespace simbody_internal
 
-struct SimbodySlungLoadPlant::Impl {
-  // Builds the bodies, rods and force elements of `d` and realizes the topology.
+struct SimbodySlungLoadPlant::Impl final : simbody_internal::SimbodySystem {
+  // Builds the quadrotors, rods and force elements of `d` and realizes the topology.
   explicit Impl(const SlungLoadDescription& d);
 
-  SimTK::MultibodySystem system;
-  SimTK::SimbodyMatterSubsystem matter;
-  SimTK::GeneralForceSubsystem forces;
-  SimTK::Measure_<SimTK::Vector>::Variable inputs;
-  SimTK::MobilizedBody::Free payload;
-  std::vector<SimTK::MobilizedBody::Free> quads;
-  std::vector<SimTK::Constraint::Rod> rods;  // empty for kElastic
-  std::vector<SimTK::Vec3> anchors_P;
-  std::vector<SimTK::Vec3> attachments_B;
-  int nq = 0;
-  int nu = 0;
-};
+  void SetCableModes(const Eigen::VectorXd& mode, SimTK::State* state) const override;
+  std::vector<double> CalcSignedTensions(const SimTK::State& state) const override;
+  Eigen::Quaterniond QuadQuaternion(const SimTK::State& state, int j) const override;
+  // Anchor-to-attachment span of cable j.
+  simbody_internal::CableSpan Span(const SimTK::State& state, int j, bool with_rate) const;
 
-struct SimbodySlungLoadPlant::Scratch {
-  SimTK::State state;
+  const SlungLoadDescription& description;
+  std::vector<SimTK::Constraint::Rod> rods;  // empty for kElastic
 };
 
 }  // namespace slung::plant
