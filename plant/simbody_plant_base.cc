@@ -111,8 +111,7 @@ SlungLoadState SimbodyPlantBase::GetState(const Context& context) const {
   return s;
 }
 
-SimbodyPlantBase::Scratch& SimbodyPlantBase::BeginSetState(Context* context,
-                                                           const SlungLoadState& state) const {
+void SimbodyPlantBase::SetState(Context* context, const SlungLoadState& state) const {
   const int n = num_quads();
   auto check_size = [&](const std::string& field, std::size_t size) {
     if (static_cast<int>(size) != n) {
@@ -141,7 +140,8 @@ SimbodyPlantBase::Scratch& SimbodyPlantBase::BeginSetState(Context* context,
   Scratch& scratch = Prepare(*context, nullptr);
   simbody_internal::SetFreeBody(system_->payload, state.q_IP, state.p_IP_I_m, state.v_IP_I_mps,
                                 state.w_IP_P_radps, &scratch.state);
-  return scratch;
+  DoSetQuadrotors(state, &scratch);
+  WriteBack(scratch, context);
 }
 
 void SimbodyPlantBase::PlaceQuadrotorWithSlackCable(Context* context, int j,
@@ -214,6 +214,36 @@ void SimbodyPlantBase::DoCalcTimeDerivatives(const Context& context, Eigen::Vect
   for (int i = 0; i < system_->nu; ++i) (*xdot)(system_->nq + i) = udot[i];
 }
 
+bool SimbodyPlantBase::ProjectState(Context* context, double tolerance,
+                                    Eigen::VectorXd* error_estimate) const {
+  Scratch& scratch = Prepare(*context, nullptr);
+  SimTK::State& st = scratch.state;
+  const SimbodySystem& m = *system_;
+  SimTK::ProjectOptions options(tolerance);
+  options.setOption(SimTK::ProjectOptions::DontThrow);
+  if (error_estimate != nullptr) options.setOption(SimTK::ProjectOptions::LocalOnly);
+  SimTK::Vector q_err, u_err;  // empty: no error-estimate projection
+  if (error_estimate != nullptr) {
+    q_err.resize(m.nq);
+    u_err.resize(m.nu);
+    for (int i = 0; i < m.nq; ++i) q_err[i] = (*error_estimate)(i);
+    for (int i = 0; i < m.nu; ++i) u_err[i] = (*error_estimate)(m.nq + i);
+  }
+  SimTK::ProjectResults results;
+  m.system.realize(st, SimTK::Stage::Position);
+  m.system.projectQ(st, q_err, options, results);
+  if (results.getExitStatus() != SimTK::ProjectResults::Succeeded) return false;
+  m.system.realize(st, SimTK::Stage::Velocity);
+  m.system.projectU(st, u_err, options, results);
+  if (results.getExitStatus() != SimTK::ProjectResults::Succeeded) return false;
+  WriteBack(scratch, context);
+  if (error_estimate != nullptr) {
+    for (int i = 0; i < m.nq; ++i) (*error_estimate)(i) = q_err[i];
+    for (int i = 0; i < m.nu; ++i) (*error_estimate)(m.nq + i) = u_err[i];
+  }
+  return true;
+}
+
 // =============================================================================
 // Cable and body queries
 // =============================================================================
@@ -223,6 +253,14 @@ std::vector<double> SimbodyPlantBase::CalcSignedTension(const Context& context,
   SimTK::State& st = Prepare(context, &input).state;
   system_->system.realize(st, SimTK::Stage::Acceleration);
   return system_->CalcSignedTensions(st);
+}
+
+double SimbodyPlantBase::CableDistance(const Context& context, int j) const {
+  return system_->CableDistance(Prepare(context, nullptr).state, j);
+}
+
+double SimbodyPlantBase::CableDistanceRate(const Context& context, int j) const {
+  return system_->CableDistanceRate(Prepare(context, nullptr).state, j);
 }
 
 std::vector<bool> SimbodyPlantBase::CableTaut(const Context& context) const {

@@ -60,6 +60,10 @@ class SimbodyPlantBase : public SlungLoadPlantBase {
   ~SimbodyPlantBase() override;
 
   SlungLoadState GetState(const Context& context) const override;
+  /// Puts the bodies in `state` with every cable taut (mode 1). Throws
+  /// std::invalid_argument when ‖r_j‖ ≥ l_j, naming the cable, or when the
+  /// formulation's coordinates cannot represent the state (SimbodyTreePlant).
+  void SetState(Context* context, const SlungLoadState& state) const override;
   SlungLoadAcceleration CalcAcceleration(const Context& context,
                                          const SlungLoadInput& input) const override;
   std::vector<bool> CableTaut(const Context& context) const override;
@@ -74,6 +78,12 @@ class SimbodyPlantBase : public SlungLoadPlantBase {
   /// (GetState) assumes ‖L_j‖ = l_j).
   double CalcEnergy(const Context& context) const override;
   bool has_state_projection() const override { return true; }
+  /// Simbody's projectQ then projectU (quaternion norms and active
+  /// constraints, such as the rods of SimbodySlungLoadPlant) to accuracy
+  /// `tolerance` (m for lengths). With an error estimate, its constraint-normal
+  /// part is removed too and the projection is local only.
+  bool ProjectState(Context* context, double tolerance,
+                    Eigen::VectorXd* error_estimate) const override;
 
   /// Moves quadrotor j's CM to p_IJ_I_m with velocity v_IJ_I_mps (attitude and
   /// body rate unchanged) and marks its cable slack. Throws
@@ -85,9 +95,11 @@ class SimbodyPlantBase : public SlungLoadPlantBase {
   /// negative in compression, 0 while slack; for kElastic the (never negative)
   /// spring-damper tension. The slack witness and the re-tension handler read it.
   std::vector<double> CalcSignedTension(const Context& context, const SlungLoadInput& input) const;
-  /// Anchor-to-attachment distance ‖L_j‖ (m) and its rate (m/s) at the context's state.
-  virtual double CableDistance(const Context& context, int j) const = 0;
-  virtual double CableDistanceRate(const Context& context, int j) const = 0;
+  /// Anchor-to-attachment distance ‖L_j‖ (m) and its rate (m/s) at the
+  /// context's state: measured between the bodies' points in the constraint
+  /// form, read from the cable's slider coordinate ρ_j in the tree.
+  double CableDistance(const Context& context, int j) const;
+  double CableDistanceRate(const Context& context, int j) const;
   /// Total linear momentum Σ m v_CM (N·s, F_I) at the context's state.
   Eigen::Vector3d CalcLinearMomentum(const Context& context) const;
 
@@ -109,10 +121,6 @@ class SimbodyPlantBase : public SlungLoadPlantBase {
   Scratch& Prepare(const Context& context, const SlungLoadInput* input) const;
   /// Writes the scratch state's q, u into the context's continuous state.
   void WriteBack(const Scratch& scratch, Context* context) const;
-  /// SetState's common part: checks `state` against this plant (sizes, ‖r_j‖ < l_j),
-  /// marks every cable taut and places the payload; the formulation places the
-  /// quadrotors in the returned scratch state and writes it back.
-  Scratch& BeginSetState(Context* context, const SlungLoadState& state) const;
   /// Throws std::invalid_argument unless span_m < l_j (PlaceQuadrotorWithSlackCable).
   void CheckSlackSpan(int j, double span_m) const;
 
@@ -121,6 +129,9 @@ class SimbodyPlantBase : public SlungLoadPlantBase {
 
  private:
   Scratch& GetScratch(const Context& context) const;
+  /// SetState's part in the formulation's coordinates: places the quadrotors
+  /// (and their cables) of `state` in `scratch`, whose payload is already set.
+  virtual void DoSetQuadrotors(const SlungLoadState& state, Scratch* scratch) const = 0;
   /// PlaceQuadrotorWithSlackCable for a valid j, in the formulation's coordinates.
   virtual void DoPlaceQuadrotorWithSlackCable(Context* context, int j,
                                               const Eigen::Vector3d& p_IJ_I_m,

@@ -65,6 +65,10 @@ class SimbodySystem {
   virtual std::vector<double> CalcSignedTensions(const SimTK::State& state) const = 0;
   // R_Ij of quad j as a unit quaternion, at a state realized to Stage::Position.
   virtual Eigen::Quaterniond QuadQuaternion(const SimTK::State& state, int j) const = 0;
+  // ‖L_j‖ (m) and its rate (m/s) (SimbodyPlantBase::CableDistance); each
+  // realizes `state` as far as it needs.
+  virtual double CableDistance(const SimTK::State& state, int j) const = 0;
+  virtual double CableDistanceRate(const SimTK::State& state, int j) const = 0;
 
   // L_j from anchor t_j to the cable's end on quad j (m, F_I) and its first
   // two time derivatives, at a state realized to the matching stage.

@@ -42,24 +42,12 @@ class SimbodySlungLoadPlant final : public SimbodyPlantBase {
   SimbodySlungLoadPlant(std::string name, SlungLoadDescription description);
   ~SimbodySlungLoadPlant() override;
 
-  /// Puts the bodies in `state` with every cable taut (mode 1). Throws
-  /// std::invalid_argument when ‖r_j‖ ≥ l_j, naming the cable.
-  void SetState(Context* context, const SlungLoadState& state) const override;
   double CalcElasticEnergy(const Context& context) const override;
-
-  /// Simbody's projectQ then projectU (quaternion norms and active rods) to
-  /// accuracy `tolerance` (m for rod lengths). With an error estimate, its
-  /// constraint-normal part is removed too and the projection is local only.
-  bool ProjectState(Context* context, double tolerance,
-                    Eigen::VectorXd* error_estimate) const override;
-
-  /// The distance between the two bodies' points t_j and d_j, and its rate.
-  double CableDistance(const Context& context, int j) const override;
-  double CableDistanceRate(const Context& context, int j) const override;
 
  private:
   struct Impl;
 
+  void DoSetQuadrotors(const SlungLoadState& state, Scratch* scratch) const override;
   void DoPlaceQuadrotorWithSlackCable(Context* context, int j, const Eigen::Vector3d& p_IJ_I_m,
                                       const Eigen::Vector3d& v_IJ_I_mps) const override;
   void DoHandleTaut(Context* context, int j) const override;

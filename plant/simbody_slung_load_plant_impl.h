@@ -30,14 +30,20 @@ struct SimbodySlungLoadPlant::Impl final : simbody_internal::SimbodySystem {
   // Builds the quadrotors, rods and force elements of `d` and realizes the topology.
   explicit Impl(const SlungLoadDescription& d);
 
+  const SlungLoadDescription& description;
+
+  // Rigid cables: a rod each, enabled while taut; its tension is the rod's.
+  std::vector<SimTK::Constraint::Rod> rods;  // empty for kElastic
   void SetCableModes(const Eigen::VectorXd& mode, SimTK::State* state) const override;
   std::vector<double> CalcSignedTensions(const SimTK::State& state) const override;
-  Eigen::Quaterniond QuadQuaternion(const SimTK::State& state, int j) const override;
-  // Anchor-to-attachment span of cable j.
-  simbody_internal::CableSpan Span(const SimTK::State& state, int j, bool with_rate) const;
 
-  const SlungLoadDescription& description;
-  std::vector<SimTK::Constraint::Rod> rods;  // empty for kElastic
+  // The distance between the bodies' points t_j and d_j, and its rate.
+  simbody_internal::CableSpan Span(const SimTK::State& state, int j, bool with_rate) const;
+  double CableDistance(const SimTK::State& state, int j) const override;
+  double CableDistanceRate(const SimTK::State& state, int j) const override;
+
+  // Each quad is a Free body: its attitude is its own quaternion coordinate.
+  Eigen::Quaterniond QuadQuaternion(const SimTK::State& state, int j) const override;
 };
 
 }  // namespace slung::plant

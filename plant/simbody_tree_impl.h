@@ -17,6 +17,9 @@ struct SimbodyTreePlant::Impl final : simbody_internal::SimbodySystem {
   void SetCableModes(const Eigen::VectorXd& mode, SimTK::State* state) const override;
   std::vector<double> CalcSignedTensions(const SimTK::State& state) const override;
   Eigen::Quaterniond QuadQuaternion(const SimTK::State& state, int j) const override;
+  // ρ_j and ρ̇_j, the slider's coordinate and speed.
+  double CableDistance(const SimTK::State& state, int j) const override;
+  double CableDistanceRate(const SimTK::State& state, int j) const override;
 
   std::vector<SimTK::MobilizedBody::Universal> links;  // cable direction
   std::vector<SimTK::MobilizedBody::Slider> sliders;   // cable length ρ_j

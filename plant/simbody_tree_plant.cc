@@ -95,6 +95,14 @@ Eigen::Quaterniond SimbodyTreePlant::Impl::QuadQuaternion(const SimTK::State& st
   return q.normalized();
 }
 
+double SimbodyTreePlant::Impl::CableDistance(const SimTK::State& state, int j) const {
+  return state.getQ()[rho_q.at(j)];
+}
+
+double SimbodyTreePlant::Impl::CableDistanceRate(const SimTK::State& state, int j) const {
+  return state.getU()[rho_u.at(j)];
+}
+
 // =============================================================================
 // The plant
 // =============================================================================
@@ -120,14 +128,6 @@ bool SimbodyTreePlant::ProjectState(Context* context, double,
     }
   }
   return true;
-}
-
-double SimbodyTreePlant::CableDistance(const Context& context, int j) const {
-  return context.get_continuous_state()(impl_->rho_q.at(j));
-}
-
-double SimbodyTreePlant::CableDistanceRate(const Context& context, int j) const {
-  return context.get_continuous_state()(impl_->nq + impl_->rho_u.at(j));
 }
 
 }  // namespace slung::plant

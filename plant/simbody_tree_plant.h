@@ -50,30 +50,24 @@ class SimbodyTreePlant final : public SimbodyPlantBase {
   SimbodyTreePlant(std::string name, SlungLoadDescription description);
   ~SimbodyTreePlant() override;
 
-  /// Every cable taut. Throws std::invalid_argument when ‖r_j‖ ≥ l_j or when
-  /// cable j is within 1° of the payload x axis (the Universal's singularity).
-  void SetState(Context* context, const SlungLoadState& state) const override;
-
   /// Only the quaternions (payload, quad Ball joints) are normalized, and the
   /// radial part of their error estimate removed: Simbody forms q̇ from the
   /// normalized quaternion, so a norm drift |q| ≠ 1 would scale the rotation rate.
-  /// There is no constraint to project on.
+  /// There is no constraint to project on (a locked slider holds ρ_j exactly).
   bool ProjectState(Context* context, double tolerance,
                     Eigen::VectorXd* error_estimate) const override;
-
-  /// ρ_j and ρ̇_j, read from the slider coordinate.
-  double CableDistance(const Context& context, int j) const override;
-  double CableDistanceRate(const Context& context, int j) const override;
 
  private:
   struct Impl;
 
-  /// Puts cable j on L_I (anchor to quad CM, F_I) with rate Ldot_I and quad j
-  /// in attitude R_Ij with angular velocity w_I; the payload must be set.
-  void SetCable(Scratch* scratch, int j, const Eigen::Vector3d& L_I, const Eigen::Vector3d& Ldot_I,
-                const Eigen::Matrix3d& R_Ij, const Eigen::Vector3d& w_Ij_I, bool taut) const;
+  void DoSetQuadrotors(const SlungLoadState& state, Scratch* scratch) const override;
   void DoPlaceQuadrotorWithSlackCable(Context* context, int j, const Eigen::Vector3d& p_IJ_I_m,
                                       const Eigen::Vector3d& v_IJ_I_mps) const override;
+  /// The two above's part: puts cable j on L_I (anchor to quad CM, F_I) with
+  /// rate Ldot_I and quad j in attitude R_Ij with angular velocity w_I; the
+  /// payload must be set.
+  void SetCable(Scratch* scratch, int j, const Eigen::Vector3d& L_I, const Eigen::Vector3d& Ldot_I,
+                const Eigen::Matrix3d& R_Ij, const Eigen::Vector3d& w_Ij_I, bool taut) const;
   void DoHandleTaut(Context* context, int j) const override;
 
   std::unique_ptr<Impl> impl_;

@@ -54,9 +54,8 @@ void SimbodyTreePlant::SetCable(Scratch* scratch, int j, const Eigen::Vector3d& 
   m.quads[j].setUToFitAngularVelocity(st, ~R_I_tip * (ToVec3(w_Ij_I) - w_tip_I));
 }
 
-void SimbodyTreePlant::SetState(Context* context, const SlungLoadState& state) const {
-  Scratch& scratch = BeginSetState(context, state);
-  SimTK::State& st = scratch.state;
+void SimbodyTreePlant::DoSetQuadrotors(const SlungLoadState& state, Scratch* scratch) const {
+  SimTK::State& st = scratch->state;
   // The context may hold no valid quaternion yet (all zeros before the first SetState).
   for (int j = 0; j < num_quads(); ++j) impl_->quads[j].setQToFitRotation(st, SimTK::Rotation());
   for (int j = 0; j < num_quads(); ++j) {
@@ -65,9 +64,8 @@ void SimbodyTreePlant::SetState(Context* context, const SlungLoadState& state) c
     const math::TautCable cable = math::CalcTautCable(state.cable_tip_I_m[j], l_m, j + 1);
     const Eigen::Vector3d Ldot_I = math::CableVectorRate(
         state.cable_tip_I_m[j], state.cable_tip_velocity_I_mps[j], cable.s_m);
-    SetCable(&scratch, j, cable.L_I_m, Ldot_I, R_Ij, R_Ij * state.w_Ij_B_radps[j], /*taut=*/true);
+    SetCable(scratch, j, cable.L_I_m, Ldot_I, R_Ij, R_Ij * state.w_Ij_B_radps[j], /*taut=*/true);
   }
-  WriteBack(scratch, context);
 }
 
 }  // namespace slung::plant
