@@ -8,6 +8,7 @@ add_library(slung_control
   virtual_control_law.cc
   path_following_controller.cc
   attitude_reference.cc
+  attitude_loop_inputs.cc
   attitude_tracker.cc
   continuous_attitude_tracker.cc
   stability/theorem1.cc

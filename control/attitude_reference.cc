@@ -5,6 +5,8 @@
 #include <string>
 
 #include <Eigen/Geometry>
+
+#include "so3.h"
 #include "text_format.h"
 
 namespace slung::control {
@@ -40,6 +42,13 @@ AttitudeReference CalcAttitudeReference(const Eigen::Vector3d& f_v, double yaw_r
   out.R_Ij_d.col(1) = n_y;
   out.R_Ij_d.col(2) = n_z;
   return out;
+}
+
+Eigen::Vector3d DifferenceDesiredRate(const Eigen::Matrix3d& R_d_prev, const Eigen::Matrix3d& R_d,
+                                      double dt_s, double max_rate_radps) {
+  Eigen::Vector3d w_d = math::LogSO3(R_d_prev.transpose() * R_d) / dt_s;
+  if (w_d.norm() > max_rate_radps) w_d *= max_rate_radps / w_d.norm();
+  return w_d;
 }
 
 }  // namespace slung::control

@@ -23,4 +23,11 @@ struct AttitudeReference {
 AttitudeReference CalcAttitudeReference(const Eigen::Vector3d& f_v_I_N, double yaw_rad,
                                         double max_tilt_rad);
 
+/// The desired rate of the inner loops (paper Sec. V, docs/equations.md §9):
+/// the backward difference between successive desired attitudes Δt apart,
+///   ω_d = vee(log(R_d,prevᵀ R_d))/Δt   (rad/s, desired frame),
+/// scaled down to ‖ω_d‖ ≤ max_rate_radps (+inf keeps the raw difference).
+Eigen::Vector3d DifferenceDesiredRate(const Eigen::Matrix3d& R_d_prev, const Eigen::Matrix3d& R_d,
+                                      double dt_s, double max_rate_radps);
+
 }  // namespace slung::control

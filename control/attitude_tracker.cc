@@ -10,7 +10,6 @@
 
 namespace slung::control {
 
-using math::LogSO3;
 using math::MatrixFromRowMajor;
 using math::MatrixToRowMajor;
 using math::RotationFromWxyz;
@@ -52,71 +51,59 @@ void CheckConfig(const AttitudeTrackerConfig& config, int n) {
 }
 }  // namespace
 
-AttitudeTracker::AttitudeTracker(std::string name, plant::SlungLoadDescription model,
-                                 AttitudeTrackerConfig config)
+AttitudeTrackerBase::AttitudeTrackerBase(std::string name, plant::SlungLoadDescription model,
+                                         AttitudeTrackerConfig config)
     : LeafSystem(std::move(name)),
       n_(model.num_quads()),
       model_(std::move(model)),
       config_(std::move(config)) {
   CheckConfig(config_, n_);
-  DeclareInputs();
-  Eigen::VectorXd reference = Eigen::VectorXd::Zero(kPerQuad * n_ + 2);
-  for (int j = 0; j < n_; ++j) {
+  in_ = AttitudeLoopInputs(n_, input_port_declarer());
+}
+
+AttitudeTracker::AttitudeTracker(std::string name, plant::SlungLoadDescription model,
+                                 AttitudeTrackerConfig config)
+    : AttitudeTrackerBase(std::move(name), std::move(model), std::move(config)) {
+  const int n = num_quads();
+  Eigen::VectorXd reference = Eigen::VectorXd::Zero(kPerQuad * n + 2);
+  for (int j = 0; j < n; ++j) {
     MatrixToRowMajor(Eigen::Matrix3d::Identity(), &reference, kPerQuad * j);
   }
-  reference(kPerQuad * n_) = -1.0;
+  reference(kPerQuad * n) = -1.0;
   DeclareDiscreteState(reference);  // kReferenceGroup
   DeclareOutputs();
   DeclarePeriodicDiscreteUpdate(
-      config_.period_s, config_.offset_s,
+      config().period_s, config().offset_s,
       [this](const Context& c, DiscreteValues* next) { Update(c, next); },
       "attitude reference (Eq. 19) and tracker (Eq. 20)");
 }
 
-void AttitudeTracker::DeclareInputs() {
-  const int n = n_;
-  const std::string fI = plant::signals::kInertialFrame;
-  in_.virtual_force =
-      &DeclareInputPort("virtual_force", SignalInfo{{n, 3}, "N", fI, "virtual control force f_v,j"});
-  in_.quad_yaw_command =
-      &DeclareInputPort("quad_yaw_command", SignalInfo{{n}, "rad", "", "yaw command psi_j"});
-  in_.reference_sample_time = &DeclareInputPort(
-      "reference_sample_time",
-      SignalInfo{{1}, "s", "", "time of the outer-loop update behind f_v (-1: none)"});
-  in_.quad_quaternion = &DeclareInputPort("quad_quaternion", plant::signals::QuadQuaternion(n));
-  in_.quad_angular_velocity =
-      &DeclareInputPort("quad_angular_velocity", plant::signals::QuadAngularVelocity(n));
-}
-
 void AttitudeTracker::DeclareOutputs() {
-  const int n = n_;
+  const int n = num_quads();
   // Before the first update: the configured (or hover) thrust and R_d = I.
   Eigen::VectorXd thrust(n), attitude = Eigen::VectorXd::Zero(9 * n);
   for (int j = 0; j < n; ++j) {
-    thrust(j) = config_.initial_thrust_N.empty()
-                    ? (model_.quads[j].mass_kg + model_.payload_mass_kg / n) * model_.gravity_mps2
-                    : config_.initial_thrust_N[j];
+    thrust(j) = config().initial_thrust_N.empty()
+                    ? (model().quads[j].mass_kg + model().payload_mass_kg / n) * model().gravity_mps2
+                    : config().initial_thrust_N[j];
     MatrixToRowMajor(Eigen::Matrix3d::Identity(), &attitude, 9 * j);
   }
-  auto out = [this](const char* name, SignalInfo info, Eigen::VectorXd initial = {}) {
-    if (initial.size() == 0) initial = Eigen::VectorXd::Zero(info.size());
-    return DeclareStateOutputPort(name, std::move(info), initial);
-  };
-  out_.thrust = out("thrust", plant::signals::Thrust(n), thrust);
-  out_.torque = out("torque", plant::signals::Torque(n));
-  out_.attitude_error = out("attitude_error", SignalInfo{{n, 3}, "1", plant::signals::kQuadFrame,
-                                                         "attitude error e_r,j = vee(R~ - R~^T)"});
-  out_.desired_angular_velocity =
-      out("desired_angular_velocity",
-          SignalInfo{{n, 3}, "rad/s", "F_j,d", "numerically differentiated omega_d,j"});
-  out_.desired_attitude =
-      out("desired_attitude",
-          SignalInfo{{n, 3, 3}, "1", "F_j,d -> F_I", "desired attitude R_Ij,d, row-major"},
-          attitude);
-  out_.tilt_saturated =
-      out("tilt_saturated", SignalInfo{{n}, "1", "", "1 when the tilt limit was active"});
-  out_.thrust_saturated =
-      out("thrust_saturated", SignalInfo{{n}, "1", "", "1 when the thrust limit was active"});
+  namespace sig = plant::signals;
+  out_.thrust = DeclareStateOutputPort("thrust", sig::Thrust(n), thrust);
+  out_.torque = DeclareStateOutputPort("torque", sig::Torque(n));
+  out_.attitude_error = DeclareStateOutputPort(
+      "attitude_error",
+      SignalInfo{{n, 3}, "1", sig::kQuadFrame, "attitude error e_r,j = vee(R~ - R~^T)"});
+  out_.desired_angular_velocity = DeclareStateOutputPort(
+      "desired_angular_velocity",
+      SignalInfo{{n, 3}, "rad/s", "F_j,d", "numerically differentiated omega_d,j"});
+  out_.desired_attitude = DeclareStateOutputPort(
+      "desired_attitude",
+      SignalInfo{{n, 3, 3}, "1", "F_j,d -> F_I", "desired attitude R_Ij,d, row-major"}, attitude);
+  out_.tilt_saturated = DeclareStateOutputPort(
+      "tilt_saturated", SignalInfo{{n}, "1", "", "1 when the tilt limit was active"});
+  out_.thrust_saturated = DeclareStateOutputPort(
+      "thrust_saturated", SignalInfo{{n}, "1", "", "1 when the thrust limit was active"});
 }
 
 Eigen::Vector3d AttitudeTracker::CalcTorque(const Eigen::Matrix3d& J, double b_r, double b_omega,
@@ -133,24 +120,20 @@ Eigen::Vector3d AttitudeTracker::CalcTorque(const Eigen::Matrix3d& J, double b_r
 }
 
 void AttitudeTracker::Update(const Context& context, DiscreteValues* next) const {
-  const int n = n_;
-  const Eigen::VectorXd& f_v = in_.virtual_force->Eval(context);
-  const Eigen::VectorXd& yaw = in_.quad_yaw_command->Eval(context);
-  const double sample_time = in_.reference_sample_time->Eval(context)(0);
-  const Eigen::VectorXd& q = in_.quad_quaternion->Eval(context);
-  const Eigen::VectorXd& w = in_.quad_angular_velocity->Eval(context);
+  const int n = num_quads();
+  const AttitudeLoopInputs::Values u = inputs().Eval(context);
 
   Eigen::VectorXd& ref = (*next)[kReferenceGroup];
   const double last_time = ref(kPerQuad * n);
   const double count = ref(kPerQuad * n + 1);
-  const bool no_sample_yet = sample_time < 0.0;
-  const bool new_sample = !no_sample_yet && (count == 0.0 || sample_time != last_time);
-  const double dt = sample_time - last_time;
+  const bool no_sample_yet = u.sample_time < 0.0;
+  const bool new_sample = !no_sample_yet && (count == 0.0 || u.sample_time != last_time);
+  const double dt = u.sample_time - last_time;
 
   DiscreteValues& y = *next;
   for (int j = 0; j < n; ++j) {
     const AttitudeReference a =
-        CalcAttitudeReference(f_v.segment<3>(3 * j), yaw(j), config_.max_tilt_rad);
+        CalcAttitudeReference(u.f_v.segment<3>(3 * j), u.yaw(j), config().max_tilt_rad);
     const int at = kPerQuad * j;
     if (no_sample_yet) {
       MatrixToRowMajor(a.R_Ij_d, &ref, at);
@@ -159,12 +142,9 @@ void AttitudeTracker::Update(const Context& context, DiscreteValues* next) const
       if (count == 0.0) {
         ref.segment<6>(at + 9).setZero();
       } else {
-        const Eigen::Matrix3d R_prev = MatrixFromRowMajor(ref, at);
         const Eigen::Vector3d w_prev = ref.segment<3>(at + 9);
-        Eigen::Vector3d w_new = LogSO3(R_prev.transpose() * a.R_Ij_d) / dt;
-        if (w_new.norm() > config_.max_desired_rate_radps) {
-          w_new *= config_.max_desired_rate_radps / w_new.norm();
-        }
+        const Eigen::Vector3d w_new = DifferenceDesiredRate(
+            MatrixFromRowMajor(ref, at), a.R_Ij_d, dt, config().max_desired_rate_radps);
         ref.segment<3>(at + 9) = w_new;
         ref.segment<3>(at + 12) = (w_new - w_prev) / dt;
       }
@@ -175,10 +155,10 @@ void AttitudeTracker::Update(const Context& context, DiscreteValues* next) const
     const Eigen::Vector3d w_d_dot = ref.segment<3>(at + 12);
     Eigen::Vector3d e_r;
     const Eigen::Vector3d tau =
-        CalcTorque(model_.quads[j].inertia_B_kgm2, config_.b_r, config_.b_omega,
-                   RotationFromWxyz(q, 4 * j), w.segment<3>(3 * j), R_d, w_d, w_d_dot, &e_r);
-    const bool thrust_limited = a.thrust_N > config_.max_thrust_N;
-    y[out_.thrust](j) = thrust_limited ? config_.max_thrust_N : a.thrust_N;
+        CalcTorque(model().quads[j].inertia_B_kgm2, config().b_r, config().b_omega,
+                   RotationFromWxyz(u.q, 4 * j), u.w.segment<3>(3 * j), R_d, w_d, w_d_dot, &e_r);
+    const bool thrust_limited = a.thrust_N > config().max_thrust_N;
+    y[out_.thrust](j) = thrust_limited ? config().max_thrust_N : a.thrust_N;
     y[out_.torque].segment<3>(3 * j) = tau;
     y[out_.attitude_error].segment<3>(3 * j) = e_r;
     y[out_.desired_angular_velocity].segment<3>(3 * j) = w_d;
@@ -187,7 +167,7 @@ void AttitudeTracker::Update(const Context& context, DiscreteValues* next) const
     y[out_.thrust_saturated](j) = thrust_limited ? 1.0 : 0.0;
   }
   if (new_sample) {
-    ref(kPerQuad * n) = sample_time;
+    ref(kPerQuad * n) = u.sample_time;
     ref(kPerQuad * n + 1) = count + 1.0;
   }
 }

@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 
+#include "attitude_loop_inputs.h"
 #include "leaf_system.h"
 #include "slung_load_description.h"
 
@@ -29,6 +30,32 @@ struct AttitudeTrackerConfig {
   /// paper's raw differences. A step in R_d (e.g. the 90° yaw step at P3)
   /// otherwise gives ω_d = angle/T_s for one outer period (157 rad/s at 100 Hz).
   double max_desired_rate_radps = std::numeric_limits<double>::infinity();
+};
+
+/// What the two AGAS trackers, AttitudeTracker and ContinuousAttitudeTracker,
+/// share: the controller's model (J_j, masses), the validated
+/// AttitudeTrackerConfig and the inner-loop inputs (AttitudeLoopInputs, the
+/// first ports declared).
+class AttitudeTrackerBase : public LeafSystem {
+ public:
+  const AttitudeTrackerConfig& config() const { return config_; }
+  int num_quads() const { return n_; }
+
+ protected:
+  /// `model` supplies J_j (and the masses for the default initial thrust).
+  /// Throws std::invalid_argument for nonpositive gains, tilt limit outside
+  /// (0, 90°), f_max ≤ 0 or a wrong-size initial_thrust_N.
+  AttitudeTrackerBase(std::string name, plant::SlungLoadDescription model,
+                      AttitudeTrackerConfig config);
+
+  const plant::SlungLoadDescription& model() const { return model_; }
+  const AttitudeLoopInputs& inputs() const { return in_; }
+
+ private:
+  int n_;
+  plant::SlungLoadDescription model_;
+  AttitudeTrackerConfig config_;
+  AttitudeLoopInputs in_;
 };
 
 /// Inner loop: attitude reference Eq. (19) and the AGAS attitude tracker
@@ -63,16 +90,11 @@ struct AttitudeTrackerConfig {
 /// - logging: `attitude_error` e_r,j (N×3, 1, F_j), `desired_angular_velocity`
 ///   ω_d,j (N×3, rad/s, desired frame), `desired_attitude` R_Ij,d (N×9, row-major),
 ///   `tilt_saturated` (N, 0/1), `thrust_saturated` (N, 0/1).
-class AttitudeTracker : public LeafSystem {
+class AttitudeTracker : public AttitudeTrackerBase {
  public:
-  /// `model` supplies J_j (and the masses for the default initial thrust).
-  /// Throws std::invalid_argument for nonpositive gains, tilt limit outside
-  /// (0, 90°), f_max ≤ 0 or a wrong-size initial_thrust_N.
+  /// See AttitudeTrackerBase for `model` and the validation.
   AttitudeTracker(std::string name, plant::SlungLoadDescription model,
                   AttitudeTrackerConfig config = {});
-
-  const AttitudeTrackerConfig& config() const { return config_; }
-  int num_quads() const { return n_; }
 
   /// Eq. (20) for one quadrotor; `e_r` (optional) receives vee(R̃ − R̃ᵀ).
   static Eigen::Vector3d CalcTorque(const Eigen::Matrix3d& J, double b_r, double b_omega,
@@ -84,27 +106,15 @@ class AttitudeTracker : public LeafSystem {
   static constexpr int kReferenceGroup = 0;  ///< per quad [R_d (9), ω_d, ω̇_d]; then [t_last, count].
 
  private:
-  struct Inputs {
-    const InputPort* virtual_force;
-    const InputPort* quad_yaw_command;
-    const InputPort* reference_sample_time;
-    const InputPort* quad_quaternion;
-    const InputPort* quad_angular_velocity;
-  };
   // The discrete state group behind each output port.
   struct Outputs {
     DiscreteStateIndex thrust, torque, attitude_error, desired_angular_velocity,
         desired_attitude, tilt_saturated, thrust_saturated;
   };
 
-  void DeclareInputs();
   void DeclareOutputs();
   void Update(const Context& context, DiscreteValues* next) const;
 
-  int n_;
-  plant::SlungLoadDescription model_;
-  AttitudeTrackerConfig config_;
-  Inputs in_{};
   Outputs out_;
 };
 

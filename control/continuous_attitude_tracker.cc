@@ -1,47 +1,24 @@
 #include "continuous_attitude_tracker.h"
 
-
 #include "attitude_reference.h"
 #include "slung_load_signals.h"
 #include "so3.h"
 
 namespace slung::control {
 
-using math::LogSO3;
 using math::MatrixFromRowMajor;
 using math::MatrixToRowMajor;
 using math::RotationFromWxyz;
 
 namespace {
 constexpr int kPerQuad = 15;  // previous sample: R_d (9), ω_d (3), ω̇_d (3)
-
-// AttitudeTracker's constructor holds the validation rules (and their messages).
-AttitudeTrackerConfig Validated(const plant::SlungLoadDescription& model,
-                                const AttitudeTrackerConfig& config) {
-  AttitudeTracker check("validation", model, config);
-  return check.config();
-}
 }  // namespace
 
 ContinuousAttitudeTracker::ContinuousAttitudeTracker(std::string name,
                                                      plant::SlungLoadDescription model,
                                                      AttitudeTrackerConfig config)
-    : LeafSystem(std::move(name)),
-      n_(model.num_quads()),
-      model_(std::move(model)),
-      config_(Validated(model_, config)) {
-  const int n = n_;
-  const std::string fI = plant::signals::kInertialFrame;
-  in_.virtual_force =
-      &DeclareInputPort("virtual_force", SignalInfo{{n, 3}, "N", fI, "virtual control force f_v,j"});
-  in_.quad_yaw_command =
-      &DeclareInputPort("quad_yaw_command", SignalInfo{{n}, "rad", "", "yaw command psi_j"});
-  in_.reference_sample_time = &DeclareInputPort(
-      "reference_sample_time",
-      SignalInfo{{1}, "s", "", "time of the outer-loop update behind f_v (-1: none)"});
-  in_.quad_quaternion = &DeclareInputPort("quad_quaternion", plant::signals::QuadQuaternion(n));
-  in_.quad_angular_velocity =
-      &DeclareInputPort("quad_angular_velocity", plant::signals::QuadAngularVelocity(n));
+    : AttitudeTrackerBase(std::move(name), std::move(model), std::move(config)) {
+  const int n = num_quads();
   quads_ = DeclareCacheEntry("reference and law per quad", std::vector<Quad>(n),
                              [this](const Context& c, std::vector<Quad>* q) { Calc(c, q); });
 
@@ -49,7 +26,7 @@ ContinuousAttitudeTracker::ContinuousAttitudeTracker(std::string name,
   auto out = [&](const std::string& port, SignalInfo info, Fill fill) {
     DeclareOutputPort(port, std::move(info), [this, fill](const Context& c, Eigen::VectorXd* y) {
       const std::vector<Quad>& quads = quads_.Eval(c);
-      for (int j = 0; j < n_; ++j) fill(quads[j], y, j);
+      for (int j = 0; j < num_quads(); ++j) fill(quads[j], y, j);
     });
   };
   out("thrust", plant::signals::Thrust(n),
@@ -74,34 +51,29 @@ ContinuousAttitudeTracker::ContinuousAttitudeTracker(std::string name,
   Eigen::VectorXd previous = Eigen::VectorXd::Zero(kPerQuad * n + 2);
   for (int j = 0; j < n; ++j) MatrixToRowMajor(Eigen::Matrix3d::Identity(), &previous, kPerQuad * j);
   previous(kPerQuad * n) = -1.0;
-  DeclareDiscreteState(previous);
+  previous_ = DeclareDiscreteState(previous);
   DeclarePeriodicDiscreteUpdate(
-      config_.period_s, config_.offset_s,
+      config().period_s, config().offset_s,
       [this](const Context& c, DiscreteValues* next) { Update(c, next); },
       "stores the outer-loop sample behind the attitude reference");
 }
 
-
 void ContinuousAttitudeTracker::Calc(const Context& context, std::vector<Quad>* quads) const {
-  const int n = n_;
-  const Eigen::VectorXd& f_v = in_.virtual_force->Eval(context);
-  const Eigen::VectorXd& yaw = in_.quad_yaw_command->Eval(context);
-  const double sample_time = in_.reference_sample_time->Eval(context)(0);
-  const Eigen::VectorXd& q = in_.quad_quaternion->Eval(context);
-  const Eigen::VectorXd& w = in_.quad_angular_velocity->Eval(context);
-  const Eigen::VectorXd& prev = context.get_discrete_state(0);
+  const int n = num_quads();
+  const AttitudeLoopInputs::Values u = inputs().Eval(context);
+  const Eigen::VectorXd& prev = context.get_discrete_state(previous_);
   const double t_prev = prev(kPerQuad * n);
   const double count = prev(kPerQuad * n + 1);
   // AttitudeTracker's cases: no sample yet / first sample (ω_d = ω̇_d = 0), the
   // stored sample itself, a new sample differenced against the stored one.
-  const bool no_rate = sample_time < 0.0 || count == 0.0;
-  const bool stored = !no_rate && sample_time == t_prev;
-  const double dt = sample_time - t_prev;
+  const bool no_rate = u.sample_time < 0.0 || count == 0.0;
+  const bool stored = !no_rate && u.sample_time == t_prev;
+  const double dt = u.sample_time - t_prev;
   quads->resize(n);
   for (int j = 0; j < n; ++j) {
     Quad& out = (*quads)[j];
     const AttitudeReference a =
-        CalcAttitudeReference(f_v.segment<3>(3 * j), yaw(j), config_.max_tilt_rad);
+        CalcAttitudeReference(u.f_v.segment<3>(3 * j), u.yaw(j), config().max_tilt_rad);
     const int at = kPerQuad * j;
     if (no_rate) {
       out.R_d = a.R_Ij_d;
@@ -112,28 +84,26 @@ void ContinuousAttitudeTracker::Calc(const Context& context, std::vector<Quad>* 
       out.w_d = prev.segment<3>(at + 9);
       out.w_d_dot = prev.segment<3>(at + 12);
     } else {
-      Eigen::Vector3d w_new = LogSO3(MatrixFromRowMajor(prev, at).transpose() * a.R_Ij_d) / dt;
-      if (w_new.norm() > config_.max_desired_rate_radps) {
-        w_new *= config_.max_desired_rate_radps / w_new.norm();
-      }
+      const Eigen::Vector3d w_new = DifferenceDesiredRate(
+          MatrixFromRowMajor(prev, at), a.R_Ij_d, dt, config().max_desired_rate_radps);
       out.R_d = a.R_Ij_d;
       out.w_d_dot = (w_new - prev.segment<3>(at + 9)) / dt;
       out.w_d = w_new;
     }
-    out.torque = AttitudeTracker::CalcTorque(model_.quads[j].inertia_B_kgm2, config_.b_r,
-                                             config_.b_omega, RotationFromWxyz(q, 4 * j),
-                                             w.segment<3>(3 * j), out.R_d, out.w_d, out.w_d_dot,
+    out.torque = AttitudeTracker::CalcTorque(model().quads[j].inertia_B_kgm2, config().b_r,
+                                             config().b_omega, RotationFromWxyz(u.q, 4 * j),
+                                             u.w.segment<3>(3 * j), out.R_d, out.w_d, out.w_d_dot,
                                              &out.e_r);
-    out.thrust_saturated = a.thrust_N > config_.max_thrust_N;
-    out.thrust_N = out.thrust_saturated ? config_.max_thrust_N : a.thrust_N;
+    out.thrust_saturated = a.thrust_N > config().max_thrust_N;
+    out.thrust_N = out.thrust_saturated ? config().max_thrust_N : a.thrust_N;
     out.tilt_saturated = a.tilt_saturated;
   }
 }
 
 void ContinuousAttitudeTracker::Update(const Context& context, DiscreteValues* next) const {
-  const int n = n_;
-  const double sample_time = in_.reference_sample_time->Eval(context)(0);
-  Eigen::VectorXd& prev = (*next)[0];
+  const int n = num_quads();
+  const double sample_time = inputs().reference_sample_time->Eval(context)(0);
+  Eigen::VectorXd& prev = (*next)[previous_];
   const double count = prev(kPerQuad * n + 1);
   if (sample_time < 0.0 || (count > 0.0 && sample_time == prev(kPerQuad * n))) return;
   const std::vector<Quad>& quads = quads_.Eval(context);

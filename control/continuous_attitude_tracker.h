@@ -34,14 +34,11 @@ namespace slung::control {
 /// depends on the inputs at the same instant (direct feedthrough). The thrust
 /// before the outer loop's first sample is Eq. (19) of the held f_v, not
 /// AttitudeTrackerConfig::initial_thrust_N.
-class ContinuousAttitudeTracker : public LeafSystem {
+class ContinuousAttitudeTracker : public AttitudeTrackerBase {
  public:
-  /// Same validation as AttitudeTracker; config.period_s is the reference update period.
+  /// See AttitudeTrackerBase; config.period_s is the reference update period.
   ContinuousAttitudeTracker(std::string name, plant::SlungLoadDescription model,
                             AttitudeTrackerConfig config = {});
-
-  const AttitudeTrackerConfig& config() const { return config_; }
-  int num_quads() const { return n_; }
 
  private:
   struct Quad {
@@ -50,20 +47,10 @@ class ContinuousAttitudeTracker : public LeafSystem {
     double thrust_N = 0.0;
     bool tilt_saturated = false, thrust_saturated = false;
   };
-  struct Inputs {
-    const InputPort* virtual_force;
-    const InputPort* quad_yaw_command;
-    const InputPort* reference_sample_time;
-    const InputPort* quad_quaternion;
-    const InputPort* quad_angular_velocity;
-  };
   void Calc(const Context& context, std::vector<Quad>* quads) const;
   void Update(const Context& context, DiscreteValues* next) const;
 
-  int n_;
-  plant::SlungLoadDescription model_;
-  AttitudeTrackerConfig config_;
-  Inputs in_{};
+  DiscreteStateIndex previous_;           ///< [R_d, ω_d, ω̇_d per quad; t_prev, count]
   CacheEntry<std::vector<Quad>> quads_;  ///< reference and law at the context's inputs
 };
 

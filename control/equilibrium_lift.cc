@@ -24,4 +24,16 @@ EquilibriumLift CalcEquilibriumLift(const ControlConfiguration& configuration,
   return out;
 }
 
+Eigen::VectorXd HoverVirtualForce(const ControlConfiguration& configuration,
+                                  const plant::SlungLoadDescription& model) {
+  const int n = configuration.num_quads();
+  const Eigen::Vector3d g_I(0, 0, model.gravity_mps2);
+  Eigen::VectorXd f_v(3 * n);
+  for (int j = 0; j < n; ++j) {
+    f_v.segment<3>(3 * j) =
+        -(model.quads[j].mass_kg + configuration.a(j) * model.payload_mass_kg) * g_I;
+  }
+  return f_v;
+}
+
 }  // namespace slung::control

@@ -29,4 +29,10 @@ EquilibriumLift CalcEquilibriumLift(const ControlConfiguration& configuration,
                                     const Eigen::Vector3d& delta_R_P_Nm,
                                     const std::vector<Eigen::Vector3d>& delta_perp_I_N);
 
+/// The zero-disturbance hover trim of the virtual force, what the outer loops
+/// output before their first update (N×3 stacked, N, F_I):
+///   f_v,j = −(m_j + a_j m_p) g_I.
+Eigen::VectorXd HoverVirtualForce(const ControlConfiguration& configuration,
+                                  const plant::SlungLoadDescription& model);
+
 }  // namespace slung::control

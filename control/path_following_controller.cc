@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "equilibrium_lift.h"
 #include "slung_load_signals.h"
 #include "so3.h"
 
@@ -39,13 +40,8 @@ PathFollowingController::PathFollowingController(std::string name,
 void PathFollowingController::DeclareInputs() {
   namespace sig = plant::signals;
   const int n = n_;
-  in_.payload_position = &DeclareInputPort("payload_position", sig::PayloadPosition());
-  in_.payload_velocity = &DeclareInputPort("payload_velocity", sig::PayloadVelocity());
-  in_.payload_rotation = &DeclareInputPort("payload_rotation", sig::PayloadRotation());
-  in_.payload_angular_velocity =
-      &DeclareInputPort("payload_angular_velocity", sig::PayloadAngularVelocity());
-  in_.cable_tip = &DeclareInputPort("cable_tip", sig::CableTip(n));
-  in_.cable_tip_velocity = &DeclareInputPort("cable_tip_velocity", sig::CableTipVelocity(n));
+  in_.measurement = plant::SlungLoadMeasurementInputs(
+      n, plant::SlungLoadMeasurementInputs::Position::kDeclare, input_port_declarer());
   in_.delta_T_hat = &DeclareInputPort("delta_T_hat", sig::EffectiveForceDisturbance());
   in_.delta_R_hat = &DeclareInputPort("delta_R_hat", sig::EffectiveTorqueDisturbance());
   in_.delta_perp_hat = &DeclareInputPort("delta_perp_hat", sig::PerpendicularQuadDisturbance(n));
@@ -55,48 +51,41 @@ void PathFollowingController::DeclareOutputs(const plant::SlungLoadDescription& 
   const int n = n_;
   const std::string fI = plant::signals::kInertialFrame;
   // Before the first update: the zero-disturbance hover trim.
-  const Eigen::Vector3d g_I(0, 0, model.gravity_mps2);
-  Eigen::VectorXd trim(3 * n), yaw(n);
-  for (int j = 0; j < n; ++j) {
-    trim.segment<3>(3 * j) =
-        -(model.quads[j].mass_kg + law_.configuration().a(j) * model.payload_mass_kg) * g_I;
-    yaw(j) = config_.quad_yaw == PathFollowingControllerConfig::QuadYaw::kPayloadYaw
-                 ? path_.PayloadYaw(0)
-                 : 0.0;
-  }
-  auto out = [this](const char* name, SignalInfo info, Eigen::VectorXd initial = {}) {
-    if (initial.size() == 0) initial = Eigen::VectorXd::Zero(info.size());
-    return DeclareStateOutputPort(name, std::move(info), initial);
-  };
-  out_.virtual_force =
-      out("virtual_force", {{n, 3}, "N", fI, "virtual control force f_v,j (Eq. 15)"}, trim);
-  out_.quad_yaw_command =
-      out("quad_yaw_command", {{n}, "rad", "", "quadrotor yaw command psi_j for Eq. 19"}, yaw);
-  out_.sample_time =
-      out("sample_time", {{1}, "s", "", "time of the update that produced the outputs (-1 before)"},
-          Eigen::VectorXd::Constant(1, -1.0));
-  out_.segment_index = out("segment_index", {{1}, "1", "", "active path segment, 0-based"});
-  out_.position_error = out("position_error", {{3}, "m", fI, "path position error e_p"});
-  out_.velocity_error = out("velocity_error", {{3}, "m/s", fI, "path velocity error e_v"});
-  out_.attitude_error =
-      out("attitude_error", {{3}, "1", "F_P", "payload attitude error e_r (Eq. 10)"});
-  out_.payload_yaw_command = out("payload_yaw_command", {{1}, "rad", "", "payload yaw command psi_d"},
-                                 Eigen::VectorXd::Constant(1, path_.PayloadYaw(0)));
-  out_.equilibrium_lift =
-      out("equilibrium_lift", {{n, 3}, "N", fI, "equilibrium cable force f_d,j (Eq. 18)"});
-  out_.cable_tip_command = out("cable_tip_command", {{n, 2}, "m", "F_I (x, y)",
-                                                     "equilibrium cable tip r_j,d (Eq. 18)"});
-  out_.filter_state =
-      out("filter_state", {{6}, "", "F_I (F1), F_P (F2)", "filters F1 (m/s), F2 (1/s)"});
+  const Eigen::VectorXd trim = HoverVirtualForce(law_.configuration(), model);
+  const Eigen::VectorXd yaw = Eigen::VectorXd::Constant(
+      n, config_.quad_yaw == PathFollowingControllerConfig::QuadYaw::kPayloadYaw
+             ? path_.PayloadYaw(0)
+             : 0.0);
+  out_.virtual_force = DeclareStateOutputPort(
+      "virtual_force", {{n, 3}, "N", fI, "virtual control force f_v,j (Eq. 15)"}, trim);
+  out_.quad_yaw_command = DeclareStateOutputPort(
+      "quad_yaw_command", {{n}, "rad", "", "quadrotor yaw command psi_j for Eq. 19"}, yaw);
+  out_.sample_time = DeclareStateOutputPort(
+      "sample_time", {{1}, "s", "", "time of the update that produced the outputs (-1 before)"},
+      Eigen::VectorXd::Constant(1, -1.0));
+  out_.segment_index =
+      DeclareStateOutputPort("segment_index", {{1}, "1", "", "active path segment, 0-based"});
+  out_.position_error =
+      DeclareStateOutputPort("position_error", {{3}, "m", fI, "path position error e_p"});
+  out_.velocity_error =
+      DeclareStateOutputPort("velocity_error", {{3}, "m/s", fI, "path velocity error e_v"});
+  out_.attitude_error = DeclareStateOutputPort(
+      "attitude_error", {{3}, "1", "F_P", "payload attitude error e_r (Eq. 10)"});
+  out_.payload_yaw_command = DeclareStateOutputPort(
+      "payload_yaw_command", {{1}, "rad", "", "payload yaw command psi_d"},
+      Eigen::VectorXd::Constant(1, path_.PayloadYaw(0)));
+  out_.equilibrium_lift = DeclareStateOutputPort(
+      "equilibrium_lift", {{n, 3}, "N", fI, "equilibrium cable force f_d,j (Eq. 18)"});
+  out_.cable_tip_command = DeclareStateOutputPort(
+      "cable_tip_command", {{n, 2}, "m", "F_I (x, y)", "equilibrium cable tip r_j,d (Eq. 18)"});
+  out_.filter_state = DeclareStateOutputPort(
+      "filter_state", {{6}, "", "F_I (F1), F_P (F2)", "filters F1 (m/s), F2 (1/s)"});
 }
 
 void PathFollowingController::Update(const Context& context, DiscreteValues* next) const {
   const int n = n_;
   const double t = context.get_time();
-  const SlungLoadMeasurement m = SlungLoadMeasurement::FromPortValues(
-      in_.payload_position->Eval(context), in_.payload_velocity->Eval(context),
-      in_.payload_rotation->Eval(context), in_.payload_angular_velocity->Eval(context),
-      in_.cable_tip->Eval(context), in_.cable_tip_velocity->Eval(context));
+  const SlungLoadMeasurement m = in_.measurement.Eval(context);
   const Eigen::Vector3d delta_T = in_.delta_T_hat->Eval(context);
   const Eigen::Vector3d delta_R = in_.delta_R_hat->Eval(context);
   const Eigen::VectorXd& dperp = in_.delta_perp_hat->Eval(context);

@@ -7,6 +7,7 @@
 #include "path.h"
 #include "path_following_gains.h"
 #include "slung_load_description.h"
+#include "slung_load_measurement_inputs.h"
 #include "virtual_control_law.h"
 
 namespace slung::control {
@@ -75,12 +76,7 @@ class PathFollowingController : public LeafSystem {
 
  private:
   struct Inputs {
-    const InputPort* payload_position;
-    const InputPort* payload_velocity;
-    const InputPort* payload_rotation;
-    const InputPort* payload_angular_velocity;
-    const InputPort* cable_tip;
-    const InputPort* cable_tip_velocity;
+    plant::SlungLoadMeasurementInputs measurement;
     const InputPort* delta_T_hat;
     const InputPort* delta_R_hat;
     const InputPort* delta_perp_hat;

@@ -79,54 +79,39 @@ Px4AttitudeController::Px4AttitudeController(std::string name, plant::SlungLoadD
 void Px4AttitudeController::DeclarePorts(const plant::SlungLoadDescription& model) {
   const int n = n_;
   namespace s = plant::signals;
-  in_.virtual_force = &DeclareInputPort(
-      "virtual_force", SignalInfo{{n, 3}, "N", s::kInertialFrame, "virtual control force f_v,j"});
-  in_.quad_yaw_command =
-      &DeclareInputPort("quad_yaw_command", SignalInfo{{n}, "rad", "", "yaw command psi_j"});
-  in_.reference_sample_time = &DeclareInputPort(
-      "reference_sample_time",
-      SignalInfo{{1}, "s", "", "time of the outer-loop update behind f_v (-1: none)"});
-  in_.quad_quaternion = &DeclareInputPort("quad_quaternion", s::QuadQuaternion(n));
-  in_.quad_angular_velocity = &DeclareInputPort("quad_angular_velocity", s::QuadAngularVelocity(n));
+  in_ = AttitudeLoopInputs(n, input_port_declarer());
 
   DeclareDiscreteState(Eigen::VectorXd::Zero(6 * n + 1));  // kPidGroup
   Eigen::VectorXd hover(n);
   for (int j = 0; j < n; ++j) {
     hover(j) = (model.quads[j].mass_kg + model.payload_mass_kg / n) * model.gravity_mps2;
   }
-  auto out = [this](const char* port, SignalInfo info, Eigen::VectorXd initial = {}) {
-    if (initial.size() == 0) initial = Eigen::VectorXd::Zero(info.size());
-    return DeclareStateOutputPort(port, std::move(info), initial);
-  };
-  out_.thrust = out("thrust", s::Thrust(n), hover);
-  out_.torque = out("torque", s::Torque(n));
-  out_.attitude_error =
-      out("attitude_error", SignalInfo{{n, 3}, "rad", s::kQuadFrame, "2 vec(q_e), q_e = q(R^T R_d)"});
-  out_.rate_setpoint =
-      out("rate_setpoint", SignalInfo{{n, 3}, "rad/s", s::kQuadFrame, "rate setpoint omega_sp,j"});
-  out_.rate_integral =
-      out("rate_integral", SignalInfo{{n, 3}, "N*m", s::kQuadFrame, "rate-PID integral I_j"});
-  out_.tilt_saturated =
-      out("tilt_saturated", SignalInfo{{n}, "1", "", "1 when the tilt limit was active"});
-  out_.thrust_saturated =
-      out("thrust_saturated", SignalInfo{{n}, "1", "", "1 when the thrust limit was active"});
+  out_.thrust = DeclareStateOutputPort("thrust", s::Thrust(n), hover);
+  out_.torque = DeclareStateOutputPort("torque", s::Torque(n));
+  out_.attitude_error = DeclareStateOutputPort(
+      "attitude_error", SignalInfo{{n, 3}, "rad", s::kQuadFrame, "2 vec(q_e), q_e = q(R^T R_d)"});
+  out_.rate_setpoint = DeclareStateOutputPort(
+      "rate_setpoint", SignalInfo{{n, 3}, "rad/s", s::kQuadFrame, "rate setpoint omega_sp,j"});
+  out_.rate_integral = DeclareStateOutputPort(
+      "rate_integral", SignalInfo{{n, 3}, "N*m", s::kQuadFrame, "rate-PID integral I_j"});
+  out_.tilt_saturated = DeclareStateOutputPort(
+      "tilt_saturated", SignalInfo{{n}, "1", "", "1 when the tilt limit was active"});
+  out_.thrust_saturated = DeclareStateOutputPort(
+      "thrust_saturated", SignalInfo{{n}, "1", "", "1 when the thrust limit was active"});
 }
 
 void Px4AttitudeController::Update(const Context& context, DiscreteValues* next) const {
-  const Eigen::VectorXd& f_v = in_.virtual_force->Eval(context);
-  const Eigen::VectorXd& yaw = in_.quad_yaw_command->Eval(context);
-  const Eigen::VectorXd& q = in_.quad_quaternion->Eval(context);
-  const Eigen::VectorXd& w = in_.quad_angular_velocity->Eval(context);
+  const AttitudeLoopInputs::Values u = in_.Eval(context);
   Eigen::VectorXd& pid = (*next)[kPidGroup];
   DiscreteValues& y = *next;
   const bool first = pid(6 * n_) == 0.0;
   for (int j = 0; j < n_; ++j) {
     const AttitudeReference a =
-        CalcAttitudeReference(f_v.segment<3>(3 * j), yaw(j), law_.config.max_tilt_rad);
-    const Eigen::Vector3d omega = w.segment<3>(3 * j);
+        CalcAttitudeReference(u.f_v.segment<3>(3 * j), u.yaw(j), law_.config.max_tilt_rad);
+    const Eigen::Vector3d omega = u.w.segment<3>(3 * j);
     const Eigen::Vector3d omega_prev = first ? omega : Eigen::Vector3d(pid.segment<3>(6 * j + 3));
     Eigen::Vector3d e, integral = pid.segment<3>(6 * j);
-    const Eigen::Vector3d w_sp = law_.RateSetpoint(RotationFromWxyz(q, 4 * j), a.R_Ij_d, &e);
+    const Eigen::Vector3d w_sp = law_.RateSetpoint(RotationFromWxyz(u.q, 4 * j), a.R_Ij_d, &e);
     const Eigen::Vector3d tau = law_.RateTorque(w_sp, omega, omega_prev, &integral);
     pid.segment<3>(6 * j) = integral;
     pid.segment<3>(6 * j + 3) = omega;

@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 
+#include "attitude_loop_inputs.h"
 #include "leaf_system.h"
 #include "slung_load_description.h"
 
@@ -70,13 +71,6 @@ class Px4AttitudeController : public LeafSystem {
   static constexpr int kPidGroup = 0;  ///< per quad [I (3), ω_prev (3)]; then [count].
 
  private:
-  struct Inputs {
-    const InputPort* virtual_force;
-    const InputPort* quad_yaw_command;
-    const InputPort* reference_sample_time;
-    const InputPort* quad_quaternion;
-    const InputPort* quad_angular_velocity;
-  };
   // The discrete state group behind each output port.
   struct Outputs {
     DiscreteStateIndex thrust, torque, attitude_error, rate_setpoint, rate_integral,
@@ -88,7 +82,7 @@ class Px4AttitudeController : public LeafSystem {
 
   int n_;
   Px4AttitudeLaw law_;
-  Inputs in_{};
+  AttitudeLoopInputs in_;
   Outputs out_;
 };
 

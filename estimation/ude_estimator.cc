@@ -13,12 +13,8 @@ UdeEstimator::UdeEstimator(std::string name, plant::SlungLoadDescription model,
       law_(std::move(model), config.gains, config.period_s, config.use_imu) {
   const int n = n_;
   namespace sig = plant::signals;
-  in_.payload_velocity = &DeclareInputPort("payload_velocity", sig::PayloadVelocity());
-  in_.payload_rotation = &DeclareInputPort("payload_rotation", sig::PayloadRotation());
-  in_.payload_angular_velocity =
-      &DeclareInputPort("payload_angular_velocity", sig::PayloadAngularVelocity());
-  in_.cable_tip = &DeclareInputPort("cable_tip", sig::CableTip(n));
-  in_.cable_tip_velocity = &DeclareInputPort("cable_tip_velocity", sig::CableTipVelocity(n));
+  in_.measurement = plant::SlungLoadMeasurementInputs(
+      n, plant::SlungLoadMeasurementInputs::Position::kOmit, input_port_declarer());
   in_.quad_quaternion = &DeclareInputPort("quad_quaternion", sig::QuadQuaternion(n));
   in_.thrust = &DeclareInputPort("thrust", sig::Thrust(n));
   if (config_.use_imu) {
@@ -41,10 +37,7 @@ UdeEstimator::UdeEstimator(std::string name, plant::SlungLoadDescription model,
 
 void UdeEstimator::Update(const Context& context, DiscreteValues* next) const {
   const int n = n_;
-  const math::SlungLoadMeasurement m = math::SlungLoadMeasurement::FromPortValues(
-      Eigen::VectorXd::Zero(3), in_.payload_velocity->Eval(context),
-      in_.payload_rotation->Eval(context), in_.payload_angular_velocity->Eval(context),
-      in_.cable_tip->Eval(context), in_.cable_tip_velocity->Eval(context));
+  const math::SlungLoadMeasurement m = in_.measurement.Eval(context);
   const Eigen::VectorXd& q = in_.quad_quaternion->Eval(context);
   const Eigen::VectorXd& thrust = in_.thrust->Eval(context);
   std::vector<Eigen::Matrix3d> R_Ij;

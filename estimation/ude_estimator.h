@@ -4,6 +4,7 @@
 
 #include "leaf_system.h"
 #include "slung_load_description.h"
+#include "slung_load_measurement_inputs.h"
 #include "ude_estimator_law.h"
 
 namespace slung::estimation {
@@ -55,11 +56,7 @@ class UdeEstimator : public LeafSystem {
 
  private:
   struct Inputs {
-    const InputPort* payload_velocity;
-    const InputPort* payload_rotation;
-    const InputPort* payload_angular_velocity;
-    const InputPort* cable_tip;
-    const InputPort* cable_tip_velocity;
+    plant::SlungLoadMeasurementInputs measurement;  // without payload_position
     const InputPort* quad_quaternion;
     const InputPort* thrust;
     const InputPort* quad_specific_force;  // null unless use_imu

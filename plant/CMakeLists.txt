@@ -2,6 +2,7 @@
 add_library(slung_plant
   slung_load_description.cc
   slung_load_signals.cc
+  slung_load_measurement_inputs.cc
   slung_load_plant_base.cc
   arrowhead_solve.cc
   kane_slung_load_model.cc

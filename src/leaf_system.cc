@@ -37,6 +37,12 @@ const InputPort& LeafSystem::DeclareInputPort(std::string name, SignalInfo info)
   return AddInputPort(std::move(name), std::move(info));
 }
 
+InputPortDeclarer LeafSystem::input_port_declarer() {
+  return [this](std::string name, SignalInfo info) -> const InputPort& {
+    return DeclareInputPort(std::move(name), std::move(info));
+  };
+}
+
 const OutputPort& LeafSystem::DeclareOutputPort(std::string name, SignalInfo info,
                                                 CalcCallback calc, Feedthrough feedthrough) {
   calcs_.push_back(std::move(calc));
@@ -83,6 +89,11 @@ DiscreteStateIndex LeafSystem::DeclareStateOutputPort(std::string name, SignalIn
   const DiscreteStateIndex group = DeclareDiscreteState(default_value);
   DeclareStateOutputPort(std::move(name), std::move(info), group);
   return group;
+}
+
+DiscreteStateIndex LeafSystem::DeclareStateOutputPort(std::string name, SignalInfo info) {
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(info.size());
+  return DeclareStateOutputPort(std::move(name), std::move(info), zero);
 }
 
 namespace {
@@ -168,30 +179,25 @@ void CheckPeriod(const std::string& system, double period_s, double offset_s) {
 }
 }  // namespace
 
+void LeafSystem::AddPeriodicEvent(PeriodicEvent event) {
+  CheckPeriod(name(), event.period_s, event.offset_s);
+  events_.push_back(std::move(event));
+}
+
 void LeafSystem::DeclarePeriodicDiscreteUpdate(
     double period_s, double offset_s, std::function<void(const Context&, DiscreteValues*)> update,
     std::string description) {
-  CheckPeriod(name(), period_s, offset_s);
-  PeriodicEvent event;
-  event.kind = PeriodicEvent::Kind::kDiscreteUpdate;
-  event.period_s = period_s;
-  event.offset_s = offset_s;
-  event.description = std::move(description);
-  event.update = std::move(update);
-  events_.push_back(std::move(event));
+  PeriodicEvent event{PeriodicEvent::Kind::kDiscreteUpdate, period_s, offset_s,
+                      std::move(description), std::move(update), {}};
+  AddPeriodicEvent(std::move(event));
 }
 
 void LeafSystem::DeclarePeriodicPublish(double period_s, double offset_s,
                                         std::function<void(const Context&)> publish,
                                         std::string description) {
-  CheckPeriod(name(), period_s, offset_s);
-  PeriodicEvent event;
-  event.kind = PeriodicEvent::Kind::kPublish;
-  event.period_s = period_s;
-  event.offset_s = offset_s;
-  event.description = std::move(description);
-  event.publish = std::move(publish);
-  events_.push_back(std::move(event));
+  PeriodicEvent event{PeriodicEvent::Kind::kPublish, period_s, offset_s, std::move(description),
+                      {}, std::move(publish)};
+  AddPeriodicEvent(std::move(event));
 }
 
 void LeafSystem::DeclareWitnessFunction(WitnessFunction witness) {

@@ -12,6 +12,11 @@
 
 namespace slung {
 
+/// Declares an input port on a system and returns it: what
+/// LeafSystem::input_port_declarer() gives to helpers that declare a standard
+/// set of ports on a block (e.g. plant::SlungLoadMeasurementInputs).
+using InputPortDeclarer = std::function<const InputPort&(std::string name, SignalInfo info)>;
+
 /// A System with its own state. Subclasses declare, in their constructor,
 /// input and output ports, continuous state, discrete state groups, numeric
 /// parameters, cache entries, periodic events and witness functions, keep the
@@ -72,6 +77,9 @@ class LeafSystem : public System {
   enum class Feedthrough { kStateOnly, kDependsOnInputs };
 
   const InputPort& DeclareInputPort(std::string name, SignalInfo info);
+  /// DeclareInputPort of this system as a callable, for port-set helpers; use
+  /// it only while constructing the system.
+  InputPortDeclarer input_port_declarer();
   const OutputPort& DeclareOutputPort(std::string name, SignalInfo info, CalcCallback calc,
                                       Feedthrough feedthrough = Feedthrough::kDependsOnInputs);
   /// An output port whose value is discrete state group `group` (state-only:
@@ -84,6 +92,8 @@ class LeafSystem : public System {
   /// the group.
   DiscreteStateIndex DeclareStateOutputPort(std::string name, SignalInfo info,
                                             const Eigen::VectorXd& default_value);
+  /// The same with default value 0.
+  DiscreteStateIndex DeclareStateOutputPort(std::string name, SignalInfo info);
   /// A cache entry: a value of type T computed by `calc` from the context,
   /// once per change of the context (see CacheEntry). `model_value` is the
   /// value it starts from, so calc can reuse its storage.
@@ -145,6 +155,7 @@ class LeafSystem : public System {
     };
     return d;
   }
+  void AddPeriodicEvent(PeriodicEvent event);
   int AddCacheDeclaration(CacheDeclaration declaration);
   int FindCacheEntry(const std::string& description) const;
   void CheckCacheType(int index, const std::type_info& type) const;

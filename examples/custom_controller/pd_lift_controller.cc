@@ -11,30 +11,12 @@ namespace custom {
 namespace {
 namespace sig = slung::plant::signals;
 
-enum Input { kPosition, kVelocity, kRotation, kAngularVelocity, kCableTip, kCableTipVelocity };
-
-// Output ports in the order of the stored output vector (discrete group 1).
-enum Output { kForce, kYaw, kSampleTime, kSegment, kEp, kEv, kEr, kAd, kLift, kTipCommand, kNumOutputs };
-
 std::vector<Eigen::Vector3d> Anchors(const slung::plant::SlungLoadDescription& model) {
   std::vector<Eigen::Vector3d> t;
   for (const auto& q : model.quads) t.push_back(q.anchor_P_m);
   return t;
 }
 
-std::vector<slung::SignalInfo> OutputInfos(int n) {
-  const std::string fI = sig::kInertialFrame;
-  return {{{n, 3}, "N", fI, "quad force command f_v,j"},
-          {{n}, "rad", "", "quadrotor yaw command psi_j (0)"},
-          {{1}, "s", "", "time of the update that produced the outputs (-1 before)"},
-          {{1}, "1", "", "active path segment, 0-based"},
-          {{3}, "m", fI, "path position error e_p"},
-          {{3}, "m/s", fI, "path velocity error e_v"},
-          {{3}, "1", sig::kPayloadFrame, "payload attitude error e_r"},
-          {{3}, "m/s^2", fI, "desired payload acceleration a_d"},
-          {{n, 3}, "N", fI, "cable force f_d,j (Eq. 18)"},
-          {{n, 2}, "m", sig::kCableTipFrame, "cable tip command r_j,d (Eq. 18)"}};
-}
 }  // namespace
 
 PdLiftCommand CalcPdLift(const slung::control::ControlConfiguration& configuration,
@@ -75,68 +57,64 @@ PdLiftController::PdLiftController(std::string name, slung::plant::SlungLoadDesc
   if (!(period_s > 0.0) || !std::isfinite(period_s)) {
     throw std::invalid_argument("PdLiftController: period_s must be a finite number > 0");
   }
-  DeclareInputPort("payload_position", sig::PayloadPosition());
-  DeclareInputPort("payload_velocity", sig::PayloadVelocity());
-  DeclareInputPort("payload_rotation", sig::PayloadRotation());
-  DeclareInputPort("payload_angular_velocity", sig::PayloadAngularVelocity());
-  DeclareInputPort("cable_tip", sig::CableTip(n_));
-  DeclareInputPort("cable_tip_velocity", sig::CableTipVelocity(n_));
-
-  const char* names[kNumOutputs] = {"virtual_force",  "quad_yaw_command", "sample_time",
-                                    "segment_index",  "position_error",   "velocity_error",
-                                    "attitude_error", "desired_acceleration", "equilibrium_lift",
-                                    "cable_tip_command"};
-  const std::vector<slung::SignalInfo> infos = OutputInfos(n_);
-  int offset = 0;
-  for (int i = 0; i < kNumOutputs; ++i) {
-    const int size = infos[i].size();
-    offsets_.push_back(offset);
-    DeclareOutputPort(
-        names[i], infos[i],
-        [offset, size](const slung::Context& c, Eigen::VectorXd* y) {
-          *y = c.get_discrete_state(1).segment(offset, size);
-        },
-        Feedthrough::kStateOnly);
-    offset += size;
-  }
-  DeclareDiscreteState(Eigen::VectorXd::Zero(1));  // group 0: active segment
-  Eigen::VectorXd outputs = Eigen::VectorXd::Zero(offset);
-  const Eigen::Vector3d g_I(0, 0, model_.gravity_mps2);
-  for (int j = 0; j < n_; ++j) {
-    outputs.segment<3>(offsets_[kForce] + 3 * j) = -(model_.quads[j].mass_kg + configuration_.a(j) * model_.payload_mass_kg) * g_I;
-  }
-  outputs(offsets_[kSampleTime]) = -1.0;
-  DeclareDiscreteState(outputs);  // group 1: stored outputs
+  measurement_ = slung::plant::SlungLoadMeasurementInputs(
+      n_, slung::plant::SlungLoadMeasurementInputs::Position::kDeclare, input_port_declarer());
+  segment_ = DeclareDiscreteState(Eigen::VectorXd::Zero(1));
+  DeclareOutputs();
   DeclarePeriodicDiscreteUpdate(
       period_s, 0.0, [this](const slung::Context& c, slung::DiscreteValues* next) { Update(c, next); },
       "PD + Eq. (18) lift allocation");
 }
 
+void PdLiftController::DeclareOutputs() {
+  const int n = n_;
+  const std::string fI = sig::kInertialFrame;
+  out_.virtual_force = DeclareStateOutputPort(
+      "virtual_force", {{n, 3}, "N", fI, "quad force command f_v,j"},
+      slung::control::HoverVirtualForce(configuration_, model_));  // before the first update
+  out_.quad_yaw_command =
+      DeclareStateOutputPort("quad_yaw_command", {{n}, "rad", "", "quadrotor yaw command psi_j (0)"});
+  out_.sample_time = DeclareStateOutputPort(
+      "sample_time", {{1}, "s", "", "time of the update that produced the outputs (-1 before)"},
+      Eigen::VectorXd::Constant(1, -1.0));
+  out_.segment_index =
+      DeclareStateOutputPort("segment_index", {{1}, "1", "", "active path segment, 0-based"});
+  out_.position_error =
+      DeclareStateOutputPort("position_error", {{3}, "m", fI, "path position error e_p"});
+  out_.velocity_error =
+      DeclareStateOutputPort("velocity_error", {{3}, "m/s", fI, "path velocity error e_v"});
+  out_.attitude_error = DeclareStateOutputPort(
+      "attitude_error", {{3}, "1", sig::kPayloadFrame, "payload attitude error e_r"});
+  out_.desired_acceleration = DeclareStateOutputPort(
+      "desired_acceleration", {{3}, "m/s^2", fI, "desired payload acceleration a_d"});
+  out_.equilibrium_lift =
+      DeclareStateOutputPort("equilibrium_lift", {{n, 3}, "N", fI, "cable force f_d,j (Eq. 18)"});
+  out_.cable_tip_command = DeclareStateOutputPort(
+      "cable_tip_command", {{n, 2}, "m", sig::kCableTipFrame, "cable tip command r_j,d (Eq. 18)"});
+}
+
 void PdLiftController::Update(const slung::Context& context, slung::DiscreteValues* next) const {
-  const auto m = slung::math::SlungLoadMeasurement::FromPortValues(
-      EvalInput(context, kPosition), EvalInput(context, kVelocity), EvalInput(context, kRotation),
-      EvalInput(context, kAngularVelocity), EvalInput(context, kCableTip),
-      EvalInput(context, kCableTipVelocity));
+  const slung::math::SlungLoadMeasurement m = measurement_.Eval(context);
   const double t = context.get_time();
-  const int old_index = static_cast<int>(std::lround(context.get_discrete_state(0)(0)));
+  const int old_index = static_cast<int>(std::lround(context.get_discrete_state(segment_)(0)));
   const int index = path_.Advance(old_index, t, m.p_IP_I_m);
   const slung::control::PathReference ref = path_.Evaluate(index, m.p_IP_I_m, m.v_IP_I_mps);
   const PdLiftCommand c = CalcPdLift(configuration_, model_, gains_, m, ref, path_.PayloadAttitudeCommand(index));
 
-  (*next)[0](0) = index;
-  Eigen::VectorXd& y = (*next)[1];
+  slung::DiscreteValues& y = *next;
+  y[segment_](0) = index;
   for (int j = 0; j < n_; ++j) {
-    y.segment<3>(offsets_[kForce] + 3 * j) = c.f_v_I_N[j];
-    y(offsets_[kYaw] + j) = 0.0;
-    y.segment<3>(offsets_[kLift] + 3 * j) = c.lift.f_d_I_N[j];
-    y.segment<2>(offsets_[kTipCommand] + 2 * j) = c.lift.r_d_I_m[j];
+    y[out_.virtual_force].segment<3>(3 * j) = c.f_v_I_N[j];
+    y[out_.equilibrium_lift].segment<3>(3 * j) = c.lift.f_d_I_N[j];
+    y[out_.cable_tip_command].segment<2>(2 * j) = c.lift.r_d_I_m[j];
   }
-  y(offsets_[kSampleTime]) = t;
-  y(offsets_[kSegment]) = index;
-  y.segment<3>(offsets_[kEp]) = ref.e_p;
-  y.segment<3>(offsets_[kEv]) = ref.e_v;
-  y.segment<3>(offsets_[kEr]) = c.e_r;
-  y.segment<3>(offsets_[kAd]) = c.a_d_I_mps2;
+  y[out_.quad_yaw_command].setZero();
+  y[out_.sample_time](0) = t;
+  y[out_.segment_index](0) = index;
+  y[out_.position_error] = ref.e_p;
+  y[out_.velocity_error] = ref.e_v;
+  y[out_.attitude_error] = c.e_r;
+  y[out_.desired_acceleration] = c.a_d_I_mps2;
 }
 
 }  // namespace custom

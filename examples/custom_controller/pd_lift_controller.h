@@ -10,6 +10,7 @@
 #include "slung/control/path.h"
 #include "slung/math/slung_load_measurement.h"
 #include "slung/plant/slung_load_description.h"
+#include "slung/plant/slung_load_measurement_inputs.h"
 #include "slung/systems/leaf_system.h"
 
 namespace custom {
@@ -50,28 +51,39 @@ PdLiftCommand CalcPdLift(const slung::control::ControlConfiguration& configurati
                          const slung::control::PathReference& reference,
                          const Eigen::Matrix3d& R_IP_d);
 
-/// The discrete block around CalcPdLift, period `period_s`: at each update it
-/// samples the plant outputs, advances the path segment, evaluates the law and
-/// stores every output (state-only, held until the next update). Before the
-/// first update `virtual_force` is the hover trim −(m_j + a_j m_p) g_I and
-/// `sample_time` is −1, as for PathFollowingController, so that it drives
+/// The discrete block around CalcPdLift, period `period_s`: at each update t_k
+/// it samples the plant outputs, advances the path segment (Path::Advance),
+/// evaluates the law on it and stores every output in a discrete state group
+/// of its own, exposed as a state output port (no direct feedthrough: outputs
+/// on (t_k, t_k+1] are those computed at t_k). Before the first update
+/// `virtual_force` is the hover trim −(m_j + a_j m_p) g_I and `sample_time` is
+/// −1, as for PathFollowingController, so that it drives
 /// slung::control::AttitudeTracker the same way.
 ///
-/// Input ports (plant outputs): `payload_position` (3, m, F_I),
-/// `payload_velocity` (3, m/s, F_I), `payload_rotation` (9, row-major R_IP),
-/// `payload_angular_velocity` (3, rad/s, F_P), `cable_tip` (N×2, m, F_I x,y),
-/// `cable_tip_velocity` (N×2, m/s, F_I x,y).
-/// Output ports: `virtual_force` (N×3, N, F_I), `quad_yaw_command` (N, rad, 0),
-/// `sample_time` (1, s), and for logging `segment_index` (1),
+/// Input ports (plant outputs, slung::plant::SlungLoadMeasurementInputs):
+/// `payload_position` (3, m, F_I), `payload_velocity` (3, m/s, F_I),
+/// `payload_rotation` (9, row-major R_IP), `payload_angular_velocity` (3, rad/s, F_P),
+/// `cable_tip` (N×2, m, F_I x,y), `cable_tip_velocity` (N×2, m/s, F_I x,y).
+/// Output ports (state-only): `virtual_force` (N×3, N, F_I), `quad_yaw_command`
+/// (N, rad, 0), `sample_time` (1, s), and for logging `segment_index` (1),
 /// `position_error` e_p (3, m, F_I), `velocity_error` e_v (3, m/s, F_I),
 /// `attitude_error` e_r (3, 1, F_P), `desired_acceleration` a_d (3, m/s², F_I),
 /// `equilibrium_lift` f̂_d,j (N×3, N, F_I), `cable_tip_command` r̂_j,d (N×2, m).
+/// Discrete state: the active path segment, then one group per output port.
 class PdLiftController : public slung::LeafSystem {
  public:
   PdLiftController(std::string name, slung::plant::SlungLoadDescription model,
                    slung::control::Path path, PdLiftGains gains, double period_s);
 
  private:
+  // The discrete state group behind each output port.
+  struct Outputs {
+    slung::DiscreteStateIndex virtual_force, quad_yaw_command, sample_time, segment_index,
+        position_error, velocity_error, attitude_error, desired_acceleration, equilibrium_lift,
+        cable_tip_command;
+  };
+
+  void DeclareOutputs();
   void Update(const slung::Context& context, slung::DiscreteValues* next) const;
 
   int n_;
@@ -79,7 +91,9 @@ class PdLiftController : public slung::LeafSystem {
   slung::control::ControlConfiguration configuration_;
   slung::control::Path path_;
   PdLiftGains gains_;
-  std::vector<int> offsets_;  // output port i → offset in the stored outputs
+  slung::plant::SlungLoadMeasurementInputs measurement_;  // the input ports
+  slung::DiscreteStateIndex segment_;                     // active path segment
+  Outputs out_;
 };
 
 }  // namespace custom

@@ -62,14 +62,23 @@ RotorActuators::RotorActuators(std::string name, int num_quads, RotorActuatorsCo
                                 std::to_string(n_) + " quadrotors; give one per quadrotor");
   }
   namespace s = plant::signals;
-  const int n = n_;
-  DeclareInputPort("thrust_command", s::Thrust(n));
-  DeclareInputPort("torque_command", s::Torque(n));
+  thrust_command_ = &DeclareInputPort("thrust_command", s::Thrust(n_));
+  torque_command_ = &DeclareInputPort("torque_command", s::Torque(n_));
+  targets_ = DeclareCacheEntry("saturated, loss-scaled targets", Targets{},
+                               [this](const Context& ctx, Targets* t) { CalcTargets(ctx, t); });
   const bool lag = c.time_constant_s > 0.0;
   if (lag) {
-    Eigen::VectorXd x0 = Eigen::VectorXd::Zero(4 * n);
-    for (int j = 0; j < n; ++j) x0(j) = initial_thrust_N[j];
+    Eigen::VectorXd x0 = Eigen::VectorXd::Zero(4 * n_);
+    for (int j = 0; j < n_; ++j) x0(j) = initial_thrust_N[j];
     DeclareContinuousState(x0);
+  }
+  DeclareOutputs(lag);
+}
+
+void RotorActuators::DeclareOutputs(bool lag) {
+  namespace s = plant::signals;
+  const int n = n_;
+  if (lag) {
     DeclareOutputPort("thrust", s::Thrust(n),
                       [n](const Context& ctx, Eigen::VectorXd* y) { *y = ctx.get_continuous_state().head(n); },
                       Feedthrough::kStateOnly);
@@ -78,23 +87,19 @@ RotorActuators::RotorActuators(std::string name, int num_quads, RotorActuatorsCo
                       Feedthrough::kStateOnly);
   } else {
     DeclareOutputPort("thrust", s::Thrust(n), [this](const Context& ctx, Eigen::VectorXd* y) {
-      Eigen::VectorXd tau, a, b;
-      Targets(ctx, y, &tau, &a, &b);
+      *y = targets_.Eval(ctx).thrust_N;
     });
     DeclareOutputPort("torque", s::Torque(n), [this](const Context& ctx, Eigen::VectorXd* y) {
-      Eigen::VectorXd f, a, b;
-      Targets(ctx, &f, y, &a, &b);
+      *y = targets_.Eval(ctx).torque_Nm;
     });
   }
   DeclareOutputPort("thrust_saturated", SignalInfo{{n}, "1", "", "1 when f_c,j was clamped to [f_min, f_max]"},
                     [this](const Context& ctx, Eigen::VectorXd* y) {
-                      Eigen::VectorXd f, tau, b;
-                      Targets(ctx, &f, &tau, y, &b);
+                      *y = targets_.Eval(ctx).thrust_saturated;
                     });
   DeclareOutputPort("torque_saturated", SignalInfo{{n}, "1", "", "1 when a component of tau_c,j was clamped"},
                     [this](const Context& ctx, Eigen::VectorXd* y) {
-                      Eigen::VectorXd f, tau, a;
-                      Targets(ctx, &f, &tau, &a, y);
+                      *y = targets_.Eval(ctx).torque_saturated;
                     });
   DeclareOutputPort("thrust_loss_factor", SignalInfo{{1}, "1", "", "eta(t) = max(0, 1 - loss t)"},
                     [this](const Context& ctx, Eigen::VectorXd* y) {
@@ -103,19 +108,18 @@ RotorActuators::RotorActuators(std::string name, int num_quads, RotorActuatorsCo
                     Feedthrough::kStateOnly);
 }
 
-void RotorActuators::Targets(const Context& context, Eigen::VectorXd* thrust, Eigen::VectorXd* torque,
-                             Eigen::VectorXd* thrust_sat, Eigen::VectorXd* torque_sat) const {
-  law_.Saturate(EvalInput(context, 0), EvalInput(context, 1), thrust, torque, thrust_sat, torque_sat);
-  *thrust *= law_.LossFactor(context.get_time());
+void RotorActuators::CalcTargets(const Context& context, Targets* t) const {
+  law_.Saturate(thrust_command_->Eval(context), torque_command_->Eval(context), &t->thrust_N,
+                &t->torque_Nm, &t->thrust_saturated, &t->torque_saturated);
+  t->thrust_N *= law_.LossFactor(context.get_time());
 }
 
 void RotorActuators::DoCalcTimeDerivatives(const Context& context, Eigen::VectorXd* xdot) const {
-  Eigen::VectorXd f, tau, a, b;
-  Targets(context, &f, &tau, &a, &b);
+  const Targets& t = targets_.Eval(context);
   const Eigen::VectorXd& x = context.get_continuous_state();
   xdot->resize(4 * n_);
-  xdot->head(n_) = (f - x.head(n_)) / law_.config.time_constant_s;
-  xdot->tail(3 * n_) = (tau - x.tail(3 * n_)) / law_.config.time_constant_s;
+  xdot->head(n_) = (t.thrust_N - x.head(n_)) / law_.config.time_constant_s;
+  xdot->tail(3 * n_) = (t.torque_Nm - x.tail(3 * n_)) / law_.config.time_constant_s;
 }
 
 }  // namespace slung::plant::actuators

@@ -42,11 +42,13 @@ struct RotorActuatorsLaw {
 /// State: with τ_m > 0, continuous x = [f (N), τ (3N)] with ẋ as in the law,
 /// starting at the hover share `initial_thrust_N` and zero torque; with
 /// τ_m = 0 no state, and the outputs are the targets (f*, τ*) directly.
+/// The targets and saturation flags of the context's inputs and time are one
+/// cache entry, computed once per change of the context.
 ///
 /// Input ports: `thrust_command` (N, N) f_c,j and `torque_command` (N×3, N·m, F_j) τ_c,j.
-/// Output ports: `thrust` (N, N) and `torque` (N×3, N·m, F_j), to the plant;
-/// `thrust_saturated`, `torque_saturated` (N, 0/1): the command was clamped;
-/// `thrust_loss_factor` (1) η(t).
+/// Output ports: `thrust` (N, N) and `torque` (N×3, N·m, F_j), to the plant
+/// (state-only with τ_m > 0); `thrust_saturated`, `torque_saturated` (N, 0/1):
+/// the command was clamped; `thrust_loss_factor` (1, state-only) η(t).
 class RotorActuators final : public LeafSystem {
  public:
   /// Throws std::invalid_argument naming the field for f_max ≤ f_min, f_min < 0,
@@ -57,12 +59,20 @@ class RotorActuators final : public LeafSystem {
   const RotorActuatorsLaw& law() const { return law_; }
 
  private:
+  // (f*, τ*) and the saturation flags at the context's inputs and time.
+  struct Targets {
+    Eigen::VectorXd thrust_N, torque_Nm, thrust_saturated, torque_saturated;
+  };
+
+  void DeclareOutputs(bool lag);
+  void CalcTargets(const Context& context, Targets* targets) const;
   void DoCalcTimeDerivatives(const Context& context, Eigen::VectorXd* xdot) const override;
-  void Targets(const Context& context, Eigen::VectorXd* thrust, Eigen::VectorXd* torque,
-               Eigen::VectorXd* thrust_sat, Eigen::VectorXd* torque_sat) const;
 
   int n_;
   RotorActuatorsLaw law_;
+  const InputPort* thrust_command_ = nullptr;
+  const InputPort* torque_command_ = nullptr;
+  CacheEntry<Targets> targets_;
 };
 
 }  // namespace slung::plant::actuators

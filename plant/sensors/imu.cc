@@ -52,44 +52,42 @@ Eigen::VectorXd ImuLaw::StepBias(const Eigen::VectorXd& bias, std::uint64_t k) c
 Imu::Imu(std::string name, int num_quads, ImuConfig config)
     : LeafSystem(std::move(name)), n_(num_quads), law_(num_quads, config) {
   namespace s = plant::signals;
-  const int m = 6 * n_, h = 3 * n_;
-  DeclareInputPort("quad_angular_velocity", s::QuadAngularVelocity(n_));
-  DeclareInputPort("quad_specific_force", s::QuadSpecificForce(n_));
-  auto measured = [this, m](int input, int at, int size) {
-    return [this, input, at, size, m](const Context& c, Eigen::VectorXd* y) {
-      const Eigen::VectorXd& out = c.get_discrete_state(kOutputGroup);
-      *y = out(2 * m) > 0.0 ? Eigen::VectorXd(out.segment(at, size)) : EvalInput(c, input);
-    };
+  const int n = n_;
+  auto measured = [this](const char* port, const SignalInfo& info) {
+    const Channel channel{&DeclareInputPort(port, info),
+                          DeclareDiscreteState(Eigen::VectorXd::Zero(info.size())), {}};
+    DeclareOutputPort(port, info, [this, channel](const Context& c, Eigen::VectorXd* y) {
+      *y = c.get_discrete_state(updated_)(0) > 0.0 ? c.get_discrete_state(channel.measured)
+                                                   : channel.truth->Eval(c);
+    });
+    return channel;
   };
-  DeclareOutputPort("quad_angular_velocity", s::QuadAngularVelocity(n_), measured(0, 0, h));
-  DeclareOutputPort("quad_specific_force", s::QuadSpecificForce(n_), measured(1, h, h));
-  auto bias = [m](int at, int size) {
-    return [m, at, size](const Context& c, Eigen::VectorXd* y) {
-      *y = c.get_discrete_state(kOutputGroup).segment(m + at, size);
-    };
-  };
-  DeclareOutputPort("gyro_bias", SignalInfo{{n_, 3}, "rad/s", s::kQuadFrame, "gyro bias b_g,j"},
-                    bias(0, h), Feedthrough::kStateOnly);
-  DeclareOutputPort("accel_bias", SignalInfo{{n_, 3}, "m/s^2", s::kQuadFrame, "accelerometer bias b_a,j"},
-                    bias(h, h), Feedthrough::kStateOnly);
-  DeclareDiscreteState(Eigen::VectorXd::Zero(m));
-  DeclareDiscreteState(Eigen::VectorXd::Zero(2 * m + 1));
+  gyro_ = measured("quad_angular_velocity", s::QuadAngularVelocity(n));
+  accel_ = measured("quad_specific_force", s::QuadSpecificForce(n));
+  gyro_.bias = DeclareStateOutputPort(
+      "gyro_bias", SignalInfo{{n, 3}, "rad/s", s::kQuadFrame, "gyro bias b_g,j"});
+  accel_.bias = DeclareStateOutputPort(
+      "accel_bias", SignalInfo{{n, 3}, "m/s^2", s::kQuadFrame, "accelerometer bias b_a,j"});
+  bias_ = DeclareDiscreteState(Eigen::VectorXd::Zero(6 * n));
+  updated_ = DeclareDiscreteState(Eigen::VectorXd::Zero(1));
   DeclarePeriodicDiscreteUpdate(
       config.period_s, 0.0, [this](const Context& c, DiscreteValues* next) { Update(c, next); },
       "IMU sample: noise and bias random walk");
 }
 
 void Imu::Update(const Context& context, DiscreteValues* next) const {
-  const int m = 6 * n_;
+  const int h = 3 * n_;
   const auto k = static_cast<std::uint64_t>(std::llround(context.get_time() / law_.config().period_s));
-  Eigen::VectorXd truth(m);
-  truth << EvalInput(context, 0), EvalInput(context, 1);
-  const Eigen::VectorXd& b = context.get_discrete_state(kBiasGroup);
-  Eigen::VectorXd& out = (*next)[kOutputGroup];
-  out.head(m) = law_.Measure(truth, b, k);
-  out.segment(m, m) = b;
-  out(2 * m) = 1.0;
-  (*next)[kBiasGroup] = law_.StepBias(b, k);
+  Eigen::VectorXd truth(2 * h);
+  truth << gyro_.truth->Eval(context), accel_.truth->Eval(context);
+  const Eigen::VectorXd& b = context.get_discrete_state(bias_);
+  const Eigen::VectorXd y = law_.Measure(truth, b, k);
+  (*next)[gyro_.measured] = y.head(h);
+  (*next)[accel_.measured] = y.tail(h);
+  (*next)[gyro_.bias] = b.head(h);
+  (*next)[accel_.bias] = b.tail(h);
+  (*next)[updated_](0) = 1.0;
+  (*next)[bias_] = law_.StepBias(b, k);
 }
 
 }  // namespace slung::plant::sensors

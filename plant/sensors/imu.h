@@ -50,8 +50,12 @@ class ImuLaw {
 ///
 /// Input ports (plant outputs): `quad_angular_velocity` (N×3, rad/s, F_j),
 /// `quad_specific_force` (N×3, m/s², F_j).
-/// Output ports: the same names, measured; `gyro_bias` (N×3, rad/s, F_j) and
-/// `accel_bias` (N×3, m/s², F_j), the true biases b[k] (for logging).
+/// Output ports: the same names, measured (each held in a discrete state group
+/// of its own; direct feedthrough only before the first update); `gyro_bias`
+/// (N×3, rad/s, F_j) and `accel_bias` (N×3, m/s², F_j), the true biases b[k]
+/// of the last sample (state-only, for logging).
+/// Discrete state: b[k+1] (6N, gyro then accelerometer), one group per output,
+/// and a flag set at the first update.
 class Imu final : public LeafSystem {
  public:
   /// Throws std::invalid_argument naming the field for T ≤ 0 or a negative σ.
@@ -59,13 +63,18 @@ class Imu final : public LeafSystem {
 
   const ImuLaw& law() const { return law_; }
 
-  static constexpr int kBiasGroup = 0;    ///< b (6N).
-  static constexpr int kOutputGroup = 1;  ///< [y (6N), b at the sample (6N), updated].
-
  private:
+  // The gyro or the accelerometer: its input (the truth) and its output groups.
+  struct Channel {
+    const InputPort* truth;
+    DiscreteStateIndex measured, bias;
+  };
+
   void Update(const Context& context, DiscreteValues* next) const;
   int n_;
   ImuLaw law_;
+  Channel gyro_{}, accel_{};
+  DiscreteStateIndex bias_, updated_;
 };
 
 }  // namespace slung::plant::sensors

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 #include <Eigen/Geometry>
 
@@ -12,11 +13,6 @@
 namespace slung::plant::sensors {
 
 namespace {
-// Input order = measurement layout order.
-const char* const kPorts[] = {"payload_position", "payload_velocity", "payload_rotation",
-                              "payload_angular_velocity", "cable_tip", "cable_tip_velocity",
-                              "quad_quaternion"};
-
 Eigen::Matrix3d RotationNoise(const Eigen::Vector3d& rotation_vector) {
   const double angle = rotation_vector.norm();
   if (angle == 0.0) return Eigen::Matrix3d::Identity();
@@ -91,30 +87,30 @@ Eigen::VectorXd MotionCaptureLaw::Measure(const Eigen::VectorXd& truth, std::uin
 }
 
 MotionCapture::MotionCapture(std::string name, int num_quads, MotionCaptureConfig config)
-    : LeafSystem(std::move(name)), n_(num_quads), law_(num_quads, config) {
+    : LeafSystem(std::move(name)), law_(num_quads, config) {
   namespace s = plant::signals;
-  const SignalInfo infos[] = {s::PayloadPosition(),        s::PayloadVelocity(),
-                              s::PayloadRotation(),        s::PayloadAngularVelocity(),
-                              s::CableTip(n_),             s::CableTipVelocity(n_),
-                              s::QuadQuaternion(n_)};
-  const int m = law_.size();
-  int offset = 0, input = 0;
-  for (const SignalInfo& info : infos) {
-    DeclareInputPort(kPorts[input], info);
-    const int at = offset, size = info.size(), index = input;
-    DeclareOutputPort(kPorts[input], info, [this, at, size, index, m](const Context& c, Eigen::VectorXd* y) {
-      const Eigen::VectorXd& out = c.get_discrete_state(kOutputGroup);
-      *y = out(m + 1) > 0.0 ? Eigen::VectorXd(out.segment(at, size)) : EvalInput(c, index);
+  const int n = num_quads;
+  const std::pair<const char*, SignalInfo> signals[] = {
+      {"payload_position", s::PayloadPosition()},
+      {"payload_velocity", s::PayloadVelocity()},
+      {"payload_rotation", s::PayloadRotation()},
+      {"payload_angular_velocity", s::PayloadAngularVelocity()},
+      {"cable_tip", s::CableTip(n)},
+      {"cable_tip_velocity", s::CableTipVelocity(n)},
+      {"quad_quaternion", s::QuadQuaternion(n)}};
+  for (const auto& [port, info] : signals) {
+    const Channel channel{&DeclareInputPort(port, info),
+                          DeclareDiscreteState(Eigen::VectorXd::Zero(info.size()))};
+    DeclareOutputPort(port, info, [this, channel](const Context& c, Eigen::VectorXd* y) {
+      *y = c.get_discrete_state(updated_)(0) > 0.0 ? c.get_discrete_state(channel.measured)
+                                                   : channel.truth->Eval(c);
     });
-    offset += size;
-    ++input;
+    channels_.push_back(channel);
   }
-  DeclareOutputPort(
-      "dropped", SignalInfo{{1}, "1", "", "1 while the output holds an earlier sample (dropout)"},
-      [m](const Context& c, Eigen::VectorXd* y) { *y = c.get_discrete_state(kOutputGroup).segment(m, 1); },
-      Feedthrough::kStateOnly);
-  DeclareDiscreteState(Eigen::VectorXd::Zero((config.latency_samples + 1) * m));
-  DeclareDiscreteState(Eigen::VectorXd::Zero(m + 2));
+  dropped_ = DeclareStateOutputPort(
+      "dropped", SignalInfo{{1}, "1", "", "1 while the output holds an earlier sample (dropout)"});
+  line_ = DeclareDiscreteState(Eigen::VectorXd::Zero((config.latency_samples + 1) * law_.size()));
+  updated_ = DeclareDiscreteState(Eigen::VectorXd::Zero(1));
   DeclarePeriodicDiscreteUpdate(
       config.period_s, 0.0, [this](const Context& c, DiscreteValues* next) { Update(c, next); },
       "motion-capture sample: noise, delay line, dropout");
@@ -123,8 +119,8 @@ MotionCapture::MotionCapture(std::string name, int num_quads, MotionCaptureConfi
 Eigen::VectorXd MotionCapture::Truth(const Context& context) const {
   Eigen::VectorXd truth(law_.size());
   int offset = 0;
-  for (int i = 0; i < num_input_ports(); ++i) {
-    const Eigen::VectorXd& u = EvalInput(context, i);
+  for (const Channel& channel : channels_) {
+    const Eigen::VectorXd& u = channel.truth->Eval(context);
     truth.segment(offset, u.size()) = u;
     offset += static_cast<int>(u.size());
   }
@@ -135,10 +131,9 @@ void MotionCapture::Update(const Context& context, DiscreteValues* next) const {
   const int m = law_.size();
   const auto k = static_cast<std::uint64_t>(std::llround(context.get_time() / law_.config().period_s));
   const Eigen::VectorXd sample = law_.Measure(Truth(context), k);
-  Eigen::VectorXd& line = (*next)[kLineGroup];
-  Eigen::VectorXd& out = (*next)[kOutputGroup];
+  Eigen::VectorXd& line = (*next)[line_];
   const int slots = static_cast<int>(line.size()) / m;
-  const bool first = out(m + 1) == 0.0;
+  const bool first = context.get_discrete_state(updated_)(0) == 0.0;
   if (first) {
     for (int s = 0; s < slots; ++s) line.segment(s * m, m) = sample;
   } else {
@@ -146,9 +141,16 @@ void MotionCapture::Update(const Context& context, DiscreteValues* next) const {
     line.segment((slots - 1) * m, m) = sample;
   }
   const bool dropped = !first && law_.Dropped(k);
-  if (!dropped) out.head(m) = line.head(m);
-  out(m) = dropped ? 1.0 : 0.0;
-  out(m + 1) = 1.0;
+  if (!dropped) {
+    int offset = 0;
+    for (const Channel& channel : channels_) {
+      Eigen::VectorXd& y = (*next)[channel.measured];
+      y = line.segment(offset, y.size());
+      offset += static_cast<int>(y.size());
+    }
+  }
+  (*next)[dropped_](0) = dropped ? 1.0 : 0.0;
+  (*next)[updated_](0) = 1.0;
 }
 
 }  // namespace slung::plant::sensors

@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -59,12 +60,17 @@ class MotionCaptureLaw {
 /// reads the pre-update output, i.e. it acts on m_{k−L−1}: an age of (L+1)T.
 /// Before the first update the outputs pass the truth through.
 ///
-/// Input ports (plant outputs, same SignalInfo): `payload_position` (3, m,
-/// F_I), `payload_velocity` (3, m/s, F_I), `payload_rotation` (9, R_IP
-/// row-major), `payload_angular_velocity` (3, rad/s, F_P), `cable_tip` (N×2, m),
-/// `cable_tip_velocity` (N×2, m/s), `quad_quaternion` (N×4, w x y z).
-/// Output ports: the same names and signals, measured; `dropped` (1, 0/1):
-/// 1 when the output holds an earlier sample because sample k was lost.
+/// Input ports (plant outputs, same SignalInfo), in the law's measurement
+/// order: `payload_position` (3, m, F_I), `payload_velocity` (3, m/s, F_I),
+/// `payload_rotation` (9, R_IP row-major), `payload_angular_velocity` (3,
+/// rad/s, F_P), `cable_tip` (N×2, m), `cable_tip_velocity` (N×2, m/s),
+/// `quad_quaternion` (N×4, w x y z).
+/// Output ports: the same names and signals, measured (each held in a discrete
+/// state group of its own; direct feedthrough only before the first update);
+/// `dropped` (1, 0/1, state-only): 1 when the output holds an earlier sample
+/// because sample k was lost.
+/// Discrete state: the delay line (L+1 measurements in the law's layout), one
+/// group per measured output, `dropped`, and a flag set at the first update.
 class MotionCapture final : public LeafSystem {
  public:
   /// Throws std::invalid_argument naming the field for T ≤ 0, L < 0,
@@ -73,15 +79,19 @@ class MotionCapture final : public LeafSystem {
 
   const MotionCaptureLaw& law() const { return law_; }
 
-  static constexpr int kLineGroup = 0;    ///< delay line, (L+1) measurements.
-  static constexpr int kOutputGroup = 1;  ///< [measurement, dropped, updated].
-
  private:
+  // One measured signal: its input (the truth) and the group of its output.
+  struct Channel {
+    const InputPort* truth;
+    DiscreteStateIndex measured;
+  };
+
   void Update(const Context& context, DiscreteValues* next) const;
   Eigen::VectorXd Truth(const Context& context) const;
 
-  int n_;
   MotionCaptureLaw law_;
+  std::vector<Channel> channels_;  // in the law's measurement order
+  DiscreteStateIndex line_, dropped_, updated_;
 };
 
 }  // namespace slung::plant::sensors

@@ -91,6 +91,38 @@ TEST(StateOutputPortTest, RejectsUnknownGroup) {
                   "system declares 1; declare the group before the port")));
 }
 
+// A state output port declared without a default starts at 0; a port-set
+// helper declares inputs through input_port_declarer().
+class ZeroDefaultSystem final : public LeafSystem {
+ public:
+  ZeroDefaultSystem() : LeafSystem("zero") {
+    const InputPortDeclarer declare = input_port_declarer();
+    input_ = &declare("u", VectorSignal(2, "m"));
+    zeroed_ = DeclareStateOutputPort("zeroed", VectorSignal(3, "N"));
+  }
+  const InputPort& input() const { return *input_; }
+  DiscreteStateIndex zeroed() const { return zeroed_; }
+
+ private:
+  const InputPort* input_ = nullptr;
+  DiscreteStateIndex zeroed_;
+};
+
+TEST(StateOutputPortTest, WithoutDefaultStartsAtZero) {
+  ZeroDefaultSystem system;
+  auto context = system.CreateDefaultContext();
+  EXPECT_EQ(system.GetOutputPort("zeroed").Eval(*context), Eigen::Vector3d::Zero());
+  EXPECT_EQ(context->get_discrete_state(system.zeroed()).size(), 3);
+  EXPECT_EQ(system.GetOutputPort("zeroed").info().units, "N");
+}
+
+TEST(InputPortDeclarerTest, DeclaresAPortOfTheSystem) {
+  ZeroDefaultSystem system;
+  EXPECT_EQ(&system.GetInputPort("u"), &system.input());
+  EXPECT_EQ(&system.input().system(), &system);
+  EXPECT_EQ(system.input().size(), 2);
+}
+
 // ----------------------------------------------------------------- cache entry
 
 // Evaluating twice without a change computes once.

@@ -179,6 +179,54 @@ TEST(MotionCaptureTest, DropoutHoldsTheLastDeliveredSample) {
   EXPECT_LT(drops, 80);
 }
 
+// Every output port is its slice of the law's measurement, bit for bit: sample
+// k delivers m_max(0, k-L) = Measure(truth_max(0, k-L), ·) unless it is dropped,
+// and then the port holds what it delivered before.
+TEST(MotionCaptureTest, EveryPortIsItsSliceOfTheDeliveredMeasurement) {
+  MotionCaptureConfig c = NoisyMocap();
+  c.latency_samples = 2;
+  c.dropout_probability = 0.3;
+  MotionCapture block("mocap", kQuads, c);
+  const MotionCaptureLaw& law = block.law();
+  auto context = block.CreateDefaultContext();
+  // A truth that changes every sample in every entry but the rotations.
+  auto truth = [&](int k) {
+    Eigen::VectorXd t = MocapTruth(law, 0.0);
+    for (int i = 0; i < law.size(); ++i) {
+      const bool rotation = (i >= 6 && i < 15) || i >= 18 + 4 * kQuads;
+      if (!rotation) t(i) = 0.01 * i + k;
+    }
+    return t;
+  };
+  std::vector<Eigen::VectorXd> samples;
+  Eigen::VectorXd delivered;
+  int drops = 0;
+  for (int k = 0; k < 30; ++k) {
+    context->SetTime(k * c.period_s);
+    const Eigen::VectorXd t = truth(k);
+    for (int i = 0, at = 0; i < block.num_input_ports(); ++i) {
+      const int size = block.get_input_port(i).size();
+      block.get_input_port(i).FixValue(context.get(), t.segment(at, size));
+      at += size;
+    }
+    DiscreteValues next = context->get_discrete_state_groups();
+    for (const auto& e : block.periodic_events()) e.update(*context, &next);
+    context->SetDiscreteStateGroups(next);
+    samples.push_back(law.Measure(t, k));
+    const bool dropped = k > 0 && law.Dropped(k);
+    if (!dropped) delivered = samples[std::max(0, k - c.latency_samples)];
+    drops += dropped ? 1 : 0;
+    EXPECT_EQ(block.GetOutputPort("dropped").Eval(*context)(0), dropped ? 1.0 : 0.0) << k;
+    for (int i = 0, at = 0; i < block.num_input_ports(); ++i) {
+      const InputPort& input = block.get_input_port(i);
+      EXPECT_EQ(block.GetOutputPort(input.name()).Eval(*context), delivered.segment(at, input.size()))
+          << input.name() << ", k = " << k;
+      at += input.size();
+    }
+  }
+  EXPECT_GT(drops, 3);
+}
+
 TEST(MotionCaptureTest, RefusesBadParametersNamingTheField) {
   MotionCaptureConfig c;
   c.latency_samples = -1;
@@ -258,6 +306,32 @@ TEST(ImuTest, BlockAddsTheBiasItReportsAndStepsIt) {
         a + imu.GetOutputPort("accel_bias").Eval(*context), 1e-14));
     if (k == 0) EXPECT_EQ(bias_g.norm(), 0.0);  // b[0] = 0
     if (k > 0) EXPECT_GT(bias_g.norm(), 0.0);
+  }
+}
+
+// The measured ports are Measure(truth, b[k], k) split into gyro and
+// accelerometer, and the bias ports b[k], bit for bit, with b[k+1] = StepBias(b[k], k).
+TEST(ImuTest, PortsAreTheLawsReadingAndBias) {
+  const ImuConfig c = NoisyImu();
+  Imu imu("imu", kQuads, c);
+  auto context = imu.CreateDefaultContext();
+  const int h = 3 * kQuads;
+  Eigen::VectorXd b = Eigen::VectorXd::Zero(2 * h);
+  for (int k = 0; k < 6; ++k) {
+    context->SetTime(k * c.period_s);
+    Eigen::VectorXd truth(2 * h);
+    for (int i = 0; i < 2 * h; ++i) truth(i) = 0.1 * i - k;
+    imu.GetInputPort("quad_angular_velocity").FixValue(context.get(), truth.head(h));
+    imu.GetInputPort("quad_specific_force").FixValue(context.get(), truth.tail(h));
+    DiscreteValues next = context->get_discrete_state_groups();
+    for (const auto& e : imu.periodic_events()) e.update(*context, &next);
+    context->SetDiscreteStateGroups(next);
+    const Eigen::VectorXd y = imu.law().Measure(truth, b, k);
+    EXPECT_EQ(imu.GetOutputPort("quad_angular_velocity").Eval(*context), y.head(h)) << k;
+    EXPECT_EQ(imu.GetOutputPort("quad_specific_force").Eval(*context), y.tail(h)) << k;
+    EXPECT_EQ(imu.GetOutputPort("gyro_bias").Eval(*context), b.head(h)) << k;
+    EXPECT_EQ(imu.GetOutputPort("accel_bias").Eval(*context), b.tail(h)) << k;
+    b = imu.law().StepBias(b, k);
   }
 }
 

@@ -81,6 +81,35 @@ TEST(RotorActuatorsTest, FirstOrderLagHasItsTimeConstant) {
   }
 }
 
+// With the lag, ẋ = (η f_s − f, τ_s − τ)/τ_m and the flags are the law's,
+// bit for bit; a new command is seen by every port (the targets are cached
+// per context change, never stale).
+TEST(RotorActuatorsTest, DerivativesAndFlagsFollowTheLaw) {
+  RotorActuatorsConfig c;
+  c.time_constant_s = 0.03;
+  c.thrust_loss_per_s = 0.02;
+  RotorActuators a("actuators", kQuads, c, {20.0, 21.0, 22.0});
+  auto context = a.CreateDefaultContext();
+  context->SetTime(3.0);
+  Eigen::VectorXd x = context->get_continuous_state();
+  for (int command = 0; command < 2; ++command) {
+    Eigen::VectorXd f(kQuads), tau(3 * kQuads);
+    f << 55.0 - 30.0 * command, 20.0, -3.0;
+    tau << 0.1, -0.2, 0.05, 0.1, 0.1, -0.9 + command, -2.5, 0.0, 0.0;
+    a.GetInputPort("thrust_command").FixValue(context.get(), f);
+    a.GetInputPort("torque_command").FixValue(context.get(), tau);
+    Eigen::VectorXd f_s, tau_s, f_flag, tau_flag;
+    a.law().Saturate(f, tau, &f_s, &tau_s, &f_flag, &tau_flag);
+    Eigen::VectorXd xdot;
+    a.CalcTimeDerivatives(*context, &xdot);
+    EXPECT_EQ(xdot.head(kQuads), (f_s * a.law().LossFactor(3.0) - x.head(kQuads)) / 0.03) << command;
+    EXPECT_EQ(xdot.tail(3 * kQuads), (tau_s - x.tail(3 * kQuads)) / 0.03) << command;
+    EXPECT_EQ(a.GetOutputPort("thrust_saturated").Eval(*context), f_flag) << command;
+    EXPECT_EQ(a.GetOutputPort("torque_saturated").Eval(*context), tau_flag) << command;
+    EXPECT_EQ(a.GetOutputPort("thrust").Eval(*context), x.head(kQuads)) << command;
+  }
+}
+
 TEST(RotorActuatorsTest, RefusesBadLimitsNamingTheField) {
   RotorActuatorsConfig c;
   c.max_thrust_N = -1.0;
