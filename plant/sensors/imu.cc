@@ -55,7 +55,7 @@ Imu::Imu(std::string name, int num_quads, ImuConfig config)
   const int n = n_;
   auto measured = [this](const char* port, const SignalInfo& info) {
     const Channel channel{&DeclareInputPort(port, info),
-                          DeclareDiscreteState(Eigen::VectorXd::Zero(info.size())), {}};
+                          DeclareDiscreteState(Eigen::VectorXd::Zero(info.size()))};
     DeclareOutputPort(port, info, [this, channel](const Context& c, Eigen::VectorXd* y) {
       *y = c.get_discrete_state(updated_)(0) > 0.0 ? c.get_discrete_state(channel.measured)
                                                    : channel.truth->Eval(c);

@@ -66,14 +66,14 @@ class Imu final : public LeafSystem {
  private:
   // The gyro or the accelerometer: its input (the truth) and its output groups.
   struct Channel {
-    const InputPort* truth;
-    DiscreteStateIndex measured, bias;
+    const InputPort* truth = nullptr;
+    DiscreteStateIndex measured{}, bias{};
   };
 
   void Update(const Context& context, DiscreteValues* next) const;
   int n_;
   ImuLaw law_;
-  Channel gyro_{}, accel_{};
+  Channel gyro_, accel_;
   DiscreteStateIndex bias_, updated_;
 };
 

@@ -90,7 +90,7 @@ MotionCapture::MotionCapture(std::string name, int num_quads, MotionCaptureConfi
     : LeafSystem(std::move(name)), law_(num_quads, config) {
   namespace s = plant::signals;
   const int n = num_quads;
-  const std::pair<const char*, SignalInfo> signals[] = {
+  const std::pair<const char*, SignalInfo> ports[] = {
       {"payload_position", s::PayloadPosition()},
       {"payload_velocity", s::PayloadVelocity()},
       {"payload_rotation", s::PayloadRotation()},
@@ -98,7 +98,7 @@ MotionCapture::MotionCapture(std::string name, int num_quads, MotionCaptureConfi
       {"cable_tip", s::CableTip(n)},
       {"cable_tip_velocity", s::CableTipVelocity(n)},
       {"quad_quaternion", s::QuadQuaternion(n)}};
-  for (const auto& [port, info] : signals) {
+  for (const auto& [port, info] : ports) {
     const Channel channel{&DeclareInputPort(port, info),
                           DeclareDiscreteState(Eigen::VectorXd::Zero(info.size()))};
     DeclareOutputPort(port, info, [this, channel](const Context& c, Eigen::VectorXd* y) {
