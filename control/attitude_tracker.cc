@@ -73,7 +73,7 @@ AttitudeTracker::AttitudeTracker(std::string name, plant::SlungLoadDescription m
   DeclareDiscreteState(reference);  // kReferenceGroup
   DeclareOutputs();
   DeclarePeriodicDiscreteUpdate(
-      config().period_s, config().offset_s,
+      this->config().period_s, this->config().offset_s,
       [this](const Context& c, DiscreteValues* next) { Update(c, next); },
       "attitude reference (Eq. 19) and tracker (Eq. 20)");
 }

@@ -53,7 +53,7 @@ ContinuousAttitudeTracker::ContinuousAttitudeTracker(std::string name,
   previous(kPerQuad * n) = -1.0;
   previous_ = DeclareDiscreteState(previous);
   DeclarePeriodicDiscreteUpdate(
-      config().period_s, config().offset_s,
+      this->config().period_s, this->config().offset_s,
       [this](const Context& c, DiscreteValues* next) { Update(c, next); },
       "stores the outer-loop sample behind the attitude reference");
 }
