@@ -18,6 +18,12 @@ struct AttitudeLoopInputs {
   /// LeafSystem::input_port_declarer(), in its constructor).
   AttitudeLoopInputs(int num_quads, const InputPortDeclarer& declare);
 
+  const InputPort* virtual_force = nullptr;
+  const InputPort* quad_yaw_command = nullptr;
+  const InputPort* reference_sample_time = nullptr;
+  const InputPort* quad_quaternion = nullptr;
+  const InputPort* quad_angular_velocity = nullptr;
+
   /// The inputs' values in a context of the block (references into it).
   struct Values {
     const Eigen::VectorXd& f_v;  ///< f_v,j (N×3, N, F_I).
@@ -27,12 +33,6 @@ struct AttitudeLoopInputs {
     const Eigen::VectorXd& w;    ///< ω_j (N×3, rad/s, F_j).
   };
   Values Eval(const Context& context) const;
-
-  const InputPort* virtual_force = nullptr;
-  const InputPort* quad_yaw_command = nullptr;
-  const InputPort* reference_sample_time = nullptr;
-  const InputPort* quad_quaternion = nullptr;
-  const InputPort* quad_angular_velocity = nullptr;
 };
 
 }  // namespace slung::control
