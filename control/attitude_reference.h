@@ -4,6 +4,9 @@
 
 namespace slung::control {
 
+/// The default tilt limit of Eq. (19), deg (the inner loops and `attitude.max_tilt_deg`).
+constexpr double kDefaultMaxTiltDeg = 60.0;
+
 /// Result of Eq. (19) for one quadrotor.
 struct AttitudeReference {
   Eigen::Matrix3d R_Ij_d = Eigen::Matrix3d::Identity();  ///< desired attitude F_j → F_I.

@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 
+#include "attitude_reference.h"
 #include "leaf_system.h"
 #include "slung_load_description.h"
 
@@ -17,7 +18,7 @@ struct AttitudeTrackerConfig {
   double offset_s = 0.0;
   double b_r = 0.5;         ///< attitude gain b_r, N·m (Table 2).
   double b_omega = 2.0;     ///< rate gain b_ω, N·m·s/rad (Table 2).
-  double max_tilt_rad = 60.0 * M_PI / 180.0;  ///< tilt limit of Eq. (19).
+  double max_tilt_rad = kDefaultMaxTiltDeg * M_PI / 180.0;  ///< tilt limit of Eq. (19).
   /// Thrust limit f_max (N); +inf means no limit.
   double max_thrust_N = std::numeric_limits<double>::infinity();
   /// Thrust output before the first update (N per quad); empty means the

@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 
+#include "attitude_reference.h"
 #include "leaf_system.h"
 #include "slung_load_description.h"
 
@@ -19,7 +20,7 @@ struct Px4AttitudeConfig {
   Eigen::Vector3d rate_i_Nm_per_rad{1.0, 1.0, 0.5};   ///< K_i.
   Eigen::Vector3d rate_d_Nms2_per_rad{0.005, 0.005, 0.0};  ///< K_d (on the measurement).
   double rate_integral_limit_Nm = 0.3;  ///< |I_i| ≤ this (anti-windup).
-  double max_tilt_rad = 60.0 * M_PI / 180.0;  ///< tilt limit of Eq. (19).
+  double max_tilt_rad = kDefaultMaxTiltDeg * M_PI / 180.0;  ///< tilt limit of Eq. (19).
   double max_thrust_N = std::numeric_limits<double>::infinity();
 };
 

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,14 +33,129 @@ struct ClosedLoopConfig {
   LabConfig lab;  ///< sensors, actuators, PX4 loop, attachment (all off by default).
 };
 
-/// [controller], [estimator], [attitude], [controller_model] and [path] with
-/// Sec. V defaults (Table 2 gains, Table 3 path per docs/equations.md §11), and the lab
-/// tables of DefaultLabTables (all off).
-toml::table DefaultClosedLoopTable();
+/// `[controller]`: the outer loop's period, Table 2 gains, weights and yaw rule.
+struct ControllerTable {
+  control::PathFollowingControllerConfig config;  ///< its `weights` come from the key below.
+  std::optional<std::vector<double>> weights;     ///< a_j; absent: a_j = 1/N.
+  bool include_arc_acceleration = control::PathOptions{}.include_arc_acceleration;
 
-/// The closed-loop keys without a default: `controller.weights` (absent:
-/// a_j = 1/N) and `controller_model.payload_mass_kg` (absent: the true
-/// payload.mass_kg). See Experiment::OptionalConfig.
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    using QuadYaw = control::PathFollowingControllerConfig::QuadYaw;
+    a->Visit(schema::Field("period_s", &config.period_s, "s", schema::Period()));
+    schema::SerializeFields(a, &config.gains, 0);
+    a->Visit(schema::Optional("weights", &weights));
+    // "zero" by default: docs/equations.md §11's psi_j = psi_d, with the
+    // paper's raw numerical derivatives, commands (pi/2)/T_s = 157 rad/s at
+    // Sec. V's 90 deg yaw step and the run diverges (README: "Findings").
+    a->Visit(schema::Choice("quad_yaw", &config.quad_yaw,
+                            {{"payload", QuadYaw::kPayloadYaw}, {"zero", QuadYaw::kZero}}));
+    a->Visit(schema::Field("include_arc_acceleration", &include_arc_acceleration));
+  }
+  /// The gains' Validate, and `weights = []`.
+  void CheckRules(const ConfigReader& in) const;
+};
+
+/// `[attitude]`: the inner loop. The tilt limit is given in degrees.
+struct AttitudeTable {
+  control::AttitudeTrackerConfig tracker;  ///< period and gains; the limits come from below.
+  double max_tilt_deg = control::kDefaultMaxTiltDeg;
+  std::optional<double> max_thrust_N;  ///< f_max; absent: no limit.
+  bool continuous = false;             ///< see ClosedLoopConfig::continuous_attitude.
+
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    using schema::Field;
+    a->Visit(Field("period_s", &tracker.period_s, "s", schema::Period()));
+    a->Visit(Field("b_r", &tracker.b_r, "N*m", schema::Positive()));
+    a->Visit(Field("b_omega", &tracker.b_omega, "N*m*s/rad", schema::Positive()));
+    a->Visit(Field("max_tilt_deg", &max_tilt_deg, "deg", schema::Positive()));
+    a->Visit(schema::Optional("max_thrust_N", &max_thrust_N, "N",
+                              schema::Between(0.0, std::numeric_limits<double>::infinity(),
+                                              "a thrust limit must be > 0; remove the key for no limit")));
+    a->Visit(Field("continuous", &continuous));
+  }
+  /// max_tilt_deg < 90.
+  void CheckRules(const ConfigReader& in) const;
+  /// The tracker's config with the tilt in rad and the thrust limit (+inf when absent).
+  control::AttitudeTrackerConfig Config() const;
+};
+
+/// `[controller_model]`: what the controller believes of the plant.
+struct ControllerModelTable {
+  std::optional<double> payload_mass_kg;  ///< absent: the true payload.mass_kg.
+
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit(schema::Optional("payload_mass_kg", &payload_mass_kg, "kg",
+                              schema::Between(0.0, std::numeric_limits<double>::infinity(),
+                                              "the controller's payload mass must be > 0 (remove the key "
+                                              "for the true payload.mass_kg)")));
+  }
+};
+
+/// One `[[path.segment]]`: a line, an arc or a point, with an optional leave time.
+struct SegmentTable {
+  std::string type = "line";
+  Eigen::Vector3d point_m = Eigen::Vector3d::Zero();      ///< F_I
+  Eigen::Vector3d direction = Eigen::Vector3d::UnitX();   ///< line only (normalized)
+  double radius_m = 1.0;                                  ///< arc only
+  double speed_mps = 3.0;                                 ///< line and arc
+  double payload_yaw_deg = 0.0;
+  /// Absolute time at which the segment is left; absent: the plane-crossing
+  /// rule (a point that is not last needs one, docs/equations.md §12).
+  std::optional<double> leave_time_s;
+
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    using schema::Field;
+    a->Visit(schema::Choice<std::string>("type", &type,
+                                         {{"line", "line"}, {"arc", "arc"}, {"point", "point"}}));
+    a->Visit(Field("point_m", &point_m, "m"));
+    a->Visit(Field("direction", &direction));
+    a->Visit(Field("radius_m", &radius_m, "m"));
+    a->Visit(Field("speed_mps", &speed_mps, "m/s"));
+    a->Visit(Field("payload_yaw_deg", &payload_yaw_deg, "deg"));
+    a->Visit(schema::Optional("leave_time_s", &leave_time_s, "s", schema::Positive()));
+  }
+  /// The path segment; throws std::invalid_argument (from PathSegment) when invalid.
+  control::PathSegment ToSegment() const;
+};
+
+/// `[controller]`, `[estimator]`, `[attitude]`, `[controller_model]` and
+/// `[path]` with Sec. V defaults (Table 2 gains, Table 3 path per
+/// docs/equations.md §11).
+struct ClosedLoopTables {
+  ControllerTable controller;
+  estimation::UdeEstimatorConfig estimator;
+  AttitudeTable attitude;
+  ControllerModelTable controller_model;
+  std::vector<SegmentTable> segments = Sec5Segments();
+
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit(schema::Table("controller", &controller));
+    a->Visit(schema::Table("estimator", &estimator));
+    a->Visit(schema::Table("attitude", &attitude));
+    a->Visit(schema::Table("controller_model", &controller_model));
+    auto path = schema::Group([this](auto* t) { t->Visit(schema::ArrayOfTables("segment", &segments)); });
+    a->Visit(schema::Table("path", &path));
+  }
+  /// L1, the arc, L2 and L3 of Sec. V (docs/equations.md §11).
+  static std::vector<SegmentTable> Sec5Segments();
+};
+
+/// The tables of `tables`, `[stability]` and the lab tables of
+/// DefaultLabTables (all off).
+toml::table DefaultClosedLoopTable(ClosedLoopTables tables = ClosedLoopTables{});
+
+/// A closed-loop experiment's default config: `scenario`'s tables and
+/// DefaultClosedLoopTable(`closed_loop`).
+toml::table DefaultClosedLoopExperimentTable(const ScenarioTables& scenario, const ClosedLoopTables& closed_loop);
+
+/// The closed-loop keys without a default (ClosedLoopTables' optional keys):
+/// `controller.weights`, `attitude.max_thrust_N`, `controller_model.payload_mass_kg`.
+/// See Experiment::OptionalConfig.
 toml::table OptionalClosedLoopTable();
 
 /// Parses the closed-loop tables of `table`; `scenario` supplies the true plant

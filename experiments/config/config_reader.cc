@@ -155,12 +155,49 @@ Eigen::VectorXd ConfigReader::Vector(const std::string& key, const Eigen::Vector
   return v;
 }
 
-Eigen::Vector3d ConfigReader::Vector3(const std::string& key, const Eigen::Vector3d& fallback) const {
-  return Vector(key, Eigen::VectorXd(fallback));
+bool ConfigReader::ForEachElement(
+    const std::string& key, const std::function<void(const ConfigReader&, const std::string&)>& read) const {
+  const toml::node* node = table_.get(key);
+  if (!node) return false;
+  const toml::array* arr = node->as_array();
+  if (!arr) {
+    Problem(key, "expected an array, got " + TypeName(*node));
+    return false;
+  }
+  const std::size_t before = problems_->size();
+  for (size_t i = 0; i < arr->size(); ++i) {
+    const std::string element = key + "[" + std::to_string(i + 1) + "]";
+    toml::table holder;
+    holder.insert(element, *arr->get(i));
+    read(ConfigReader(holder, prefix_, problems_), element);
+  }
+  return problems_->size() == before;
 }
 
-Eigen::Vector2d ConfigReader::Vector2(const std::string& key, const Eigen::Vector2d& fallback) const {
-  return Vector(key, Eigen::VectorXd(fallback));
+std::vector<double> ConfigReader::Numbers(const std::string& key, const std::vector<double>& fallback) const {
+  std::vector<double> v;
+  const bool ok = ForEachElement(key, [&](const ConfigReader& r, const std::string& k) {
+    v.push_back(r.Number(k, 0.0));
+  });
+  return ok ? v : fallback;
+}
+
+std::vector<std::string> ConfigReader::Strings(const std::string& key,
+                                               const std::vector<std::string>& fallback) const {
+  std::vector<std::string> v;
+  const bool ok = ForEachElement(key, [&](const ConfigReader& r, const std::string& k) {
+    v.push_back(r.String(k, "", {}));
+  });
+  return ok ? v : fallback;
+}
+
+std::vector<Eigen::Vector3d> ConfigReader::Vectors3(const std::string& key,
+                                                    const std::vector<Eigen::Vector3d>& fallback) const {
+  std::vector<Eigen::Vector3d> v;
+  const bool ok = ForEachElement(key, [&](const ConfigReader& r, const std::string& k) {
+    v.emplace_back(r.Vector(k, Eigen::VectorXd::Zero(3)));
+  });
+  return ok ? v : fallback;
 }
 
 Eigen::Matrix3d ConfigReader::Inertia(const std::string& key, const Eigen::Matrix3d& fallback) const {
@@ -186,7 +223,7 @@ Eigen::Matrix3d ConfigReader::Inertia(const std::string& key, const Eigen::Matri
     }
     return J;
   }
-  const Eigen::Vector3d d = Vector3(key, fallback.diagonal());
+  const Eigen::Vector3d d = Vector(key, Eigen::VectorXd(fallback.diagonal()));
   return d.asDiagonal();
 }
 

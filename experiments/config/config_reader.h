@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -31,15 +32,20 @@ class ConfigReader {
                      const std::vector<std::string>& allowed) const;
   /// A fixed-length array of finite numbers.
   Eigen::VectorXd Vector(const std::string& key, const Eigen::VectorXd& fallback) const;
-  Eigen::Vector3d Vector3(const std::string& key, const Eigen::Vector3d& fallback) const;
-  Eigen::Vector2d Vector2(const std::string& key, const Eigen::Vector2d& fallback) const;
+  /// Arrays of any length of numbers, strings, 3-vectors (each element is
+  /// checked and named `key[i]`, counted from 1).
+  std::vector<double> Numbers(const std::string& key, const std::vector<double>& fallback) const;
+  std::vector<std::string> Strings(const std::string& key, const std::vector<std::string>& fallback) const;
+  std::vector<Eigen::Vector3d> Vectors3(const std::string& key,
+                                        const std::vector<Eigen::Vector3d>& fallback) const;
   /// A 3-array (diagonal) or a 3×3 array of arrays (full matrix).
   Eigen::Matrix3d Inertia(const std::string& key, const Eigen::Matrix3d& fallback) const;
 
   bool Has(const std::string& key) const { return table_.contains(key); }
   /// Sub-table reader (missing table → reads fall back to defaults).
   ConfigReader Table(const std::string& key) const;
-  /// The array of tables at `key` (empty when missing).
+  /// The array of tables at `key` (empty when missing), each named `key[i]`
+  /// counted from 1.
   std::vector<ConfigReader> TableArray(const std::string& key) const;
 
   /// Reports every key of this table that `allowed` lacks (arrays of tables
@@ -48,11 +54,19 @@ class ConfigReader {
   void CheckKnownKeys(const std::vector<std::string>& allowed) const;
 
   void Problem(const std::string& key, const std::string& message) const;
+  /// The number of problems recorded so far (by every reader of the list).
+  std::size_t problem_count() const { return problems_->size(); }
   std::string Path(const std::string& key) const {
     return key.empty() ? prefix_ : prefix_.empty() ? key : prefix_ + "." + key;
   }
 
  private:
+  // Calls `read(reader, element_key)` for each element of the array at
+  // `key`; false when the key is missing, is not an array (reported) or an
+  // element had a problem.
+  bool ForEachElement(const std::string& key,
+                      const std::function<void(const ConfigReader&, const std::string&)>& read) const;
+
   const toml::table& table_;
   std::string prefix_;
   std::vector<std::string>* problems_;

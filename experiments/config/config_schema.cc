@@ -1,6 +1,32 @@
 #include "config_schema.h"
 
+#include <cmath>
+
+namespace slung::experiments {
+toml::array TomlArray(const Eigen::VectorXd& v) {
+  toml::array a;
+  for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(v(i));
+  return a;
+}
+}  // namespace slung::experiments
+
 namespace slung::experiments::schema {
+
+void TableWriter::Put(const char* key, const std::vector<double>& v) {
+  out_->insert_or_assign(key, TomlArray(Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()))));
+}
+
+void TableWriter::Put(const char* key, const std::vector<std::string>& v) {
+  toml::array a;
+  for (const std::string& x : v) a.push_back(x);
+  out_->insert_or_assign(key, std::move(a));
+}
+
+void TableWriter::Put(const char* key, const std::vector<Eigen::Vector3d>& v) {
+  toml::array a;
+  for (const Eigen::Vector3d& x : v) a.push_back(TomlArray(x));
+  out_->insert_or_assign(key, std::move(a));
+}
 
 void TableReader::Read(const char* key, const std::string& units, const Check& check,
                        double* v) const {
@@ -9,7 +35,8 @@ void TableReader::Read(const char* key, const std::string& units, const Check& c
     case Check::Kind::kPositive: *v = in_.Positive(key, *v, units); return;
     case Check::Kind::kNonNegative: *v = in_.NonNegative(key, *v, units); return;
     case Check::Kind::kPeriod: *v = in_.Period(key, *v); return;
-    case Check::Kind::kInterval: break;
+    case Check::Kind::kInterval:
+    case Check::Kind::kRange: break;
   }
   const double x = in_.Number(key, *v);
   if (x > check.low && x < check.high) {
@@ -17,6 +44,28 @@ void TableReader::Read(const char* key, const std::string& units, const Check& c
     return;
   }
   in_.Problem(key, "= " + FormatNumber(x) + (units.empty() ? "" : " ") + units + "; " + check.fix);
+}
+
+void TableReader::Read(const char* key, const std::string&, const Check& check, int* v) const {
+  const std::int64_t x = in_.Integer(key, *v);
+  const bool in_range = check.kind != Check::Kind::kRange ||
+                        (static_cast<double>(x) >= check.low && static_cast<double>(x) <= check.high);
+  if (in_range && x >= std::numeric_limits<int>::min() && x <= std::numeric_limits<int>::max()) {
+    *v = static_cast<int>(x);
+    return;
+  }
+  in_.Problem(key, "= " + std::to_string(x) + " must be in [" + FormatNumber(check.low) + ", " +
+                       FormatNumber(check.high) + "] " + check.fix);
+}
+
+void TableReader::CheckElements(const char* key, const Check& check, const Eigen::VectorXd& x) const {
+  const bool positive = check.kind == Check::Kind::kPositive;
+  if (!positive && check.kind != Check::Kind::kNonNegative) return;
+  for (Eigen::Index i = 0; i < x.size(); ++i) {
+    if (positive ? x(i) > 0.0 : x(i) >= 0.0) continue;
+    in_.Problem(std::string(key) + "[" + std::to_string(i + 1) + "]",
+                "= " + FormatNumber(x(i)) + " must be " + (positive ? "> 0" : ">= 0"));
+  }
 }
 
 }  // namespace slung::experiments::schema

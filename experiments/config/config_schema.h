@@ -10,12 +10,15 @@
 //
 // (as Drake's DRAKE_NVP name-value pairs). Small visitors then give what the
 // pipeline needs from that one list: the defaults table (DefaultsTable), the
-// reader that collects every problem (ReadConfig) and the dotted key list
-// (ConfigKeys). Rules that involve more than one field live in the struct's
-// Validate().
+// prototypes of the optional keys (OptionalTable), the reader that collects
+// every problem (ReadConfig) and the dotted key list (ConfigKeys). Rules that
+// involve more than one field live in the struct's Validate(), or, for a
+// table read from a file, in its `CheckRules(const ConfigReader&)`, which the
+// reader calls after reading the table's fields.
 
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -25,16 +28,22 @@
 #include "config_reader.h"
 #include "toml_config.h"
 
+namespace slung::experiments {
+/// A TOML array of the vector's components.
+toml::array TomlArray(const Eigen::VectorXd& v);
+}  // namespace slung::experiments
+
 namespace slung::experiments::schema {
 
 /// The check of one numeric field. Out-of-range values are reported with the
 /// key, the value, the units and the fix, and the field keeps its default.
+/// On a vector, kPositive and kNonNegative check each element.
 struct Check {
-  enum class Kind { kFinite, kPositive, kNonNegative, kPeriod, kInterval };
+  enum class Kind { kFinite, kPositive, kNonNegative, kPeriod, kInterval, kRange };
   Kind kind = Kind::kFinite;
-  double low = -std::numeric_limits<double>::infinity();  ///< kInterval: value > low
-  double high = std::numeric_limits<double>::infinity();  ///< kInterval: value < high
-  std::string fix;                                         ///< kInterval: the message after "= v units; "
+  double low = -std::numeric_limits<double>::infinity();  ///< kInterval: value > low; kRange: >=
+  double high = std::numeric_limits<double>::infinity();  ///< kInterval: value < high; kRange: <=
+  std::string fix;  ///< kInterval: the message after "= v units; "; kRange: after "[low, high] "
 };
 inline Check Finite() { return {}; }
 inline Check Positive() { return {Check::Kind::kPositive}; }
@@ -44,6 +53,10 @@ inline Check Period() { return {Check::Kind::kPeriod}; }
 /// low < value < high, else "= value units; fix".
 inline Check Between(double low, double high, std::string fix) {
   return {Check::Kind::kInterval, low, high, std::move(fix)};
+}
+/// An integer in [low, high], else "= value must be in [low, high] fix".
+inline Check InRange(double low, double high, std::string fix) {
+  return {Check::Kind::kRange, low, high, std::move(fix)};
 }
 
 /// A named field: its TOML key, a pointer to its value, its units (printed in
@@ -57,6 +70,22 @@ struct NameValue {
 };
 template <typename T>
 NameValue<T> Field(const char* key, T* value, const char* units = "", Check check = {}) {
+  return {key, value, units, std::move(check)};
+}
+
+/// A key without a default: absent means absent (no sentinel value). The
+/// defaults table omits it while unset; a value that fails its check leaves
+/// it unset and names the fix.
+template <typename T>
+struct OptionalValue {
+  const char* key;
+  std::optional<T>* value;
+  const char* units;
+  Check check;
+};
+template <typename T>
+OptionalValue<T> Optional(const char* key, std::optional<T>* value, const char* units = "",
+                          Check check = {}) {
   return {key, value, units, std::move(check)};
 }
 
@@ -83,6 +112,34 @@ NamedTable<T> Table(const char* key, T* value) {
   return {key, value};
 }
 
+/// An array of tables `[[key]]`, each element a `T`. A file replaces the
+/// array whole, so a missing key of an element takes T{}'s value, and the
+/// element's unknown keys are refused by the reader (from T's field list).
+template <typename T>
+struct NamedTableArray {
+  const char* key;
+  std::vector<T>* value;
+};
+template <typename T>
+NamedTableArray<T> ArrayOfTables(const char* key, std::vector<T>* value) {
+  return {key, value};
+}
+
+/// Fields given by a callable `f(archive)`: a table made of fields of other
+/// structs (e.g. `enabled` plus a sensor's config) without a struct of its own.
+template <typename F>
+struct FieldGroup {
+  F fields;
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    fields(a);
+  }
+};
+template <typename F>
+FieldGroup<F> Group(F fields) {
+  return {std::move(fields)};
+}
+
 /// Calls `value->Serialize(a)`, or the free `Serialize(a, value)` (found by
 /// argument-dependent lookup in this namespace) for structs of other layers.
 template <typename Archive, typename T>
@@ -94,13 +151,67 @@ void SerializeFields(Archive* a, T* value, long) {
   Serialize(a, value);
 }
 
-/// Writes every field's current value into a TOML table.
+/// Calls `value.CheckRules(in)` when T has it.
+template <typename T>
+auto RunCheckRules(const T& v, const ConfigReader& in, int) -> decltype(v.CheckRules(in), void()) { v.CheckRules(in); }
+template <typename T>
+void RunCheckRules(const T&, const ConfigReader&, long) {}
+
+/// Lists the dotted path of every field ("simulator.accuracy"), optional keys
+/// included; an array of tables is one key ("quadrotor"), replaced whole.
+class KeyLister {
+ public:
+  KeyLister(std::string prefix, std::vector<std::string>* keys)
+      : prefix_(std::move(prefix)), keys_(keys) {}
+  template <typename T>
+  void Visit(const NameValue<T>& f) {
+    keys_->push_back(prefix_ + f.key);
+  }
+  template <typename T>
+  void Visit(const OptionalValue<T>& f) {
+    keys_->push_back(prefix_ + f.key);
+  }
+  template <typename E>
+  void Visit(const NamedChoice<E>& c) {
+    keys_->push_back(prefix_ + c.key);
+  }
+  template <typename T>
+  void Visit(const NamedTable<T>& t) {
+    KeyLister sub(prefix_ + t.key + ".", keys_);
+    SerializeFields(&sub, t.value, 0);
+  }
+  template <typename T>
+  void Visit(const NamedTableArray<T>& t) {
+    keys_->push_back(prefix_ + t.key);
+  }
+
+ private:
+  std::string prefix_;
+  std::vector<std::string>* keys_;
+};
+
+/// The dotted key paths of `Config`, each prefixed by `prefix`.
+template <typename Config>
+std::vector<std::string> ConfigKeys(const std::string& prefix = "") {
+  std::vector<std::string> keys;
+  KeyLister l(prefix, &keys);
+  Config config{};
+  SerializeFields(&l, &config, 0);
+  return keys;
+}
+
+/// Writes every field's current value into a TOML table (unset optional keys
+/// are left out).
 class TableWriter {
  public:
   explicit TableWriter(toml::table* out) : out_(out) {}
   template <typename T>
   void Visit(const NameValue<T>& f) {
     Put(f.key, *f.value);
+  }
+  template <typename T>
+  void Visit(const OptionalValue<T>& f) {
+    if (f.value->has_value()) Put(f.key, **f.value);
   }
   template <typename E>
   void Visit(const NamedChoice<E>& c) {
@@ -110,22 +221,37 @@ class TableWriter {
   }
   template <typename T>
   void Visit(const NamedTable<T>& t) {
-    toml::table sub;
-    TableWriter w(&sub);
-    SerializeFields(&w, t.value, 0);
-    out_->insert_or_assign(t.key, std::move(sub));
+    out_->insert_or_assign(t.key, Write(t.value));
+  }
+  template <typename T>
+  void Visit(const NamedTableArray<T>& t) {
+    toml::array elements;
+    for (T& element : *t.value) elements.push_back(Write(&element));
+    out_->insert_or_assign(t.key, std::move(elements));
   }
 
  private:
-  void Put(const char* key, double v) { out_->insert_or_assign(key, v); }
-  void Put(const char* key, bool v) { out_->insert_or_assign(key, v); }
-  void Put(const char* key, std::int64_t v) { out_->insert_or_assign(key, v); }
-  void Put(const char* key, const std::string& v) { out_->insert_or_assign(key, v); }
+  template <typename T>
+  static toml::table Write(T* value) {
+    toml::table sub;
+    TableWriter w(&sub);
+    SerializeFields(&w, value, 0);
+    return sub;
+  }
+  // double, bool, std::int64_t, std::string.
+  template <typename T>
+  void Put(const char* key, const T& v) {
+    out_->insert_or_assign(key, v);
+  }
+  void Put(const char* key, int v) { out_->insert_or_assign(key, static_cast<std::int64_t>(v)); }
+  void Put(const char* key, const std::vector<double>& v);
+  void Put(const char* key, const std::vector<std::string>& v);
+  void Put(const char* key, const std::vector<Eigen::Vector3d>& v);
+  /// An inertia as its diagonal (the reader also takes a full 3x3 matrix).
+  void Put(const char* key, const Eigen::Matrix3d& v) { Put(key, Eigen::Vector3d(v.diagonal())); }
   template <int N>
   void Put(const char* key, const Eigen::Matrix<double, N, 1>& v) {
-    toml::array a;
-    for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(v(i));
-    out_->insert_or_assign(key, std::move(a));
+    out_->insert_or_assign(key, TomlArray(v));
   }
   toml::table* out_;
 };
@@ -138,6 +264,14 @@ class TableReader {
   template <typename T>
   void Visit(const NameValue<T>& f) {
     Read(f.key, f.units, f.check, f.value);
+  }
+  template <typename T>
+  void Visit(const OptionalValue<T>& f) {
+    if (!in_.Has(f.key)) return;
+    T v = f.value->value_or(T{});
+    const std::size_t before = in_.problem_count();
+    Read(f.key, f.units, f.check, &v);
+    if (in_.problem_count() == before) *f.value = std::move(v);
   }
   template <typename E>
   void Visit(const NamedChoice<E>& c) {
@@ -154,51 +288,79 @@ class TableReader {
   }
   template <typename T>
   void Visit(const NamedTable<T>& t) {
-    TableReader r(in_.Table(t.key));
-    SerializeFields(&r, t.value, 0);
+    ReadTable(in_.Table(t.key), t.value);
+  }
+  template <typename T>
+  void Visit(const NamedTableArray<T>& t) {
+    const std::vector<ConfigReader> elements = in_.TableArray(t.key);
+    if (elements.empty()) in_.Problem(t.key, "no [[" + in_.Path(t.key) + "]] tables; give at least one");
+    const std::vector<std::string> keys = ConfigKeys<T>();
+    t.value->clear();
+    for (const ConfigReader& e : elements) {
+      e.CheckKnownKeys(keys);
+      t.value->emplace_back();
+      ReadTable(e, &t.value->back());
+    }
+  }
+
+  /// Reads `value`'s fields from `in`, then its CheckRules.
+  template <typename T>
+  static void ReadTable(const ConfigReader& in, T* value) {
+    TableReader r(in);
+    SerializeFields(&r, value, 0);
+    RunCheckRules(*value, in, 0);
   }
 
  private:
   void Read(const char* key, const std::string& units, const Check& check, double* v) const;
-  void Read(const char* key, const std::string&, const Check&, bool* v) const {
-    *v = in_.Boolean(key, *v);
+  void Read(const char* key, const std::string&, const Check& check, int* v) const;
+  using Units = const std::string&;
+  void Read(const char* key, Units, const Check&, bool* v) const { *v = in_.Boolean(key, *v); }
+  void Read(const char* key, Units, const Check&, std::int64_t* v) const { *v = in_.Integer(key, *v); }
+  void Read(const char* key, Units, const Check&, std::string* v) const { *v = in_.String(key, *v, {}); }
+  void Read(const char* key, Units, const Check&, std::vector<double>* v) const { *v = in_.Numbers(key, *v); }
+  void Read(const char* key, Units, const Check&, std::vector<std::string>* v) const {
+    *v = in_.Strings(key, *v);
   }
-  void Read(const char* key, const std::string&, const Check&, std::int64_t* v) const {
-    *v = in_.Integer(key, *v);
+  void Read(const char* key, Units, const Check&, std::vector<Eigen::Vector3d>* v) const {
+    *v = in_.Vectors3(key, *v);
   }
-  void Read(const char* key, const std::string&, const Check&, std::string* v) const {
-    *v = in_.String(key, *v, {});
-  }
+  void Read(const char* key, Units, const Check&, Eigen::Matrix3d* v) const { *v = in_.Inertia(key, *v); }
   template <int N>
-  void Read(const char* key, const std::string&, const Check&, Eigen::Matrix<double, N, 1>* v) const {
-    *v = in_.Vector(key, Eigen::VectorXd(*v));
+  void Read(const char* key, const std::string&, const Check& check, Eigen::Matrix<double, N, 1>* v) const {
+    const Eigen::VectorXd x = in_.Vector(key, Eigen::VectorXd(*v));
+    CheckElements(key, check, x);
+    *v = x;
   }
+  // Reports each element that fails a kPositive or kNonNegative check.
+  void CheckElements(const char* key, const Check& check, const Eigen::VectorXd& x) const;
   // Owned: a sub-table's reader is a temporary of its parent's Visit.
   const ConfigReader in_;
 };
 
-/// Lists the dotted path of every field ("simulator.accuracy").
-class KeyLister {
+/// Writes one value of each optional key's type (an empty array: any array):
+/// ConfigBuilder's `optional` prototypes.
+class OptionalWriter {
  public:
-  KeyLister(std::string prefix, std::vector<std::string>* keys)
-      : prefix_(std::move(prefix)), keys_(keys) {}
+  explicit OptionalWriter(toml::table* out) : out_(out) {}
   template <typename T>
-  void Visit(const NameValue<T>& f) {
-    keys_->push_back(prefix_ + f.key);
-  }
+  void Visit(const NameValue<T>&) {}
   template <typename E>
-  void Visit(const NamedChoice<E>& c) {
-    keys_->push_back(prefix_ + c.key);
-  }
+  void Visit(const NamedChoice<E>&) {}
+  template <typename T>
+  void Visit(const NamedTableArray<T>&) {}
+  void Visit(const OptionalValue<double>& f) { out_->insert_or_assign(f.key, 1.0); }
+  void Visit(const OptionalValue<std::vector<double>>& f) { out_->insert_or_assign(f.key, toml::array{}); }
   template <typename T>
   void Visit(const NamedTable<T>& t) {
-    KeyLister sub(prefix_ + t.key + ".", keys_);
-    SerializeFields(&sub, t.value, 0);
+    toml::table sub;
+    OptionalWriter w(&sub);
+    SerializeFields(&w, t.value, 0);
+    if (!sub.empty()) out_->insert_or_assign(t.key, std::move(sub));
   }
 
  private:
-  std::string prefix_;
-  std::vector<std::string>* keys_;
+  toml::table* out_;
 };
 
 /// The TOML of a config struct's current values (its defaults when `config`
@@ -211,22 +373,21 @@ toml::table DefaultsTable(Config config = Config{}) {
   return t;
 }
 
+/// The prototypes of `Config`'s optional keys (see OptionalWriter).
+template <typename Config>
+toml::table OptionalTable() {
+  toml::table t;
+  OptionalWriter w(&t);
+  Config config{};
+  SerializeFields(&w, &config, 0);
+  return t;
+}
+
 /// Reads `Config` from the table `in`; every problem goes to `in`'s list.
 template <typename Config>
 Config ReadConfig(const ConfigReader& in, Config config = Config{}) {
-  TableReader r(in);
-  SerializeFields(&r, &config, 0);
+  TableReader::ReadTable(in, &config);
   return config;
-}
-
-/// The dotted key paths of `Config`, each prefixed by `prefix`.
-template <typename Config>
-std::vector<std::string> ConfigKeys(const std::string& prefix = "") {
-  std::vector<std::string> keys;
-  KeyLister l(prefix, &keys);
-  Config config{};
-  SerializeFields(&l, &config, 0);
-  return keys;
 }
 
 }  // namespace slung::experiments::schema

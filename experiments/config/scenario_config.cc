@@ -31,12 +31,6 @@ void WarnIfLargeOutput(const ScenarioConfig& scenario, std::ostream& out) {
   }
 }
 
-toml::array TomlArray(const Eigen::VectorXd& v) {
-  toml::array a;
-  for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(v(i));
-  return a;
-}
-
 namespace {
 
 Eigen::Quaterniond FromEulerZyxDeg(const Eigen::Vector3d& rpy_deg) {
@@ -62,70 +56,54 @@ Eigen::VectorXd ScenarioConfig::NoiseStdDev() const {
   return sigma;
 }
 
-namespace {
-// The initial payload pose of docs/equations.md §11: x_p(0) = [5, 5, -3] m
-// (NED, 3 m up), rolled by 10 deg.
-const Eigen::Vector3d kInitialPayloadPosition_m(5.0, 5.0, -3.0);
-const Eigen::Vector3d kInitialPayloadEuler_deg(10.0, 0.0, 0.0);
+PlantTables::PlantTables() {
+  for (const auto& q : description.quads) quadrotor.push_back(QuadrotorTable{q});
+}
 
-// `[cable]`: the cable fields of a plant::SlungLoadDescription.
-struct CableFields {
-  plant::SlungLoadDescription d;
-  template <typename Archive>
-  void Serialize(Archive* a) {
-    a->Visit(schema::Choice("model", &d.cable_model,
-                            {{"inextensible", plant::CableModel::kInextensible},
-                             {"elastic", plant::CableModel::kElastic}}));
-    a->Visit(schema::Field("stiffness_N_per_m", &d.cable_stiffness_N_per_m, "N/m"));
-    a->Visit(schema::Field("damping_Ns_per_m", &d.cable_damping_Ns_per_m, "N*s/m"));
+plant::SlungLoadDescription PlantTables::Description() const {
+  plant::SlungLoadDescription d = description;
+  d.payload_mass_kg = payload.mass_kg;
+  d.payload_inertia_P_kgm2 = payload.inertia_kgm2;
+  d.quads.clear();
+  for (const QuadrotorTable& q : quadrotor) d.quads.push_back(q.description);
+  return d;
+}
+
+plant::SlungLoadState PlantTables::InitialState() const {
+  plant::SlungLoadState s;
+  s.p_IP_I_m = payload.initial_position_m;
+  s.q_IP = FromEulerZyxDeg(payload.initial_euler_deg);
+  s.v_IP_I_mps = payload.initial_velocity_mps;
+  s.w_IP_P_radps = payload.initial_angular_velocity_radps;
+  for (const QuadrotorTable& q : quadrotor) {
+    s.cable_tip_I_m.push_back(q.initial_cable_tip_m);
+    s.cable_tip_velocity_I_mps.push_back(q.initial_cable_tip_velocity_mps);
+    s.q_Ij.push_back(FromEulerZyxDeg(q.initial_euler_deg));
+    s.w_Ij_B_radps.push_back(q.initial_angular_velocity_radps);
   }
-};
-}  // namespace
+  return s;
+}
+
+void QuadrotorTable::CheckRules(const ConfigReader& in) const {
+  const double r = initial_cable_tip_m.norm(), l = description.cable_length_m;
+  if (l > 0.0 && !(r < l)) {
+    in.Problem("initial_cable_tip_m", "|r_j| = " + FormatNumber(r) + " m must be < cable_length_m = " +
+                                          FormatNumber(l) + " m (the cable cannot reach above horizontal)");
+  }
+}
+
+ScenarioTables::ScenarioTables(bool with_disturbances) {
+  const int n = plant_tables.description.num_quads();
+  config.disturbances = with_disturbances ? DisturbanceProfile::Table4(n) : DisturbanceProfile::None(n);
+  config.noise.mode = with_disturbances ? NoiseMode::kForce : NoiseMode::kOff;
+}
+
+void ScenarioTables::CheckRules(const ConfigReader& in) const {
+  if (seed < 0) in.Problem("seed", "= " + std::to_string(seed) + "; give a seed >= 0");
+}
 
 toml::table DefaultScenarioTable(bool with_disturbances) {
-  const plant::SlungLoadDescription d = plant::Table1Description();
-  const DisturbanceProfile p = with_disturbances ? DisturbanceProfile::Table4(d.num_quads())
-                                                 : DisturbanceProfile::None(d.num_quads());
-  toml::table t;
-  t.insert("t_final_s", 100.0);
-  t.insert("seed", 1);
-  t.insert("plant", "simbody");
-  t.insert("log_period_s", 0.01);
-  t.insert("log", toml::table{{"keep", toml::array{"*"}}, {"period_s", 0.0}});
-  t.insert("simulator", schema::DefaultsTable(SimulatorConfig{}));
-  t.insert("gravity_mps2", d.gravity_mps2);
-  t.insert("payload",
-           toml::table{{"mass_kg", d.payload_mass_kg},
-                       {"inertia_kgm2", TomlArray(d.payload_inertia_P_kgm2.diagonal())},
-                       {"initial_position_m", TomlArray(kInitialPayloadPosition_m)},
-                       {"initial_euler_deg", TomlArray(kInitialPayloadEuler_deg)},
-                       {"initial_velocity_mps", TomlArray(Eigen::Vector3d::Zero())},
-                       {"initial_angular_velocity_radps", TomlArray(Eigen::Vector3d::Zero())}});
-  CableFields cable{d};
-  t.insert("cable", schema::DefaultsTable(cable));
-  toml::array quads;
-  for (const auto& q : d.quads) {
-    quads.push_back(toml::table{{"mass_kg", q.mass_kg},
-                                {"inertia_kgm2", TomlArray(q.inertia_B_kgm2.diagonal())},
-                                {"anchor_m", TomlArray(q.anchor_P_m)},
-                                {"attachment_m", TomlArray(q.attachment_B_m)},
-                                {"cable_length_m", q.cable_length_m},
-                                {"initial_cable_tip_m", TomlArray(Eigen::Vector2d::Zero())},
-                                {"initial_cable_tip_velocity_mps", TomlArray(Eigen::Vector2d::Zero())},
-                                {"initial_euler_deg", TomlArray(Eigen::Vector3d::Zero())},
-                                {"initial_angular_velocity_radps", TomlArray(Eigen::Vector3d::Zero())}});
-  }
-  t.insert("quadrotor", quads);
-  toml::table disturbance = schema::DefaultsTable(p);
-  toml::array quad_forces;
-  for (const auto& f : p.quad_force_I_N) quad_forces.push_back(TomlArray(f));
-  disturbance.insert("quad_force_N", std::move(quad_forces));
-  t.insert("disturbance", std::move(disturbance));
-  t.insert("monitors", schema::DefaultsTable<MonitorLimits>());
-  NoiseConfig noise;
-  noise.mode = with_disturbances ? NoiseMode::kForce : NoiseMode::kOff;
-  t.insert("noise", schema::DefaultsTable(noise));
-  return t;
+  return schema::DefaultsTable(ScenarioTables(with_disturbances));
 }
 
 namespace {
@@ -133,13 +111,10 @@ namespace {
 const std::vector<std::string> kLogGroups = {"plant",      "disturbance",      "noise",
                                              "controller", "attitude_tracker", "estimator"};
 
-Hdf5LoggerBuilder::Selection ParseLogSelection(const ConfigReader& log, const toml::table& root) {
-  Hdf5LoggerBuilder::Selection selection;
-  selection.period_s = log.NonNegative("period_s", 0.0, "s");
-  selection.keep.clear();
-  const toml::array* keep = root["log"]["keep"].as_array();
-  for (std::size_t i = 0; keep != nullptr && i < keep->size(); ++i) {
-    const std::string entry = (*keep)[i].value<std::string>().value_or("");
+// [log] keep: each entry is "*", a group or "group/signal".
+void CheckLogSelection(const ConfigReader& log, const Hdf5LoggerBuilder::Selection& selection) {
+  for (std::size_t i = 0; i < selection.keep.size(); ++i) {
+    const std::string& entry = selection.keep[i];
     const std::string group = entry.substr(0, entry.find('/'));
     const bool known = std::find(kLogGroups.begin(), kLogGroups.end(), group) != kLogGroups.end();
     if (entry != "*" && (!known || entry.back() == '/')) {
@@ -148,67 +123,16 @@ Hdf5LoggerBuilder::Selection ParseLogSelection(const ConfigReader& log, const to
       log.Problem("keep[" + std::to_string(i + 1) + "]",
                   "= \"" + entry + "\" is not \"*\", a group or \"group/signal\"; groups: " + groups);
     }
-    selection.keep.push_back(entry);
   }
-  return selection;
 }
 
-// [simulator], and the rules between its fields.
-SimulatorConfig ReadSimulator(const ConfigReader& sim) {
-  const SimulatorConfig c = schema::ReadConfig<SimulatorConfig>(sim);
+// The rules between [simulator]'s fields.
+void CheckSimulator(const ConfigReader& sim, const SimulatorConfig& c) {
   if (!c.use_error_control && c.integration_scheme != "arkode_erk") {
     sim.Problem("use_error_control", "= false is supported only with integration_scheme = \"arkode_erk\"");
   }
   if (!c.use_error_control && !(c.max_step_size > 0.0)) {
     sim.Problem("max_step_size", "must be > 0 (the fixed step) when use_error_control = false");
-  }
-  return c;
-}
-
-// gravity, [payload] and [cable]: the payload's description and initial state.
-void ReadPayload(const ConfigReader& root, ScenarioConfig* c) {
-  plant::SlungLoadDescription& d = c->description;
-  d.gravity_mps2 = root.Positive("gravity_mps2", d.gravity_mps2, "m/s^2");
-  const ConfigReader payload = root.Table("payload");
-  d.payload_mass_kg = payload.Number("mass_kg", d.payload_mass_kg);
-  d.payload_inertia_P_kgm2 = payload.Inertia("inertia_kgm2", d.payload_inertia_P_kgm2);
-  plant::SlungLoadState& s = c->initial_state;
-  s.p_IP_I_m = payload.Vector3("initial_position_m", kInitialPayloadPosition_m);
-  s.q_IP = FromEulerZyxDeg(payload.Vector3("initial_euler_deg", kInitialPayloadEuler_deg));
-  s.v_IP_I_mps = payload.Vector3("initial_velocity_mps", Eigen::Vector3d::Zero());
-  s.w_IP_P_radps = payload.Vector3("initial_angular_velocity_radps", Eigen::Vector3d::Zero());
-  d = schema::ReadConfig(root.Table("cable"), CableFields{d}).d;
-}
-
-// [[quadrotor]]: each quadrotor's description and initial state.
-void ReadQuadrotors(const ConfigReader& root, ScenarioConfig* c) {
-  plant::SlungLoadDescription& d = c->description;
-  plant::SlungLoadState& s = c->initial_state;
-  d.quads.clear();
-  const std::vector<ConfigReader> quads = root.TableArray("quadrotor");
-  if (quads.empty()) root.Problem("quadrotor", "no [[quadrotor]] tables; give at least one");
-  for (const ConfigReader& q : quads) {
-    q.CheckKnownKeys({"mass_kg", "inertia_kgm2", "anchor_m", "attachment_m", "cable_length_m",
-                      "initial_cable_tip_m", "initial_cable_tip_velocity_mps", "initial_euler_deg",
-                      "initial_angular_velocity_radps"});
-    plant::QuadrotorDescription qd;
-    qd.mass_kg = q.Number("mass_kg", qd.mass_kg);
-    qd.inertia_B_kgm2 = q.Inertia("inertia_kgm2", qd.inertia_B_kgm2);
-    qd.anchor_P_m = q.Vector3("anchor_m", qd.anchor_P_m);
-    qd.attachment_B_m = q.Vector3("attachment_m", qd.attachment_B_m);
-    qd.cable_length_m = q.Number("cable_length_m", qd.cable_length_m);
-    d.quads.push_back(qd);
-    const Eigen::Vector2d r = q.Vector2("initial_cable_tip_m", Eigen::Vector2d::Zero());
-    if (qd.cable_length_m > 0.0 && !(r.norm() < qd.cable_length_m)) {
-      q.Problem("initial_cable_tip_m", "|r_j| = " + FormatNumber(r.norm()) +
-                                           " m must be < cable_length_m = " +
-                                           FormatNumber(qd.cable_length_m) +
-                                           " m (the cable cannot reach above horizontal)");
-    }
-    s.cable_tip_I_m.push_back(r);
-    s.cable_tip_velocity_I_mps.push_back(q.Vector2("initial_cable_tip_velocity_mps", Eigen::Vector2d::Zero()));
-    s.q_Ij.push_back(FromEulerZyxDeg(q.Vector3("initial_euler_deg", Eigen::Vector3d::Zero())));
-    s.w_Ij_B_radps.push_back(q.Vector3("initial_angular_velocity_radps", Eigen::Vector3d::Zero()));
   }
 }
 
@@ -230,26 +154,13 @@ void CheckCmTiedPlantLimits(const std::string& plant, const plant::SlungLoadDesc
   }
 }
 
-// [disturbance] for n quadrotors.
-DisturbanceProfile ReadDisturbances(const ConfigReader& dist, const toml::table& table, int n,
-                                    std::vector<std::string>* problems) {
-  DisturbanceProfile p = schema::ReadConfig(dist, DisturbanceProfile::None(n));
-  if (const toml::node* qf = table.at_path("disturbance.quad_force_N").node()) {
-    const toml::array* arr = qf->as_array();
-    if (!arr || static_cast<int>(arr->size()) != n) {
-      dist.Problem("quad_force_N", "expected " + std::to_string(n) +
-                                       " 3-vectors (one per [[quadrotor]])");
-    } else {
-      for (int j = 0; j < n; ++j) {
-        toml::table holder;
-        holder.insert("v", *arr->get(j));
-        const std::string key = dist.Path("quad_force_N[" + std::to_string(j + 1) + "]");
-        p.quad_force_I_N[j] = ConfigReader(holder, key, problems).Vector3("v", Eigen::Vector3d::Zero());
-      }
-    }
+// [disturbance] for n quadrotors: one quad force each, and the profile's rules.
+void CheckDisturbances(const ConfigReader& dist, const DisturbanceProfile& p, int n,
+                       std::vector<std::string>* problems) {
+  if (static_cast<int>(p.quad_force_I_N.size()) != n) {
+    dist.Problem("quad_force_N", "expected " + std::to_string(n) + " 3-vectors (one per [[quadrotor]])");
   }
   for (const std::string& problem : p.Validate()) problems->push_back(dist.Path("") + "." + problem);
-  return p;
 }
 
 // The size bounds: quadrotor count and logged values.
@@ -271,25 +182,19 @@ void CheckRunSize(const ConfigReader& root, const ScenarioConfig& c) {
 }  // namespace
 
 ScenarioConfig ParseScenario(const toml::table& table, std::vector<std::string>* problems) {
-  ScenarioConfig c;
   const ConfigReader root(table, "", problems);
-  c.t_final_s = root.Positive("t_final_s", c.t_final_s, "s");
-  const std::int64_t seed = root.Integer("seed", 1);
-  if (seed < 0) root.Problem("seed", "= " + std::to_string(seed) + "; give a seed >= 0");
-  c.seed = static_cast<std::uint64_t>(seed < 0 ? 1 : seed);
-  c.plant = root.String("plant", c.plant, {"simbody", "kane", "simbody-tree"});
-  c.log_period_s = root.Period("log_period_s", c.log_period_s);
-  c.log = ParseLogSelection(root.Table("log"), table);
-  c.simulator = ReadSimulator(root.Table("simulator"));
-  ReadPayload(root, &c);
-  ReadQuadrotors(root, &c);
+  const ScenarioTables tables = schema::ReadConfig(root, ScenarioTables());
+  ScenarioConfig c = tables.config;
+  if (tables.seed >= 0) c.seed = static_cast<std::uint64_t>(tables.seed);
+  c.description = tables.plant_tables.Description();
+  c.initial_state = tables.plant_tables.InitialState();
+  CheckLogSelection(root.Table("log"), c.log);
+  CheckSimulator(root.Table("simulator"), c.simulator);
   for (const std::string& p : c.description.Validate()) problems->push_back(p);
   if (c.plant == "kane" || c.plant == "simbody-tree") {
     CheckCmTiedPlantLimits(c.plant, c.description, problems);
   }
-  c.disturbances = ReadDisturbances(root.Table("disturbance"), table, c.description.num_quads(), problems);
-  c.noise = schema::ReadConfig<NoiseConfig>(root.Table("noise"));
-  c.monitors = schema::ReadConfig<MonitorLimits>(root.Table("monitors"));
+  CheckDisturbances(root.Table("disturbance"), c.disturbances, c.description.num_quads(), problems);
   CheckRunSize(root, c);
   return c;
 }

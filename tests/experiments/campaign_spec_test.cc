@@ -12,7 +12,11 @@
 
 #include "campaign/campaign_sampler.h"
 #include "campaign/campaign_spec.h"
+#include "closed_loop_config.h"
 #include "config_builder.h"
+#include "lab_config.h"
+#include "scenario_config.h"
+#include "stability_config.h"
 #include "hdf5_test_util.h"
 
 namespace slung::experiments::campaign {
@@ -165,6 +169,34 @@ TEST(CampaignSamplerTest, GridsFormACartesianProduct) {
   EXPECT_EQ(*SampleRun(spec, 7).overrides["payload"]["mass_kg"].value<double>(), 1.2);
   EXPECT_NE(*SampleRun(spec, 7).overrides["seed"].value<std::int64_t>(),
             *SampleRun(spec, 1).overrides["seed"].value<std::int64_t>());
+}
+
+// Every key of sec5's field lists can be varied: tables' keys, optional keys
+// (once [base] sets them) and arrays of tables (whole, e.g. `quadrotor`).
+TEST(CampaignSpecTest, EverySchemaKeyOfSec5CanBeVaried) {
+  std::vector<std::string> keys = schema::ConfigKeys<PlantTables>();
+  for (const auto& more : {schema::ConfigKeys<ClosedLoopTables>(), schema::ConfigKeys<LabConfig>(),
+                           schema::ConfigKeys<StabilityConfig>("stability."),
+                           schema::ConfigKeys<NoiseConfig>("noise."),
+                           schema::ConfigKeys<MonitorLimits>("monitors.")}) {
+    keys.insert(keys.end(), more.begin(), more.end());
+  }
+  const toml::table optional = OptionalClosedLoopTable();
+  ASSERT_TRUE(optional.at_path("attitude.max_thrust_N").node());
+  toml::table defaults = DefaultScenarioTable(true);
+  for (auto&& [k, v] : DefaultClosedLoopTable()) defaults.insert(k, v);
+  for (const std::string& key : keys) {
+    const toml::node* optional_value = optional.at_path(key).node();
+    const std::string value = optional_value == nullptr ? TomlValueText(*defaults.at_path(key).node())
+                              : optional_value->is_array() ? "[0.5, 0.25, 0.25]"
+                                                           : "30.0";
+    const std::string base = optional_value == nullptr ? "" : "[base]\n" + key + " = " + value + "\n";
+    std::vector<std::string> problems;
+    ParseCampaignSpec("experiment = \"sec5\"\nruns = 1\n" + base + "[[vary]]\nkey = \"" + key +
+                          "\"\nchoice = [" + value + "]\n",
+                      "spec", &problems);
+    EXPECT_TRUE(problems.empty()) << key << ": " << problems.front();
+  }
 }
 
 }  // namespace

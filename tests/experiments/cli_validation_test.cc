@@ -316,6 +316,11 @@ const std::vector<Row>& Rows() {
        "attitude.period_s: = 0.003 s must divide controller.period_s = 0.01 s"},
       {"Sec5TiltAt90", Sec5({"--set", "attitude.max_tilt_deg=90"}), "", 65,
        "attitude.max_tilt_deg: = 90 deg must be < 90"},
+      {"Sec5ZeroThrustLimit", Sec5({"--set", "attitude.max_thrust_N=0"}), "", 65,
+       "attitude.max_thrust_N: = 0 N; a thrust limit must be > 0; remove the key for no limit"},
+      {"Sec5ThrustLimitBelowHover", Sec5({"--set", "attitude.max_thrust_N=10"}), "", 65,
+       "attitude.max_thrust_N: = 10 N is below quadrotor 1's hover share 20.2413 N; raise it, or remove "
+       "the key for no limit"},
       {"Sec5ContinuousWithPx4", Sec5({"--set", "attitude.continuous=true", "--set", "px4.enabled=true"}),
        "", 65, "attitude.continuous: = true replaces the AGAS tracker, but px4.enabled = true selects the PX4 attitude loop, which has no continuous form; set one of them to false"},
       {"Sec5TwoQuadrotors", Sec5File(),

@@ -2,6 +2,7 @@
 // table, its reader (problems named by key, value and fix) and its key list;
 // optional keys are absent unless set, and a wrong value names the fix.
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -12,6 +13,7 @@
 #include "config_builder.h"
 #include "config_schema.h"
 #include "disturbance_source.h"
+#include "lab_config.h"
 #include "monitor_limits.h"
 #include "path_following_controller.h"
 #include "scenario_config.h"
@@ -147,6 +149,76 @@ TEST(ConfigSchemaTest, DisturbanceWindowRuleIsTheProfilesAndTheBlocks) {
   } catch (const std::invalid_argument& e) {
     EXPECT_STREQ(e.what(), "DisturbanceSource: gust_off_s: = 2 s is before gust_on_s = 5 s");
   }
+}
+
+TEST(ConfigSchemaTest, ArrayOfTablesChecksEachElementsKeysValuesAndRules) {
+  std::vector<std::string> problems;
+  const toml::table t = *toml::parse(
+      "[[quadrotor]]\nmass_kg = 2.0\nbogus = 1\ninitial_cable_tip_m = [1.0, 0.0]\n"
+      "[[quadrotor]]\ncable_length_m = \"long\"\n").as_table();
+  const PlantTables p = schema::ReadConfig<PlantTables>(ConfigReader(t, "", &problems));
+  ASSERT_EQ(problems.size(), 3u) << Joined(problems);
+  EXPECT_EQ(problems[0],
+            "quadrotor[1].bogus: unknown key; valid keys here: mass_kg, inertia_kgm2, anchor_m, "
+            "attachment_m, cable_length_m, initial_cable_tip_m, initial_cable_tip_velocity_mps, "
+            "initial_euler_deg, initial_angular_velocity_radps");
+  EXPECT_EQ(problems[1],
+            "quadrotor[1].initial_cable_tip_m: |r_j| = 1 m must be < cable_length_m = 0.98 m (the cable "
+            "cannot reach above horizontal)");
+  EXPECT_EQ(problems[2], "quadrotor[2].cable_length_m: expected a number, got a string");
+  ASSERT_EQ(p.quadrotor.size(), 2u);
+  EXPECT_EQ(p.quadrotor[0].description.mass_kg, 2.0);
+  // A key an element leaves out takes the element's default, not the default table's.
+  EXPECT_EQ(p.quadrotor[1].description.anchor_P_m, Eigen::Vector3d::Zero());
+  EXPECT_EQ(schema::ConfigKeys<PlantTables>().back(), "quadrotor");
+}
+
+TEST(ConfigSchemaTest, ArrayOfTablesNeedsOneElement) {
+  std::vector<std::string> problems;
+  schema::ReadConfig<PlantTables>(ConfigReader(toml::table{}, "", &problems));
+  ASSERT_EQ(problems.size(), 1u) << Joined(problems);
+  EXPECT_EQ(problems[0], "quadrotor: no [[quadrotor]] tables; give at least one");
+}
+
+TEST(ConfigSchemaTest, ThrustLimitIsAbsentByDefaultAndZeroIsAnErrorWithTheFix) {
+  EXPECT_FALSE(DefaultClosedLoopTable().at_path("attitude.max_thrust_N").node());
+  EXPECT_TRUE(OptionalClosedLoopTable().at_path("attitude.max_thrust_N").is_floating_point());
+  for (const char* value : {"0", "-5"}) {
+    const std::string problems = Joined(ClosedLoopProblems(std::string("attitude.max_thrust_N=") + value));
+    EXPECT_NE(problems.find(std::string("attitude.max_thrust_N: = ") + value +
+                            " N; a thrust limit must be > 0; remove the key for no limit"),
+              std::string::npos)
+        << problems;
+  }
+}
+
+TEST(ConfigSchemaTest, ThrustLimitAbsentIsNoLimitAndGivenIsTheLimit) {
+  toml::table config = DefaultScenarioTable(true);
+  for (auto&& [k, v] : DefaultClosedLoopTable()) config.insert(k, v);
+  std::vector<std::string> problems;
+  const ScenarioConfig scenario = ParseScenario(config, &problems);
+  EXPECT_TRUE(std::isinf(ParseClosedLoop(config, scenario, &problems).attitude.max_thrust_N));
+  config.at_path("attitude").as_table()->insert("max_thrust_N", 30.0);
+  const ClosedLoopConfig limited = ParseClosedLoop(config, scenario, &problems);
+  EXPECT_TRUE(problems.empty()) << Joined(problems);
+  EXPECT_EQ(limited.attitude.max_thrust_N, 30.0);
+  EXPECT_EQ(limited.lab.px4_config.max_thrust_N, 30.0);
+}
+
+TEST(ConfigSchemaTest, VectorCheckNamesEachBadElement) {
+  const std::string problems = Joined(ClosedLoopProblems("px4.rate_i_Nm_per_rad=[1, -1, -2]"));
+  EXPECT_NE(problems.find("px4.rate_i_Nm_per_rad[2]: = -1 must be >= 0\n"
+                          "px4.rate_i_Nm_per_rad[3]: = -2 must be >= 0"),
+            std::string::npos)
+      << problems;
+}
+
+TEST(ConfigSchemaTest, LabDefaultsComeFromTheBlocksConfigs) {
+  const toml::table t = DefaultLabTables();
+  EXPECT_EQ(t.at_path("mocap.latency_samples").value<std::int64_t>(),
+            plant::sensors::MotionCaptureConfig{}.latency_samples);
+  EXPECT_EQ(t.at_path("px4.enabled").value<bool>(), false);
+  EXPECT_EQ(LeafKeyPaths(t).size(), schema::ConfigKeys<LabConfig>().size());
 }
 
 }  // namespace

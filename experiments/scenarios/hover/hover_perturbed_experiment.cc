@@ -15,32 +15,41 @@ std::string HoverPerturbedExperiment::description() const {
          "0.5 m/s; Simbody or Kane plant";
 }
 
+namespace {
+// `[open_loop]`: each thrust is thrust_factor times the quad's hover share.
+struct OpenLoopTable {
+  double thrust_factor = 1.001;
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit(schema::Field("thrust_factor", &thrust_factor, "", schema::Positive()));
+  }
+};
+
+double ReadThrustFactor(const toml::table& config, std::vector<std::string>* problems) {
+  return schema::ReadConfig<OpenLoopTable>(ConfigReader(config, "", problems).Table("open_loop")).thrust_factor;
+}
+}  // namespace
+
 toml::table HoverPerturbedExperiment::DefaultConfig() const {
-  toml::table t = DefaultScenarioTable(/*with_disturbances=*/false);
-  t.insert_or_assign("payload", [] {
-    toml::table p = *DefaultScenarioTable(false)["payload"].as_table();
-    p.insert_or_assign("initial_position_m", toml::array{0.0, 0.0, -10.0});
-    return p;
-  }());
-  toml::array& quads = *t["quadrotor"].as_array();
-  quads.get(0)->as_table()->insert_or_assign("initial_cable_tip_velocity_mps",
-                                             toml::array{0.5, 0.0});
-  t.insert("open_loop", toml::table{{"thrust_factor", 1.001}});
+  ScenarioTables scenario(/*with_disturbances=*/false);
+  scenario.plant_tables.payload.initial_position_m = Eigen::Vector3d(0.0, 0.0, -10.0);
+  scenario.plant_tables.quadrotor[0].initial_cable_tip_velocity_mps = Eigen::Vector2d(0.5, 0.0);
+  toml::table t = schema::DefaultsTable(scenario);
+  t.insert("open_loop", schema::DefaultsTable<OpenLoopTable>());
   return t;
 }
 
 std::vector<std::string> HoverPerturbedExperiment::Validate(const toml::table& config) const {
   std::vector<std::string> problems;
   ParseScenario(config, &problems);
-  ConfigReader(config, "", &problems).Table("open_loop").Positive("thrust_factor", 1.0, "");
+  ReadThrustFactor(config, &problems);
   return problems;
 }
 
 int HoverPerturbedExperiment::Run(const toml::table& config, RunContext& context) const {
   std::vector<std::string> problems;
   const ScenarioConfig scenario = ParseScenario(config, &problems);
-  const double factor =
-      ConfigReader(config, "", &problems).Table("open_loop").Positive("thrust_factor", 1.0, "");
+  const double factor = ReadThrustFactor(config, &problems);
   const auto& d = scenario.description;
   const int n = d.num_quads();
 

@@ -15,19 +15,18 @@ std::string Sec5Experiment::description() const {
 }
 
 toml::table Sec5Experiment::DefaultConfig() const {
-  toml::table t = DefaultScenarioTable(/*with_disturbances=*/true);
-  for (auto&& [k, v] : DefaultClosedLoopTable()) t.insert(k, v);
-  t.insert_or_assign("t_final_s", 100.0);
+  ScenarioTables scenario(/*with_disturbances=*/true);
   // The discrete loops restart the integrator every 2 ms: a one-step method
   // restarts for free, where BDF falls back to order 1 (10x the cost here).
   // Steps of at most the attitude loop's 2 ms period: its updates restart the
   // integrator every 2 ms anyway, so this is one step per period, and error
   // control still splits a step that misses the accuracy. A 1 ms cap doubles
   // the steps and moves the payload by ~1e-7 m (README "Performance").
-  (*t["simulator"].as_table()).insert_or_assign("integration_scheme", "arkode_erk");
-  (*t["simulator"].as_table()).insert_or_assign("max_step_size", 0.002);
-  (*t["simulator"].as_table()).insert_or_assign("accuracy", 1e-6);
-  return t;
+  SimulatorConfig& sim = scenario.config.simulator;
+  sim.integration_scheme = "arkode_erk";
+  sim.max_step_size = 0.002;
+  sim.accuracy = 1e-6;
+  return DefaultClosedLoopExperimentTable(scenario, ClosedLoopTables{});
 }
 
 std::vector<Metric> Sec5Experiment::ExperimentMetrics(const std::map<std::string, Trace>& traces,

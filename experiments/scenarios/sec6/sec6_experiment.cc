@@ -25,15 +25,15 @@ bool IsUncertain(Sec6Experiment::Scenario s) {
          s == Sec6Experiment::Scenario::kUncertainAttitude;
 }
 
-toml::table PointSegment(const Eigen::Vector3d& target_I_m, double yaw_deg) {
-  // A point has no direction, radius or speed; they keep their defaults so
-  // that a user's [[path.segment]] may turn it into a line.
-  return toml::table{{"type", "point"},
-                     {"point_m", TomlArray(target_I_m)},
-                     {"direction", TomlArray(Eigen::Vector3d::UnitX())},
-                     {"radius_m", 1.0},
-                     {"speed_mps", 0.0},
-                     {"payload_yaw_deg", yaw_deg}};
+// A point has no direction, radius or speed; they keep their defaults
+// (speed 0) so that a user's [[path.segment]] may turn it into a line.
+SegmentTable PointSegment(const Eigen::Vector3d& target_I_m, double yaw_deg) {
+  SegmentTable s;
+  s.type = "point";
+  s.point_m = target_I_m;
+  s.speed_mps = 0.0;
+  s.payload_yaw_deg = yaw_deg;
+  return s;
 }
 }  // namespace
 
@@ -56,9 +56,9 @@ std::string Sec6Experiment::description() const {
 }
 
 toml::table Sec6Experiment::DefaultConfig() const {
-  toml::table t = DefaultScenarioTable(/*with_disturbances=*/false);
-  for (auto&& [k, v] : DefaultClosedLoopTable()) t.insert(k, v);
-  t.insert_or_assign("t_final_s", 40.0);
+  ScenarioTables scenario(/*with_disturbances=*/false);
+  ClosedLoopTables loop;
+  scenario.config.t_final_s = 40.0;
 
   const bool attitude = IsAttitude(scenario_);
   const Eigen::Vector3d first_I_m(attitude ? 0.0 : -0.3, 0.0, kHeight_m);
@@ -66,35 +66,25 @@ toml::table Sec6Experiment::DefaultConfig() const {
   const double first_yaw_deg = attitude ? -20.0 : 0.0;
   const double second_yaw_deg = attitude ? 20.0 : 0.0;
 
-  toml::table& payload = *t["payload"].as_table();
-  payload.insert_or_assign("initial_position_m", TomlArray(first_I_m));
-  payload.insert_or_assign("initial_euler_deg", TomlArray(Eigen::Vector3d(0.0, 0.0, first_yaw_deg)));
+  PayloadTable& payload = scenario.plant_tables.payload;
+  payload.initial_position_m = first_I_m;
+  payload.initial_euler_deg = Eigen::Vector3d(0.0, 0.0, first_yaw_deg);
   if (IsUncertain(scenario_)) {
-    const double model_kg = payload["mass_kg"].value<double>().value_or(0.0);
-    payload.insert_or_assign("mass_kg", model_kg + kUnmodelledObject_kg);
-    (*t["controller_model"].as_table()).insert_or_assign("payload_mass_kg", model_kg);
+    loop.controller_model.payload_mass_kg = payload.mass_kg;
+    payload.mass_kg += kUnmodelledObject_kg;
   }
 
-  toml::table& ctl = *t["controller"].as_table();
-  const control::PathFollowingGains g = control::PathFollowingGains::FlightTest();
-  ctl.insert_or_assign("period_s", 0.02);
-  ctl.insert_or_assign("k_v_per_s", TomlArray(g.k_v_per_s));
-  ctl.insert_or_assign("K0_Nspm", TomlArray(g.K0_Nspm));
-  ctl.insert_or_assign("k_r_per_s", TomlArray(g.k_r_per_s));
-  (*t["estimator"].as_table()).insert_or_assign("period_s", 0.02);
+  loop.controller.config.period_s = 0.02;
+  loop.controller.config.gains = control::PathFollowingGains::FlightTest();
+  loop.estimator.period_s = 0.02;
+  loop.segments = {PointSegment(first_I_m, first_yaw_deg), PointSegment(second_I_m, second_yaw_deg)};
+  loop.segments[0].leave_time_s = kStepTime_s;
 
-  toml::table first = PointSegment(first_I_m, first_yaw_deg);
-  first.insert("leave_time_s", kStepTime_s);
-  toml::array segments;
-  segments.push_back(std::move(first));
-  segments.push_back(PointSegment(second_I_m, second_yaw_deg));
-  (*t["path"].as_table()).insert_or_assign("segment", std::move(segments));
-
-  toml::table& sim = *t["simulator"].as_table();
-  sim.insert_or_assign("integration_scheme", "arkode_erk");
-  sim.insert_or_assign("max_step_size", 0.001);
-  sim.insert_or_assign("accuracy", 1e-6);
-  return t;
+  SimulatorConfig& sim = scenario.config.simulator;
+  sim.integration_scheme = "arkode_erk";
+  sim.max_step_size = 0.001;
+  sim.accuracy = 1e-6;
+  return DefaultClosedLoopExperimentTable(scenario, loop);
 }
 
 namespace {
