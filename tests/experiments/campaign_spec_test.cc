@@ -1,6 +1,7 @@
 // Campaign specs: each bad spec is refused by `slung campaign run` with exit 65
 // and a message naming the key; the sampler's streams are stable per
 // (seed, run, entry), so growing `runs` keeps the earlier samples.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -174,12 +175,13 @@ TEST(CampaignSamplerTest, GridsFormACartesianProduct) {
 // Every key of sec5's field lists can be varied: tables' keys, optional keys
 // (once [base] sets them) and arrays of tables (whole, e.g. `quadrotor`).
 TEST(CampaignSpecTest, EverySchemaKeyOfSec5CanBeVaried) {
-  std::vector<std::string> keys = schema::ConfigKeys<PlantTables>();
+  std::vector<std::string> keys = schema::ConfigKeys<ScenarioTables>();
   for (const auto& more : {schema::ConfigKeys<ClosedLoopTables>(), schema::ConfigKeys<LabConfig>(),
-                           schema::ConfigKeys<StabilityConfig>("stability."),
-                           schema::ConfigKeys<NoiseConfig>("noise."),
-                           schema::ConfigKeys<MonitorLimits>("monitors.")}) {
+                           schema::ConfigKeys<StabilityConfig>("stability.")}) {
     keys.insert(keys.end(), more.begin(), more.end());
+  }
+  for (const char* key : {"quadrotor", "path.segment", "controller.weights", "px4.attitude_p_per_s"}) {
+    EXPECT_NE(std::find(keys.begin(), keys.end(), key), keys.end()) << key;
   }
   const toml::table optional = OptionalClosedLoopTable();
   ASSERT_TRUE(optional.at_path("attitude.max_thrust_N").node());
