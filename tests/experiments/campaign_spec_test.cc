@@ -17,6 +17,7 @@
 #include "config_builder.h"
 #include "lab_config.h"
 #include "scenario_config.h"
+#include "sec5_experiment.h"
 #include "stability_config.h"
 #include "hdf5_test_util.h"
 
@@ -185,8 +186,7 @@ TEST(CampaignSpecTest, EverySchemaKeyOfSec5CanBeVaried) {
   }
   const toml::table optional = OptionalClosedLoopTable();
   ASSERT_TRUE(optional.at_path("attitude.max_thrust_N").node());
-  toml::table defaults = DefaultScenarioTable(true);
-  for (auto&& [k, v] : DefaultClosedLoopTable()) defaults.insert(k, v);
+  const toml::table defaults = Sec5Experiment().DefaultConfig();
   for (const std::string& key : keys) {
     const toml::node* optional_value = optional.at_path(key).node();
     const std::string value = optional_value == nullptr ? TomlValueText(*defaults.at_path(key).node())

@@ -28,16 +28,24 @@ std::string Joined(const std::vector<std::string>& problems) {
   return out;
 }
 
-// The closed-loop defaults of sec5's layout with `overrides` merged through
-// ConfigBuilder (the CLI's path), then parsed.
-std::vector<std::string> ClosedLoopProblems(const std::string& assignment) {
+// The scenario and closed-loop defaults of sec5's layout.
+toml::table Sec5Defaults() {
   toml::table defaults = DefaultScenarioTable(true);
   for (auto&& [k, v] : DefaultClosedLoopTable()) defaults.insert(k, v);
-  ConfigBuilder builder(defaults, OptionalClosedLoopTable());
+  return defaults;
+}
+
+ClosedLoopConfig Parse(const toml::table& config, std::vector<std::string>* problems) {
+  return ParseClosedLoop(config, ParseScenario(config, problems), problems);
+}
+
+// Sec5Defaults with `assignment` merged through ConfigBuilder (the CLI's
+// path), then parsed.
+std::vector<std::string> ClosedLoopProblems(const std::string& assignment) {
+  ConfigBuilder builder(Sec5Defaults(), OptionalClosedLoopTable());
   builder.Set(assignment);
   std::vector<std::string> problems = builder.Errors();
-  const ScenarioConfig scenario = ParseScenario(builder.config(), &problems);
-  ParseClosedLoop(builder.config(), scenario, &problems);
+  Parse(builder.config(), &problems);
   return problems;
 }
 
@@ -112,12 +120,10 @@ TEST(ConfigSchemaTest, ModelPayloadMassZeroIsAnErrorWithTheFix) {
 }
 
 TEST(ConfigSchemaTest, ModelPayloadMassAbsentIsTheTrueMass) {
-  toml::table config = DefaultScenarioTable(true);
-  for (auto&& [k, v] : DefaultClosedLoopTable()) config.insert(k, v);
+  toml::table config = Sec5Defaults();
   config.at_path("payload").as_table()->insert_or_assign("mass_kg", 1.7);
   std::vector<std::string> problems;
-  const ScenarioConfig scenario = ParseScenario(config, &problems);
-  const ClosedLoopConfig c = ParseClosedLoop(config, scenario, &problems);
+  const ClosedLoopConfig c = Parse(config, &problems);
   EXPECT_TRUE(problems.empty()) << Joined(problems);
   EXPECT_EQ(c.model.payload_mass_kg, 1.7);
   EXPECT_TRUE(c.controller.weights.empty());
@@ -193,13 +199,11 @@ TEST(ConfigSchemaTest, ThrustLimitIsAbsentByDefaultAndZeroIsAnErrorWithTheFix) {
 }
 
 TEST(ConfigSchemaTest, ThrustLimitAbsentIsNoLimitAndGivenIsTheLimit) {
-  toml::table config = DefaultScenarioTable(true);
-  for (auto&& [k, v] : DefaultClosedLoopTable()) config.insert(k, v);
+  toml::table config = Sec5Defaults();
   std::vector<std::string> problems;
-  const ScenarioConfig scenario = ParseScenario(config, &problems);
-  EXPECT_TRUE(std::isinf(ParseClosedLoop(config, scenario, &problems).attitude.max_thrust_N));
+  EXPECT_TRUE(std::isinf(Parse(config, &problems).attitude.max_thrust_N));
   config.at_path("attitude").as_table()->insert("max_thrust_N", 30.0);
-  const ClosedLoopConfig limited = ParseClosedLoop(config, scenario, &problems);
+  const ClosedLoopConfig limited = Parse(config, &problems);
   EXPECT_TRUE(problems.empty()) << Joined(problems);
   EXPECT_EQ(limited.attitude.max_thrust_N, 30.0);
   EXPECT_EQ(limited.lab.px4_config.max_thrust_N, 30.0);
