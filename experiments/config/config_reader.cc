@@ -67,34 +67,6 @@ double ConfigReader::Number(const std::string& key, double fallback) const {
   return v;
 }
 
-double ConfigReader::Positive(const std::string& key, double fallback, const std::string& unit) const {
-  const double v = Number(key, fallback);
-  if (!(v > 0.0)) {
-    Problem(key, "= " + FormatNumber(v) + " " + unit + "; it must be > 0");
-    return fallback;
-  }
-  return v;
-}
-
-double ConfigReader::NonNegative(const std::string& key, double fallback,
-                                 const std::string& unit) const {
-  const double v = Number(key, fallback);
-  if (!(v >= 0.0)) {
-    Problem(key, "= " + FormatNumber(v) + " " + unit + "; it must be >= 0");
-    return fallback;
-  }
-  return v;
-}
-
-double ConfigReader::Period(const std::string& key, double fallback) const {
-  const double v = Number(key, fallback);
-  if (!(v >= 1e-6)) {
-    Problem(key, "= " + FormatNumber(v) + " s; a period must be >= 1e-6 s (e.g. 0.01 for 100 Hz)");
-    return fallback;
-  }
-  return v;
-}
-
 std::int64_t ConfigReader::Integer(const std::string& key, std::int64_t fallback) const {
   const toml::node* node = table_.get(key);
   if (!node) return fallback;
@@ -172,32 +144,6 @@ bool ConfigReader::ForEachElement(
     read(ConfigReader(holder, prefix_, problems_), element);
   }
   return problems_->size() == before;
-}
-
-std::vector<double> ConfigReader::Numbers(const std::string& key, const std::vector<double>& fallback) const {
-  std::vector<double> v;
-  const bool ok = ForEachElement(key, [&](const ConfigReader& r, const std::string& k) {
-    v.push_back(r.Number(k, 0.0));
-  });
-  return ok ? v : fallback;
-}
-
-std::vector<std::string> ConfigReader::Strings(const std::string& key,
-                                               const std::vector<std::string>& fallback) const {
-  std::vector<std::string> v;
-  const bool ok = ForEachElement(key, [&](const ConfigReader& r, const std::string& k) {
-    v.push_back(r.String(k, "", {}));
-  });
-  return ok ? v : fallback;
-}
-
-std::vector<Eigen::Vector3d> ConfigReader::Vectors3(const std::string& key,
-                                                    const std::vector<Eigen::Vector3d>& fallback) const {
-  std::vector<Eigen::Vector3d> v;
-  const bool ok = ForEachElement(key, [&](const ConfigReader& r, const std::string& k) {
-    v.emplace_back(r.Vector(k, Eigen::VectorXd::Zero(3)));
-  });
-  return ok ? v : fallback;
 }
 
 Eigen::Matrix3d ConfigReader::Inertia(const std::string& key, const Eigen::Matrix3d& fallback) const {

@@ -19,25 +19,22 @@ class ConfigReader {
   ConfigReader(const toml::table& table, std::string prefix, std::vector<std::string>* problems)
       : table_(table), prefix_(std::move(prefix)), problems_(problems) {}
 
-  /// A finite number; `min_exclusive`/`min_inclusive` bounds are checked when given.
+  /// A finite number.
   double Number(const std::string& key, double fallback) const;
-  double Positive(const std::string& key, double fallback, const std::string& unit) const;
-  double NonNegative(const std::string& key, double fallback, const std::string& unit) const;
-  /// A sampling period in s: finite, >= 1e-6 s (the Simulator resolves event
-  /// times to ~1e-12 relative; shorter periods are mistakes).
-  double Period(const std::string& key, double fallback) const;
   std::int64_t Integer(const std::string& key, std::int64_t fallback) const;
   bool Boolean(const std::string& key, bool fallback) const;
   std::string String(const std::string& key, const std::string& fallback,
                      const std::vector<std::string>& allowed) const;
   /// A fixed-length array of finite numbers.
   Eigen::VectorXd Vector(const std::string& key, const Eigen::VectorXd& fallback) const;
-  /// Arrays of any length of numbers, strings, 3-vectors (each element is
-  /// checked and named `key[i]`, counted from 1).
-  std::vector<double> Numbers(const std::string& key, const std::vector<double>& fallback) const;
-  std::vector<std::string> Strings(const std::string& key, const std::vector<std::string>& fallback) const;
-  std::vector<Eigen::Vector3d> Vectors3(const std::string& key,
-                                        const std::vector<Eigen::Vector3d>& fallback) const;
+  /// An array of any length, each element read by `read(reader, "key[i]")`
+  /// (counted from 1); `fallback` when the key is missing or any element is bad.
+  template <typename T, typename Read>
+  std::vector<T> Each(const std::string& key, const std::vector<T>& fallback, Read read) const {
+    std::vector<T> v;
+    const bool ok = ForEachElement(key, [&](const ConfigReader& r, const std::string& k) { v.push_back(read(r, k)); });
+    return ok ? v : fallback;
+  }
   /// A 3-array (diagonal) or a 3×3 array of arrays (full matrix).
   Eigen::Matrix3d Inertia(const std::string& key, const Eigen::Matrix3d& fallback) const;
 

@@ -30,20 +30,26 @@ void TableWriter::Put(const char* key, const std::vector<Eigen::Vector3d>& v) {
 
 void TableReader::Read(const char* key, const std::string& units, const Check& check,
                        double* v) const {
-  switch (check.kind) {
-    case Check::Kind::kFinite: *v = in_.Number(key, *v); return;
-    case Check::Kind::kPositive: *v = in_.Positive(key, *v, units); return;
-    case Check::Kind::kNonNegative: *v = in_.NonNegative(key, *v, units); return;
-    case Check::Kind::kPeriod: *v = in_.Period(key, *v); return;
-    case Check::Kind::kInterval:
-    case Check::Kind::kRange: break;
-  }
   const double x = in_.Number(key, *v);
-  if (x > check.low && x < check.high) {
-    *v = x;
-    return;
+  const std::string value = "= " + FormatNumber(x) + " ";
+  switch (check.kind) {
+    case Check::Kind::kPositive:
+      if (x > 0.0) break;
+      return in_.Problem(key, value + units + "; it must be > 0");
+    case Check::Kind::kNonNegative:
+      if (x >= 0.0) break;
+      return in_.Problem(key, value + units + "; it must be >= 0");
+    // The Simulator resolves event times to ~1e-12 relative; shorter periods are mistakes.
+    case Check::Kind::kPeriod:
+      if (x >= 1e-6) break;
+      return in_.Problem(key, value + "s; a period must be >= 1e-6 s (e.g. 0.01 for 100 Hz)");
+    case Check::Kind::kInterval:
+    case Check::Kind::kRange:
+      if (x > check.low && x < check.high) break;
+      return in_.Problem(key, "= " + FormatNumber(x) + (units.empty() ? "" : " ") + units + "; " + check.fix);
+    case Check::Kind::kFinite: break;
   }
-  in_.Problem(key, "= " + FormatNumber(x) + (units.empty() ? "" : " ") + units + "; " + check.fix);
+  *v = x;
 }
 
 void TableReader::Read(const char* key, const std::string&, const Check& check, int* v) const {

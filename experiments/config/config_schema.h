@@ -318,12 +318,16 @@ class TableReader {
   void Read(const char* key, Units, const Check&, bool* v) const { *v = in_.Boolean(key, *v); }
   void Read(const char* key, Units, const Check&, std::int64_t* v) const { *v = in_.Integer(key, *v); }
   void Read(const char* key, Units, const Check&, std::string* v) const { *v = in_.String(key, *v, {}); }
-  void Read(const char* key, Units, const Check&, std::vector<double>* v) const { *v = in_.Numbers(key, *v); }
+  void Read(const char* key, Units, const Check&, std::vector<double>* v) const {
+    *v = in_.Each(key, *v, [](const ConfigReader& r, const std::string& k) { return r.Number(k, 0.0); });
+  }
   void Read(const char* key, Units, const Check&, std::vector<std::string>* v) const {
-    *v = in_.Strings(key, *v);
+    *v = in_.Each(key, *v, [](const ConfigReader& r, const std::string& k) { return r.String(k, "", {}); });
   }
   void Read(const char* key, Units, const Check&, std::vector<Eigen::Vector3d>* v) const {
-    *v = in_.Vectors3(key, *v);
+    *v = in_.Each(key, *v, [](const ConfigReader& r, const std::string& k) {
+      return Eigen::Vector3d(r.Vector(k, Eigen::VectorXd::Zero(3)));
+    });
   }
   void Read(const char* key, Units, const Check&, Eigen::Matrix3d* v) const { *v = in_.Inertia(key, *v); }
   template <int N>
