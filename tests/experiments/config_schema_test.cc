@@ -49,6 +49,12 @@ std::vector<std::string> ClosedLoopProblems(const std::string& assignment) {
   return problems;
 }
 
+// The problems of ClosedLoopProblems(assignment) include `fragment`.
+void ExpectProblem(const std::string& assignment, const std::string& fragment) {
+  const std::string problems = Joined(ClosedLoopProblems(assignment));
+  EXPECT_NE(problems.find(fragment), std::string::npos) << problems;
+}
+
 TEST(ConfigSchemaTest, DefaultsTableReadsBackToTheDefaults) {
   std::vector<std::string> problems;
   const toml::table t = schema::DefaultsTable<StabilityConfig>();
@@ -112,11 +118,9 @@ TEST(ConfigSchemaTest, UnknownKeyMessageListsTheOptionalKeys) {
 }
 
 TEST(ConfigSchemaTest, ModelPayloadMassZeroIsAnErrorWithTheFix) {
-  const std::string problems = Joined(ClosedLoopProblems("controller_model.payload_mass_kg=0"));
-  EXPECT_NE(problems.find("controller_model.payload_mass_kg: = 0 kg; the controller's payload mass "
-                          "must be > 0 (remove the key for the true payload.mass_kg)"),
-            std::string::npos)
-      << problems;
+  ExpectProblem("controller_model.payload_mass_kg=0",
+                "controller_model.payload_mass_kg: = 0 kg; the controller's payload mass must be > 0 "
+                "(remove the key for the true payload.mass_kg)");
 }
 
 TEST(ConfigSchemaTest, ModelPayloadMassAbsentIsTheTrueMass) {
@@ -130,11 +134,9 @@ TEST(ConfigSchemaTest, ModelPayloadMassAbsentIsTheTrueMass) {
 }
 
 TEST(ConfigSchemaTest, EmptyWeightsAreAnErrorWithTheFix) {
-  const std::string problems = Joined(ClosedLoopProblems("controller.weights=[]"));
-  EXPECT_NE(problems.find("controller.weights: = [] gives no a_j; give one per quadrotor (summing "
-                          "to 1), or remove the key for a_j = 1/N"),
-            std::string::npos)
-      << problems;
+  ExpectProblem("controller.weights=[]",
+                "controller.weights: = [] gives no a_j; give one per quadrotor (summing to 1), or remove "
+                "the key for a_j = 1/N");
 }
 
 TEST(ConfigSchemaTest, QuadYawDefaultsToZeroInCodeAndConfig) {
@@ -189,12 +191,9 @@ TEST(ConfigSchemaTest, ArrayOfTablesNeedsOneElement) {
 TEST(ConfigSchemaTest, ThrustLimitIsAbsentByDefaultAndZeroIsAnErrorWithTheFix) {
   EXPECT_FALSE(DefaultClosedLoopTable().at_path("attitude.max_thrust_N").node());
   EXPECT_TRUE(OptionalClosedLoopTable().at_path("attitude.max_thrust_N").is_floating_point());
-  for (const char* value : {"0", "-5"}) {
-    const std::string problems = Joined(ClosedLoopProblems(std::string("attitude.max_thrust_N=") + value));
-    EXPECT_NE(problems.find(std::string("attitude.max_thrust_N: = ") + value +
-                            " N; a thrust limit must be > 0; remove the key for no limit"),
-              std::string::npos)
-        << problems;
+  for (const std::string value : {"0", "-5"}) {
+    ExpectProblem("attitude.max_thrust_N=" + value,
+                  "attitude.max_thrust_N: = " + value + " N; a thrust limit must be > 0; remove the key for no limit");
   }
 }
 
@@ -210,11 +209,8 @@ TEST(ConfigSchemaTest, ThrustLimitAbsentIsNoLimitAndGivenIsTheLimit) {
 }
 
 TEST(ConfigSchemaTest, VectorCheckNamesEachBadElement) {
-  const std::string problems = Joined(ClosedLoopProblems("px4.rate_i_Nm_per_rad=[1, -1, -2]"));
-  EXPECT_NE(problems.find("px4.rate_i_Nm_per_rad[2]: = -1 must be >= 0\n"
-                          "px4.rate_i_Nm_per_rad[3]: = -2 must be >= 0"),
-            std::string::npos)
-      << problems;
+  ExpectProblem("px4.rate_i_Nm_per_rad=[1, -1, -2]",
+                "px4.rate_i_Nm_per_rad[2]: = -1 must be >= 0\npx4.rate_i_Nm_per_rad[3]: = -2 must be >= 0");
 }
 
 TEST(ConfigSchemaTest, LabDefaultsComeFromTheBlocksConfigs) {
