@@ -67,34 +67,6 @@ double ConfigReader::Number(const std::string& key, double fallback) const {
   return v;
 }
 
-double ConfigReader::Positive(const std::string& key, double fallback, const std::string& unit) const {
-  const double v = Number(key, fallback);
-  if (!(v > 0.0)) {
-    Problem(key, "= " + FormatNumber(v) + " " + unit + "; it must be > 0");
-    return fallback;
-  }
-  return v;
-}
-
-double ConfigReader::NonNegative(const std::string& key, double fallback,
-                                 const std::string& unit) const {
-  const double v = Number(key, fallback);
-  if (!(v >= 0.0)) {
-    Problem(key, "= " + FormatNumber(v) + " " + unit + "; it must be >= 0");
-    return fallback;
-  }
-  return v;
-}
-
-double ConfigReader::Period(const std::string& key, double fallback) const {
-  const double v = Number(key, fallback);
-  if (!(v >= 1e-6)) {
-    Problem(key, "= " + FormatNumber(v) + " s; a period must be >= 1e-6 s (e.g. 0.01 for 100 Hz)");
-    return fallback;
-  }
-  return v;
-}
-
 std::int64_t ConfigReader::Integer(const std::string& key, std::int64_t fallback) const {
   const toml::node* node = table_.get(key);
   if (!node) return fallback;
@@ -155,12 +127,23 @@ Eigen::VectorXd ConfigReader::Vector(const std::string& key, const Eigen::Vector
   return v;
 }
 
-Eigen::Vector3d ConfigReader::Vector3(const std::string& key, const Eigen::Vector3d& fallback) const {
-  return Vector(key, Eigen::VectorXd(fallback));
-}
-
-Eigen::Vector2d ConfigReader::Vector2(const std::string& key, const Eigen::Vector2d& fallback) const {
-  return Vector(key, Eigen::VectorXd(fallback));
+bool ConfigReader::ForEachElement(
+    const std::string& key, const std::function<void(const ConfigReader&, const std::string&)>& read) const {
+  const toml::node* node = table_.get(key);
+  if (!node) return false;
+  const toml::array* arr = node->as_array();
+  if (!arr) {
+    Problem(key, "expected an array, got " + TypeName(*node));
+    return false;
+  }
+  const std::size_t before = problems_->size();
+  for (size_t i = 0; i < arr->size(); ++i) {
+    const std::string element = key + "[" + std::to_string(i + 1) + "]";
+    toml::table holder;
+    holder.insert(element, *arr->get(i));
+    read(ConfigReader(holder, prefix_, problems_), element);
+  }
+  return problems_->size() == before;
 }
 
 Eigen::Matrix3d ConfigReader::Inertia(const std::string& key, const Eigen::Matrix3d& fallback) const {
@@ -186,7 +169,7 @@ Eigen::Matrix3d ConfigReader::Inertia(const std::string& key, const Eigen::Matri
     }
     return J;
   }
-  const Eigen::Vector3d d = Vector3(key, fallback.diagonal());
+  const Eigen::Vector3d d = Vector(key, Eigen::VectorXd(fallback.diagonal()));
   return d.asDiagonal();
 }
 

@@ -2,6 +2,7 @@
 // table, its reader (problems named by key, value and fix) and its key list;
 // optional keys are absent unless set, and a wrong value names the fix.
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -12,6 +13,7 @@
 #include "config_builder.h"
 #include "config_schema.h"
 #include "disturbance_source.h"
+#include "lab_config.h"
 #include "monitor_limits.h"
 #include "path_following_controller.h"
 #include "scenario_config.h"
@@ -26,17 +28,31 @@ std::string Joined(const std::vector<std::string>& problems) {
   return out;
 }
 
-// The closed-loop defaults of sec5's layout with `overrides` merged through
-// ConfigBuilder (the CLI's path), then parsed.
-std::vector<std::string> ClosedLoopProblems(const std::string& assignment) {
+// The scenario and closed-loop defaults of sec5's layout.
+toml::table Sec5Defaults() {
   toml::table defaults = DefaultScenarioTable(true);
   for (auto&& [k, v] : DefaultClosedLoopTable()) defaults.insert(k, v);
-  ConfigBuilder builder(defaults, OptionalClosedLoopTable());
+  return defaults;
+}
+
+ClosedLoopConfig Parse(const toml::table& config, std::vector<std::string>* problems) {
+  return ParseClosedLoop(config, ParseScenario(config, problems), problems);
+}
+
+// Sec5Defaults with `assignment` merged through ConfigBuilder (the CLI's
+// path), then parsed.
+std::vector<std::string> ClosedLoopProblems(const std::string& assignment) {
+  ConfigBuilder builder(Sec5Defaults(), OptionalClosedLoopTable());
   builder.Set(assignment);
   std::vector<std::string> problems = builder.Errors();
-  const ScenarioConfig scenario = ParseScenario(builder.config(), &problems);
-  ParseClosedLoop(builder.config(), scenario, &problems);
+  Parse(builder.config(), &problems);
   return problems;
+}
+
+// The problems of ClosedLoopProblems(assignment) include `fragment`.
+void ExpectProblem(const std::string& assignment, const std::string& fragment) {
+  const std::string problems = Joined(ClosedLoopProblems(assignment));
+  EXPECT_NE(problems.find(fragment), std::string::npos) << problems;
 }
 
 TEST(ConfigSchemaTest, DefaultsTableReadsBackToTheDefaults) {
@@ -102,31 +118,25 @@ TEST(ConfigSchemaTest, UnknownKeyMessageListsTheOptionalKeys) {
 }
 
 TEST(ConfigSchemaTest, ModelPayloadMassZeroIsAnErrorWithTheFix) {
-  const std::string problems = Joined(ClosedLoopProblems("controller_model.payload_mass_kg=0"));
-  EXPECT_NE(problems.find("controller_model.payload_mass_kg: = 0 kg; the controller's payload mass "
-                          "must be > 0 (remove the key for the true payload.mass_kg)"),
-            std::string::npos)
-      << problems;
+  ExpectProblem("controller_model.payload_mass_kg=0",
+                "controller_model.payload_mass_kg: = 0 kg; the controller's payload mass must be > 0 "
+                "(remove the key for the true payload.mass_kg)");
 }
 
 TEST(ConfigSchemaTest, ModelPayloadMassAbsentIsTheTrueMass) {
-  toml::table config = DefaultScenarioTable(true);
-  for (auto&& [k, v] : DefaultClosedLoopTable()) config.insert(k, v);
+  toml::table config = Sec5Defaults();
   config.at_path("payload").as_table()->insert_or_assign("mass_kg", 1.7);
   std::vector<std::string> problems;
-  const ScenarioConfig scenario = ParseScenario(config, &problems);
-  const ClosedLoopConfig c = ParseClosedLoop(config, scenario, &problems);
+  const ClosedLoopConfig c = Parse(config, &problems);
   EXPECT_TRUE(problems.empty()) << Joined(problems);
   EXPECT_EQ(c.model.payload_mass_kg, 1.7);
   EXPECT_TRUE(c.controller.weights.empty());
 }
 
 TEST(ConfigSchemaTest, EmptyWeightsAreAnErrorWithTheFix) {
-  const std::string problems = Joined(ClosedLoopProblems("controller.weights=[]"));
-  EXPECT_NE(problems.find("controller.weights: = [] gives no a_j; give one per quadrotor (summing "
-                          "to 1), or remove the key for a_j = 1/N"),
-            std::string::npos)
-      << problems;
+  ExpectProblem("controller.weights=[]",
+                "controller.weights: = [] gives no a_j; give one per quadrotor (summing to 1), or remove "
+                "the key for a_j = 1/N");
 }
 
 TEST(ConfigSchemaTest, QuadYawDefaultsToZeroInCodeAndConfig) {
@@ -147,6 +157,68 @@ TEST(ConfigSchemaTest, DisturbanceWindowRuleIsTheProfilesAndTheBlocks) {
   } catch (const std::invalid_argument& e) {
     EXPECT_STREQ(e.what(), "DisturbanceSource: gust_off_s: = 2 s is before gust_on_s = 5 s");
   }
+}
+
+TEST(ConfigSchemaTest, ArrayOfTablesChecksEachElementsKeysValuesAndRules) {
+  std::vector<std::string> problems;
+  const toml::table t = *toml::parse(
+      "[[quadrotor]]\nmass_kg = 2.0\nbogus = 1\ninitial_cable_tip_m = [1.0, 0.0]\n"
+      "[[quadrotor]]\ncable_length_m = \"long\"\n").as_table();
+  const PlantTables p = schema::ReadConfig<PlantTables>(ConfigReader(t, "", &problems));
+  ASSERT_EQ(problems.size(), 3u) << Joined(problems);
+  EXPECT_EQ(problems[0],
+            "quadrotor[1].bogus: unknown key; valid keys here: mass_kg, inertia_kgm2, anchor_m, "
+            "attachment_m, cable_length_m, initial_cable_tip_m, initial_cable_tip_velocity_mps, "
+            "initial_euler_deg, initial_angular_velocity_radps");
+  EXPECT_EQ(problems[1],
+            "quadrotor[1].initial_cable_tip_m: |r_j| = 1 m must be < cable_length_m = 0.98 m (the cable "
+            "cannot reach above horizontal)");
+  EXPECT_EQ(problems[2], "quadrotor[2].cable_length_m: expected a number, got a string");
+  ASSERT_EQ(p.quadrotor.size(), 2u);
+  EXPECT_EQ(p.quadrotor[0].description.mass_kg, 2.0);
+  // A key an element leaves out takes the element's default, not the default table's.
+  EXPECT_EQ(p.quadrotor[1].description.anchor_P_m, Eigen::Vector3d::Zero());
+  EXPECT_EQ(schema::ConfigKeys<PlantTables>().back(), "quadrotor");
+}
+
+TEST(ConfigSchemaTest, ArrayOfTablesNeedsOneElement) {
+  std::vector<std::string> problems;
+  schema::ReadConfig<PlantTables>(ConfigReader(toml::table{}, "", &problems));
+  ASSERT_EQ(problems.size(), 1u) << Joined(problems);
+  EXPECT_EQ(problems[0], "quadrotor: no [[quadrotor]] tables; give at least one");
+}
+
+TEST(ConfigSchemaTest, ThrustLimitIsAbsentByDefaultAndZeroIsAnErrorWithTheFix) {
+  EXPECT_FALSE(DefaultClosedLoopTable().at_path("attitude.max_thrust_N").node());
+  EXPECT_TRUE(OptionalClosedLoopTable().at_path("attitude.max_thrust_N").is_floating_point());
+  for (const std::string value : {"0", "-5"}) {
+    ExpectProblem("attitude.max_thrust_N=" + value,
+                  "attitude.max_thrust_N: = " + value + " N; a thrust limit must be > 0; remove the key for no limit");
+  }
+}
+
+TEST(ConfigSchemaTest, ThrustLimitAbsentIsNoLimitAndGivenIsTheLimit) {
+  toml::table config = Sec5Defaults();
+  std::vector<std::string> problems;
+  EXPECT_TRUE(std::isinf(Parse(config, &problems).attitude.max_thrust_N));
+  config.at_path("attitude").as_table()->insert("max_thrust_N", 30.0);
+  const ClosedLoopConfig limited = Parse(config, &problems);
+  EXPECT_TRUE(problems.empty()) << Joined(problems);
+  EXPECT_EQ(limited.attitude.max_thrust_N, 30.0);
+  EXPECT_EQ(limited.lab.px4_config.max_thrust_N, 30.0);
+}
+
+TEST(ConfigSchemaTest, VectorCheckNamesEachBadElement) {
+  ExpectProblem("px4.rate_i_Nm_per_rad=[1, -1, -2]",
+                "px4.rate_i_Nm_per_rad[2]: = -1 must be >= 0\npx4.rate_i_Nm_per_rad[3]: = -2 must be >= 0");
+}
+
+TEST(ConfigSchemaTest, LabDefaultsComeFromTheBlocksConfigs) {
+  const toml::table t = DefaultLabTables();
+  EXPECT_EQ(t.at_path("mocap.latency_samples").value<std::int64_t>(),
+            plant::sensors::MotionCaptureConfig{}.latency_samples);
+  EXPECT_EQ(t.at_path("px4.enabled").value<bool>(), false);
+  EXPECT_EQ(LeafKeyPaths(t).size(), schema::ConfigKeys<LabConfig>().size());
 }
 
 }  // namespace
