@@ -107,6 +107,23 @@ def grid(n):
     return int(np.ceil(n / cols)), cols
 
 
+def histogram_grid(values, names, units, color, bins, title, path):
+    """One histogram per name (finite values only) on a grid, saved to path."""
+    r, c = grid(len(names))
+    fig, axs = plt.subplots(r, c, figsize=(3.2 * c, 2.4 * r), squeeze=False)
+    for ax, m in zip(axs.flat, names):
+        v = values[m][np.isfinite(values[m])]
+        ax.hist(v, bins=bins, color=color)
+        ax.set_title(f"{m} ({units[m]})", fontsize=7)
+        ax.tick_params(labelsize=6)
+    for ax in list(axs.flat)[len(names):]:
+        ax.axis("off")
+    fig.suptitle(title)
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("dir")
@@ -131,20 +148,9 @@ def main():
     failures(status, messages)
 
     hist = [m for m in metric_names if m not in COST] + [m for m in metric_names if m in COST]
-    r, c = grid(len(hist))
-    fig, axs = plt.subplots(r, c, figsize=(3.2 * c, 2.4 * r), squeeze=False)
-    for ax, m in zip(axs.flat, hist):
-        v = numeric[m][ok]
-        v = v[np.isfinite(v)]
-        ax.hist(v, bins=40, color="C0")
-        ax.set_title(f"{m} ({units[m]})", fontsize=7)
-        ax.tick_params(labelsize=6)
-    for ax in list(axs.flat)[len(hist):]:
-        ax.axis("off")
-    fig.suptitle(f"{os.path.basename(os.path.normpath(a.dir))}: metrics of the {ok.sum()} ok runs")
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, "histograms.png"), dpi=100)
-    plt.close(fig)
+    histogram_grid({m: numeric[m][ok] for m in hist}, hist, units, "C0", 40,
+                   f"{os.path.basename(os.path.normpath(a.dir))}: metrics of the {ok.sum()} ok runs",
+                   os.path.join(out, "histograms.png"))
 
     keys = varied_keys(numeric, texts, set(metric_names))
     main_metrics = [m for m in MAIN if m in numeric] or [m for m in metric_names if m not in COST][:8]
@@ -197,19 +203,9 @@ def main():
         print(f"{first} - {second} over {both.sum()} samples where both are ok:")
         diffs = {m: numeric[m][va][both] - numeric[m][vb][both] for m in diff_names}
         quantile_table(diffs, diff_names, np.ones(both.sum(), bool), units)
-        r, c = grid(len(diff_names))
-        fig, axs = plt.subplots(r, c, figsize=(3.2 * c, 2.4 * r), squeeze=False)
-        for ax, m in zip(axs.flat, diff_names):
-            d = diffs[m][np.isfinite(diffs[m])]
-            ax.hist(d, bins=30, color="C1")
-            ax.set_title(f"{m} ({units[m]})", fontsize=7)
-            ax.tick_params(labelsize=6)
-        for ax in list(axs.flat)[len(diff_names):]:
-            ax.axis("off")
-        fig.suptitle(f"{first} - {second}, per sample ({both.sum()} samples)")
-        fig.tight_layout()
-        fig.savefig(os.path.join(out, f"pair_{a.pair}.png"), dpi=100)
-        plt.close(fig)
+        histogram_grid(diffs, diff_names, units, "C1", 30,
+                       f"{first} - {second}, per sample ({both.sum()} samples)",
+                       os.path.join(out, f"pair_{a.pair}.png"))
     print(f"figures: {out}")
 
 
