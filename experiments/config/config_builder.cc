@@ -226,7 +226,9 @@ void ConfigBuilder::MergeInto(toml::table& target, const toml::table& overrides,
                         (prefix.empty() ? "" : " in [" + prefix + "]") + ": " + Join(valid));
       continue;
     }
-    if (!Compatible(*existing, value)) {
+    // An array of numbers is Compatible with a float as an element of a
+    // float array (a matrix row); a scalar key itself takes no array.
+    if (!Compatible(*existing, value) || (value.is_array() && !existing->is_array())) {
       errors_.push_back(Where(source, value, lines) + ": key '" + path + "' = " + Short(TomlValueText(value)) +
                         " is " + Article(TomlTypeName(value.type())) + "; expected " +
                         Article(TomlTypeName(existing->type())) + " like the default " + path + " = " +

@@ -85,6 +85,18 @@ TEST(ConfigBuilderTest, TypeMismatchRejected) {
   EXPECT_EQ(At(builder.config(), "pendulum.length_m"), 1.0);
 }
 
+// An array where the default is a scalar float is a type error, not a matrix
+// row (rows are elements of float arrays).
+TEST(ConfigBuilderTest, ArrayForAScalarFloatRejected) {
+  ConfigBuilder builder(DemoExperiment().DefaultConfig());
+  builder.Set("pendulum.length_m=[0.0, 1.0, 0.0]");
+  const auto errors = builder.Errors();
+  ASSERT_EQ(errors.size(), 1u) << Joined(errors);
+  EXPECT_TRUE(AnyContains(errors, "'pendulum.length_m' = [ 0.0, 1.0, 0.0 ] is an array; expected a float like the default"))
+      << Joined(errors);
+  EXPECT_EQ(At(builder.config(), "pendulum.length_m"), 1.0);
+}
+
 // NaN and infinities (valid TOML) are rejected, naming the key, from a file and from --set.
 TEST(ConfigBuilderTest, NonFiniteNumbersRejectedNamingKey) {
   TempDir dir("config_nan");
