@@ -226,8 +226,7 @@ void ConfigBuilder::MergeInto(toml::table& target, const toml::table& overrides,
                         (prefix.empty() ? "" : " in [" + prefix + "]") + ": " + Join(valid));
       continue;
     }
-    // An array of numbers is Compatible with a float as an element of a
-    // float array (a matrix row); a scalar key itself takes no array.
+    // A scalar key takes no array (the matrix-row rule is for array elements).
     if (!Compatible(*existing, value) || (value.is_array() && !existing->is_array())) {
       errors_.push_back(Where(source, value, lines) + ": key '" + path + "' = " + Short(TomlValueText(value)) +
                         " is " + Article(TomlTypeName(value.type())) + "; expected " +
