@@ -205,7 +205,7 @@ SlungLoadAcceleration SimbodyPlantBase::CalcAcceleration(const Context& context,
 }
 
 void SimbodyPlantBase::DoCalcTimeDerivatives(const Context& context, Eigen::VectorXd* xdot) const {
-  const SlungLoadInput input = EvalInputs(context);
+  const SlungLoadInput& input = EvalInputs(context);
   SimTK::State& st = Prepare(context, &input).state;
   system_->system.realize(st, SimTK::Stage::Acceleration);
   const SimTK::Vector& qdot = st.getQDot();
