@@ -217,14 +217,14 @@ def main():
     plt.close(fig)
 
     # ---- summary: the run's own /summary metrics ---------------------------
-    summary = f["/summary"]
-    switches = [summary[k][()] for k in ("switch_time_arc_s", "switch_time_L2_s", "switch_time_P3_s")]
+    summary = f.summary
+    switches = [summary[k] for k in ("switch_time_arc_s", "switch_time_L2_s", "switch_time_P3_s")]
     print(f"status: {status}")
     print(f"segment_switch_times_s: {', '.join(f'{s:.2f}' for s in switches if np.isfinite(s))}")
     for name in ("mean_path_error_last5s_L1_m", "mean_path_error_last5s_L2_m", "mean_path_error_last5s_run_m",
                  "max_path_error_arc_m", "max_path_error_gust_m", "final_delta_T_error_N",
                  "final_delta_R_error_Nm", "max_cable_tip_last10s_m", "max_torque_Nm"):
-        print(f"{name}: {summary[name][()]:.4g}")
+        print(f"{name}: {summary[name]:.4g}")
 
 if __name__ == "__main__":
     main()

@@ -28,7 +28,7 @@ import slung  # noqa: E402
 
 def summarize(f, name):
     """The README's figures, from the run's own /summary metrics."""
-    m = {k: float(f["/summary/" + k]) for k in f.datasets("summary")}
+    m = f.summary
     row = {"run": name,
            "mean |e_p| last 5 s (m)": m["mean_path_error_last5s_m"],
            "mean |e_r| last 5 s": m["mean_attitude_error_last5s"],

@@ -6,6 +6,7 @@
     x_p = run["plant/payload_position"]      # numpy array, (n, 3), m, F_I
     t = run.time("plant")                    # s
     df = run.frame("plant")                  # pandas DataFrame indexed by t, units in df.attrs
+    run.summary["max_path_error_arc_m"]      # /summary metrics: a dict of floats, .units, .description
 
     summary = slung.load_campaign("campaign/")   # summary.csv as a DataFrame
     run7 = summary.slung.run(7)                  # opens campaign/runs/00007.h5
@@ -13,7 +14,7 @@
 Pure Python on h5py and numpy; pandas is needed only for frame() and
 load_campaign().
 """
-from ._run import NotASlungFile, Run, load
+from ._run import Metrics, NotASlungFile, Run, load
 from ._campaign import load_campaign, run_path
 
-__all__ = ["load", "load_campaign", "run_path", "Run", "NotASlungFile"]
+__all__ = ["load", "load_campaign", "run_path", "Run", "Metrics", "NotASlungFile"]

@@ -60,13 +60,27 @@ def _per_quad(name):
                             "tilt_saturated", "thrust_saturated"))
 
 
+class Metrics(dict):
+    """A group of scalar metrics (`/summary`) as a dict of floats by name.
+
+    `metrics.units[name]` and `metrics.description[name]` hold each metric's
+    `units` and `description` attributes ("" when absent). Text scalars stay str.
+    """
+
+    def __init__(self, values, units, description):
+        super().__init__(values)
+        self.units = units
+        self.description = description
+
+
 class Run:
     """A Slung run file, opened read-only.
 
     `run[path]` returns a dataset as a numpy array ("plant/payload_position" or
     "/plant/payload_position"); for a file that was never closed (a .partial)
     it is cut to the rows every dataset of its group has, as `slung inspect`
-    counts them. `run.time(group)` is the group's time axis (s).
+    counts them. `run.time(group)` is the group's time axis (s). `run.summary`
+    (also `run["summary"]`) holds the run's `/summary` metrics as `Metrics`.
     """
 
     def __init__(self, path):
@@ -141,11 +155,40 @@ class Run:
             self._rows[name] = min(lengths) if lengths else 0
         return self._rows[name]
 
+    @property
+    def summary(self):
+        """The run's `/summary` metrics (written when a sec5 or sec6-* run ends)."""
+        if "summary" not in self._file:
+            raise KeyError(f"'{self.path}' has no /summary (written when a sec5 or sec6-* run "
+                           f"ends; status: {self.status})")
+        return self.metrics("summary")
+
+    def metrics(self, group):
+        """The scalar datasets of a group without a time axis, as `Metrics`."""
+        g = self._file[group.strip("/")] if group.strip("/") in self._file else None
+        if not isinstance(g, h5py.Group):
+            raise KeyError(f"'{self.path}' has no group /{group.strip('/')}")
+        values, units, description = {}, {}, {}
+        for key, dataset in g.items():
+            if not isinstance(dataset, h5py.Dataset) or dataset.shape != ():
+                continue
+            value = _text(dataset[()])
+            values[key] = value if isinstance(value, str) else float(value)
+            units[key] = _text(dataset.attrs.get("units", ""))
+            description[key] = _text(dataset.attrs.get("description", ""))
+        return Metrics(values, units, description)
+
     def __getitem__(self, path):
         name = path.strip("/")
-        if name not in self._file or not isinstance(self._file[name], h5py.Dataset):
+        node = self._file.get(name)
+        if isinstance(node, h5py.Group) and "t" not in node:
+            return self.metrics(name)
+        if isinstance(node, h5py.Group):
+            raise KeyError(f"'{self.path}': /{name} is a time-series group; read "
+                           f"run['{name}/<dataset>'] or run.frame('{name}')")
+        if not isinstance(node, h5py.Dataset):
             raise KeyError(f"'{self.path}' has no dataset /{name}")
-        dataset = self._file[name]
+        dataset = node
         values = dataset[()]
         if isinstance(values, bytes):
             return values.decode()
