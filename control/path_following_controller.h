@@ -21,7 +21,7 @@ struct PathFollowingControllerConfig {
   std::vector<double> weights;
   /// Quad yaw ψ_j in Eq. (19) (interpretation, docs/equations.md §11): 0
   /// (default) or the payload yaw command ψ_d. kPayloadYaw diverges on the
-  /// Sec. V path: its 90° yaw step commands ω_d = (π/2)/T_s (README, Findings).
+  /// Sec. V path: its 90° yaw step commands ω_d = (π/2)/T_s (docs/sec5.md, Findings).
   enum class QuadYaw { kPayloadYaw, kZero };
   QuadYaw quad_yaw = QuadYaw::kZero;
 };

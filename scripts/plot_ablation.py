@@ -9,7 +9,7 @@ NAME.sec6-position.h5 per variant. From the true payload state (/plant):
   - test A: the 2 % settling time of x_p,x after the 0.9 m step at 10 s (the
     last exit from |x_p,x - 0.6| <= 18 mm), and its change from `ideal`.
 A run that did not finish (status not "ok") is reported as diverging, with
-the first time a cable went slack. Prints the README's Markdown table
+the first time a cable went slack. Prints the Markdown table of docs/sec6.md
 (ranked by the B deviation) and writes a
 figure: (a) the B x/y deviation over time per variant, (b) the max
 deviations (log scale), (c) the A settling-time changes.

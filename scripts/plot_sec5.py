@@ -9,7 +9,7 @@ Fig. 4: (a) payload attitude snapshots (payload triangle, cables, quadrotors)
         at four times; (b) path error e_p.
 Fig. 5: estimated effective disturbances next to their truths, and errors.
 Fig. 6: (a) cable tip coordinates r_j; (b) lift f_j and torque magnitude.
-Also prints the summary figures the README table quotes, from the run's /summary.
+Also prints the summary figures the table of docs/sec5.md quotes, from the run's /summary.
 """
 import os
 import sys

@@ -9,7 +9,7 @@ OUTDIR/NAME.png with four panels, as the paper's Figs. 6 and 8-11:
   (b) payload roll, pitch, yaw and the yaw command psi_d;
   (c) estimated effective disturbances Delta_T_hat (F_I) and Delta_R_hat (F_P);
   (d) cable tip coordinates r_j (F_I x, y) and |Delta_perp_j_hat|.
-It prints, per run, the figures the README quotes: the step's peak and
+It prints, per run, the figures docs/sec6.md quotes: the step's peak and
 overshoot, the 2 % settling time after the step, the mean errors over the
 last 5 s and the mean Delta_T_hat over the last 5 s.
 """
@@ -27,7 +27,7 @@ import slung  # noqa: E402
 
 
 def summarize(f, name):
-    """The README's figures, from the run's own /summary metrics."""
+    """The figures of docs/sec6.md, from the run's own /summary metrics."""
     m = f.summary
     row = {"run": name,
            "mean |e_p| last 5 s (m)": m["mean_path_error_last5s_m"],

@@ -39,7 +39,7 @@ namespace slung::control::stability {
 ///    0 < ε_φ < (K_0 − min K_0)/2, where min K_0 is the smallest K_0 for which
 ///    H_K,j is positive definite.
 ///
-/// Interpretations (README "Gain checker"):
+/// Interpretations (docs/check-gains.md):
 ///  - The disturbances are a set: Δ_T in a ball of radius `delta_T_bound_N`
 ///    about `delta_T_N`, Δ_R in a ball of radius `delta_R_bound_Nm` about
 ///    `delta_R_Nm`, at the level, zero-yaw payload attitude (R_IP = 1). So

@@ -47,7 +47,7 @@ struct ControllerTable {
     a->Visit(schema::Optional("weights", &weights));
     // "zero" by default: docs/equations.md §11's psi_j = psi_d, with the
     // paper's raw numerical derivatives, commands (pi/2)/T_s = 157 rad/s at
-    // Sec. V's 90 deg yaw step and the run diverges (README: "Findings").
+    // Sec. V's 90 deg yaw step and the run diverges (docs/sec5.md, "Findings").
     a->Visit(schema::Choice("quad_yaw", &config.quad_yaw,
                             {{"payload", QuadYaw::kPayloadYaw}, {"zero", QuadYaw::kZero}}));
     a->Visit(schema::Field("include_arc_acceleration", &include_arc_acceleration));

@@ -10,7 +10,7 @@ namespace slung::experiments {
 /// Bounds of the sanity monitors that end a runaway run with status
 /// "failed: DIVERGED: <what>" (exit 3). The `[monitors]` table of every
 /// scenario holds them (every value finite and >= 0); 0 turns a check off. The defaults are far from what
-/// the shipped experiments reach (see the README's fault model).
+/// the shipped experiments reach (see docs/fault-model.md).
 struct MonitorLimits {
   /// Largest cable tension, as a multiple of the fleet's weight (payload + quads) · g.
   double tension_weight_multiple = 20.0;

@@ -1,6 +1,6 @@
 // Google Benchmark: cost of one right-hand-side evaluation (ẋ = f(x, u)) of
 // each plant for N = 3 … 48 quadrotors, at a swinging, non-equilibrium state.
-// Run: build/bin/slung_benchmark  (see README "Performance").
+// Run: build/bin/slung_benchmark  (see docs/performance.md).
 
 #include <random>
 

@@ -1,4 +1,4 @@
-"""Run: one Slung HDF5 run file (see the README's "HDF5 layout")."""
+"""Run: one Slung HDF5 run file (see docs/hdf5-layout.md)."""
 import os
 
 # A running writer holds its .partial file open; HDF5's file lock would refuse

@@ -12,7 +12,7 @@ namespace {
 
 void CheckSec5(const std::string& plant) {
   // 110 s: the payload yaw step at P3 (≈ 58.7 s) converges with k_r = 0.055
-  // (time constant ≈ 18 s); README reports the 100 s figure too.
+  // (time constant ≈ 18 s); docs/sec5.md reports the 100 s figure too.
   const ClosedLoopRun run = RunClosedLoop(Config("sec5", {"plant=" + plant, "t_final_s=110.0"}));
   ASSERT_TRUE(run.status.succeeded()) << run.status.ToString();
   const double t_arc = SwitchTime(run, 1);

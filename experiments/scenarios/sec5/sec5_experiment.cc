@@ -21,7 +21,7 @@ toml::table Sec5Experiment::DefaultConfig() const {
   // Steps of at most the attitude loop's 2 ms period: its updates restart the
   // integrator every 2 ms anyway, so this is one step per period, and error
   // control still splits a step that misses the accuracy. A 1 ms cap doubles
-  // the steps and moves the payload by ~1e-7 m (README "Performance").
+  // the steps and moves the payload by ~1e-7 m (docs/performance.md).
   SimulatorConfig& sim = scenario.config.simulator;
   sim.integration_scheme = "arkode_erk";
   sim.max_step_size = 0.002;

@@ -17,7 +17,7 @@ class Sec5Experiment final : public ClosedLoopExperiment {
   toml::table DefaultConfig() const override;
 
  protected:
-  /// The figures of the README's Sec. V table (mean ‖e_p‖ over the quiet
+  /// The figures of the Sec. V table in docs/sec5.md (mean ‖e_p‖ over the quiet
   /// windows, maxima on the arc, under the gust and after P3) and the segment
   /// switch times.
   std::vector<Metric> ExperimentMetrics(const std::map<std::string, Trace>& traces,

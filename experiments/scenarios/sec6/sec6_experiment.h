@@ -25,7 +25,7 @@ namespace slung::experiments {
 ///
 /// Substitution: the paper's quadrotors track their attitude with PX4; here
 /// the Eq. (20) tracker at 500 Hz does, as in Sec. V. Quad yaw ψ_j = 0, as in
-/// `sec5` (README "Findings").
+/// `sec5` (docs/sec5.md, "Findings").
 ///
 /// The lab's motion capture, IMU, rotor actuators, PX4-like inner loop and
 /// cable attachment below the quad CM are available as the off-by-default
@@ -41,7 +41,7 @@ class Sec6Experiment final : public ClosedLoopExperiment {
   toml::table DefaultConfig() const override;
 
  protected:
-  /// The figures of the README's Sec. VI table: means over the last 5 s, and
+  /// The figures of the Sec. VI table in docs/sec6.md: means over the last 5 s, and
   /// the overshoot and 2 % settling time of the stepped quantity (x for A and
   /// C-I, payload yaw for B and C-II).
   std::vector<Metric> ExperimentMetrics(const std::map<std::string, Trace>& traces,
