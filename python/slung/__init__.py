@@ -14,7 +14,8 @@
 Pure Python on h5py and numpy; pandas is needed only for frame() and
 load_campaign().
 """
-from ._run import Metrics, NotASlungFile, Run, load
+from ._files import NotASlungFile
+from ._run import Metrics, Run, load
 from ._campaign import load_campaign, run_path
 
 __all__ = ["load", "load_campaign", "run_path", "Run", "Metrics", "NotASlungFile"]

@@ -13,9 +13,10 @@ try:
 except ImportError:  # pragma: no cover
     tomllib = None
 
+from ._files import NotASlungFile, check_regular_file, reading, short  # noqa: E402
 
-class NotASlungFile(ValueError):
-    """The file is not HDF5, or is HDF5 but was not written by Slung."""
+# Root attributes Slung writes as text (slung_version always, the others when known).
+_TEXT_ATTRS = ("slung_version", "git_sha", "experiment", "status", "command_line")
 
 
 def _text(value):
@@ -81,25 +82,81 @@ class Run:
     it is cut to the rows every dataset of its group has, as `slung inspect`
     counts them. `run.time(group)` is the group's time axis (s). `run.summary`
     (also `run["summary"]`) holds the run's `/summary` metrics as `Metrics`.
+
+    A group or dataset that does not exist raises KeyError; one that exists but
+    cannot be read (damaged or crafted) raises NotASlungFile naming it.
     """
 
     def __init__(self, path):
         self.path = os.fspath(path)
+        check_regular_file(self.path, "a Slung run file")
         try:
             self._file = h5py.File(self.path, "r")
-        except OSError as e:
+        except Exception as e:  # noqa: BLE001 - OSError mostly; any error means not HDF5
             raise NotASlungFile(f"'{self.path}' is not a Slung run file: "
                                 f"it cannot be opened as HDF5 ({e})") from None
-        if "slung_version" not in self._file.attrs or "config" not in self._file:
+        self._rows = {}
+        try:
+            self._read_header()
+        except BaseException:
             self._file.close()
+            raise
+
+    def _read_header(self):
+        with self._reading("the root attributes"):
+            self.attrs = {k: _text(v) for k, v in self._file.attrs.items()}
+        config = self._node("config")
+        if "slung_version" not in self.attrs or not isinstance(config, h5py.Dataset):
             raise NotASlungFile(f"'{self.path}' is not a Slung run file: it has no slung_version "
                                 "attribute or no /config dataset (Slung writes both)")
-        self.attrs = {k: _text(v) for k, v in self._file.attrs.items()}
+        for name in _TEXT_ATTRS:
+            if name in self.attrs and not isinstance(self.attrs[name], str):
+                raise NotASlungFile(f"'{self.path}' is not a Slung run file: its {name} attribute "
+                                    f"is {short(self.attrs[name])}, not text (Slung writes a string)")
         self.complete = "status" in self.attrs and not self.path.endswith(".partial")
         self.status = self.attrs.get("status", "incomplete") if self.complete else "incomplete"
-        self.config_text = _text(self._file["config"][()])
+        with self._reading("dataset /config"):
+            self.config_text = _text(config[()])
+        if not isinstance(self.config_text, str):
+            raise NotASlungFile(f"'{self.path}' is not a Slung run file: /config is "
+                                f"{short(self.config_text)}, not TOML text")
         self._config = None
-        self._rows = {}
+        if tomllib is not None:
+            self._config = self._parse_config()
+
+    def _parse_config(self):
+        try:
+            return tomllib.loads(self.config_text)
+        except tomllib.TOMLDecodeError as e:
+            raise NotASlungFile(f"'{self.path}' is not a Slung run file: /config is not valid "
+                                f"TOML ({e})") from None
+
+    def _reading(self, what):
+        return reading(self.path, what)
+
+    def _node(self, name):
+        """The object at /name, or None when a link on its path does not exist.
+        (h5py reports a damaged object header as KeyError, and `in` says True
+        for it: links are looked up one by one, then the object is opened.)"""
+        node = self._file
+        with self._reading(f"/{name}"):
+            for part in filter(None, name.split("/")):
+                if not isinstance(node, h5py.Group) or not node.id.links.exists(part.encode()):
+                    return None
+                node = node[part]
+        return node
+
+    def _children(self, group):
+        """(name, object) of each member of `group`. (h5py's items() and values()
+        give None for a member whose header is damaged: each is opened here.)"""
+        name = group.name.strip("/")
+        with self._reading(f"group /{name}"):
+            keys = list(group.keys())
+        children = []
+        for key in keys:
+            with self._reading(f"/{name}/{key}".replace("//", "/")):
+                children.append((key, group[key]))
+        return children
 
     @property
     def config(self):
@@ -108,7 +165,7 @@ class Run:
             if tomllib is None:
                 raise RuntimeError("run.config needs Python >= 3.11 (tomllib); "
                                    "run.config_text has the TOML text")
-            self._config = tomllib.loads(self.config_text)
+            self._config = self._parse_config()
         return self._config
 
     def close(self):
@@ -121,7 +178,7 @@ class Run:
         self.close()
 
     def __contains__(self, path):
-        return path.strip("/") in self._file
+        return self._node(path.strip("/")) is not None
 
     def __repr__(self):
         return f"<slung.Run '{self.path}' status={self.status!r}>"
@@ -130,68 +187,84 @@ class Run:
     def groups(self):
         """Groups with a time axis `t`: "plant", "controller", … ("simbody/plant" … in a compare file)."""
         found = []
-        self._file.visititems(lambda name, obj: found.append(name[:-2])
-                              if name.endswith("/t") and isinstance(obj, h5py.Dataset) else None)
+        with self._reading("the list of groups"):
+            self._file.visititems(lambda name, obj: found.append(name[:-2])
+                                  if name.endswith("/t") and isinstance(obj, h5py.Dataset) else None)
         return sorted(found)
 
     def datasets(self, group):
         """Names of the datasets of `group` other than its time axis."""
-        g = self._group(group)
-        return [k for k, v in g.items() if isinstance(v, h5py.Dataset) and k != "t"]
+        return [k for k, v in self._children(self._group(group))
+                if isinstance(v, h5py.Dataset) and k != "t"]
 
     def _group(self, group):
         name = group.strip("/")
-        if name not in self._file or not isinstance(self._file[name], h5py.Group):
+        node = self._node(name)
+        if not isinstance(node, h5py.Group):
             raise KeyError(f"'{self.path}' has no group /{name}; groups with a time axis: "
                            f"{', '.join(self.groups)}")
-        return self._file[name]
+        return node
+
+    def _dataset(self, path):
+        name = path.strip("/")
+        node = self._node(name)
+        if not isinstance(node, h5py.Dataset):
+            raise KeyError(f"'{self.path}' has no dataset /{name}")
+        return node
 
     def rows(self, group):
         """Complete rows of `group`: the minimum length over its datasets."""
         name = group.strip("/")
         if name not in self._rows:
-            g = self._group(name)
-            lengths = [v.shape[0] for v in g.values() if isinstance(v, h5py.Dataset) and v.shape]
+            lengths = [v.shape[0] for _, v in self._children(self._group(name))
+                       if isinstance(v, h5py.Dataset) and v.shape]
             self._rows[name] = min(lengths) if lengths else 0
         return self._rows[name]
 
     @property
     def summary(self):
         """The run's `/summary` metrics (written when a sec5 or sec6-* run ends)."""
-        if "summary" not in self._file:
+        node = self._node("summary")
+        if node is None:
             raise KeyError(f"'{self.path}' has no /summary (written when a sec5 or sec6-* run "
                            f"ends; status: {self.status})")
+        if not isinstance(node, h5py.Group):
+            raise NotASlungFile(f"'{self.path}' is not a Slung run file: /summary is not a group "
+                                "(Slung writes a group of scalar metrics)")
         return self.metrics("summary")
 
     def metrics(self, group):
         """The scalar datasets of a group without a time axis, as `Metrics`."""
-        g = self._file[group.strip("/")] if group.strip("/") in self._file else None
+        name = group.strip("/")
+        g = self._node(name)
         if not isinstance(g, h5py.Group):
-            raise KeyError(f"'{self.path}' has no group /{group.strip('/')}")
+            raise KeyError(f"'{self.path}' has no group /{name}")
         values, units, description = {}, {}, {}
-        for key, dataset in g.items():
-            if not isinstance(dataset, h5py.Dataset) or dataset.shape != ():
-                continue
-            value = _text(dataset[()])
-            values[key] = value if isinstance(value, str) else float(value)
-            units[key] = _text(dataset.attrs.get("units", ""))
-            description[key] = _text(dataset.attrs.get("description", ""))
+        for key, dataset in self._children(g):
+            with self._reading(f"dataset /{name}/{key}".replace("//", "/")):
+                if not isinstance(dataset, h5py.Dataset) or dataset.shape != ():
+                    continue
+                value = _text(dataset[()])
+                values[key] = value if isinstance(value, str) else float(value)
+                units[key] = _text(dataset.attrs.get("units", ""))
+                description[key] = _text(dataset.attrs.get("description", ""))
         return Metrics(values, units, description)
 
     def __getitem__(self, path):
         name = path.strip("/")
-        node = self._file.get(name)
-        if isinstance(node, h5py.Group) and "t" not in node:
-            return self.metrics(name)
+        node = self._node(name)
         if isinstance(node, h5py.Group):
+            with self._reading(f"group /{name}"):
+                series = node.id.links.exists(b"t")
+            if not series:
+                return self.metrics(name)
             raise KeyError(f"'{self.path}': /{name} is a time-series group; read "
                            f"run['{name}/<dataset>'] or run.frame('{name}')")
-        if not isinstance(node, h5py.Dataset):
-            raise KeyError(f"'{self.path}' has no dataset /{name}")
-        dataset = node
-        values = dataset[()]
-        if isinstance(values, bytes):
-            return values.decode()
+        dataset = self._dataset(name)
+        with self._reading(f"dataset /{name}"):
+            values = dataset[()]
+            if isinstance(values, bytes):
+                return values.decode()
         parent = name.rpartition("/")[0]
         if dataset.shape and parent:
             values = values[: self.rows(parent)]
@@ -199,12 +272,20 @@ class Run:
 
     def units(self, path):
         """The `units` attribute of a dataset ("" when absent)."""
-        return _text(self._file[path.strip("/")].attrs.get("units", ""))
+        dataset = self._dataset(path)
+        with self._reading(f"the units of /{path.strip('/')}"):
+            return _text(dataset.attrs.get("units", ""))
 
     def time(self, group):
         """Time axis of `group`, s."""
-        self._group(group)
-        return self[f"{group.strip('/')}/t"]
+        name = group.strip("/")
+        self._group(name)
+        t = self[f"{name}/t"]
+        if isinstance(t, str) or t.ndim != 1 or t.dtype.kind not in "fiu":
+            what = "text" if isinstance(t, str) else f"{t.dtype} {t.shape}"
+            raise NotASlungFile(f"'{self.path}' is not a Slung run file: /{name}/t is {what}; "
+                                "a time axis is one column of numbers (s)")
+        return t
 
     def frame(self, group):
         """The group as a pandas DataFrame indexed by t (s): one column per
@@ -217,22 +298,25 @@ class Run:
         t = self.time(name)
         columns, units, frames, descriptions = {}, {}, {}, {}
         for key in self.datasets(name):
-            dataset = self._file[f"{name}/{key}"]
+            dataset = self._dataset(f"{name}/{key}")
             values = self[f"{name}/{key}"]
-            if values.ndim == 0 or values.shape[0] != t.shape[0]:
+            if isinstance(values, str) or values.ndim == 0 or values.shape[0] != t.shape[0]:
                 continue  # not a time series of this group's axis
+            with self._reading(f"the attributes of /{name}/{key}"):
+                attrs = [_text(dataset.attrs.get(a, "")) for a in ("units", "frame", "description")]
             flat = values.reshape(values.shape[0], -1)
             for k, column in enumerate(_component_names(key, values.shape)):
                 columns[column] = flat[:, k]
-                units[column] = _text(dataset.attrs.get("units", ""))
-                frames[column] = _text(dataset.attrs.get("frame", ""))
-                descriptions[column] = _text(dataset.attrs.get("description", ""))
-        df = pd.DataFrame(columns, index=pd.Index(t, name="t"))
+                units[column], frames[column], descriptions[column] = attrs
+        with self._reading(f"group /{name} as a table"):
+            df = pd.DataFrame(columns, index=pd.Index(t, name="t"))
         df.attrs.update({"units": units, "frame": frames, "description": descriptions,
                          "group": name, "path": self.path})
         return df
 
 
 def load(path):
-    """Opens a Slung run file (also a .partial or a `slung compare` file)."""
+    """Opens a Slung run file (also a .partial or a `slung compare` file).
+    Raises FileNotFoundError when `path` does not exist and NotASlungFile
+    (a ValueError) when it is not a readable Slung run file."""
     return Run(path)
