@@ -17,39 +17,38 @@ deviations (log scale), (c) the A settling-time changes.
 import os
 import sys
 
-import h5py
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
+import slung  # noqa: E402
+
 STEP_S = 10.0
 
 
 def load(path):
-    f = h5py.File(path, "r")
-    status = f.attrs["status"]
-    status = status.decode() if isinstance(status, bytes) else str(status)
-    return f["/plant/t"][()], f["/plant/payload_position"][()], status
+    with slung.load(path) as f:
+        return f.time("plant"), f["plant/payload_position"], f.status
 
 
 def divergence(path):
     """None for a finished run; else (first time a cable is slack, last time)."""
-    f = h5py.File(path, "r")
-    status = f.attrs["status"]
-    status = status.decode() if isinstance(status, bytes) else str(status)
-    if status == "ok":
-        return None
-    t = f["/plant/t"][()]
-    slack = np.where(np.min(f["/plant/cable_taut"][()], axis=1) < 0.5)[0]
+    with slung.load(path) as f:
+        if f.status == "ok":
+            return None
+        t = f.time("plant")
+        slack = np.where(np.min(f["plant/cable_taut"], axis=1) < 0.5)[0]
     return (float(t[slack[0]]) if slack.size else float("nan"), float(t[-1]))
 
 
 def xy_deviation(path):
     t, x, status = load(path)
     d = np.linalg.norm(x[:, :2], axis=1)
-    return t, d, float(np.max(d[t >= STEP_S])), status
+    after = d[t >= STEP_S]
+    return t, d, float(np.max(after)) if after.size else float("nan"), status
 
 
 def settling_time(path):
@@ -66,8 +65,14 @@ def main():
     if len(sys.argv) != 3:
         sys.exit(__doc__)
     run_dir, figure = sys.argv[1], sys.argv[2]
-    variants = [line.rstrip("\n").split("|", 1)
-                for line in open(os.path.join(run_dir, "variants.txt")) if line.strip()]
+    variants_path = os.path.join(run_dir, "variants.txt")
+    with open(variants_path) as f:
+        variants = [line.rstrip("\n").split("|", 1) for line in f if line.strip()]
+    bad = next((v for v in variants if len(v) != 2), None)
+    if bad is not None or "ideal" not in [v[0] for v in variants]:
+        problem = f"the line '{bad[0]}' is not 'name|setting'" if bad else "no variant is 'ideal'"
+        print(f"plot_ablation.py: error: '{variants_path}': {problem}", file=sys.stderr)
+        sys.exit(65)
     rows = []
     fig, ax = plt.subplots(1, 3, figsize=(16, 5))
     for name, setting in variants:
@@ -117,4 +122,4 @@ def main():
 
 
 if __name__ == "__main__":
-    main()
+    slung.exit_on_bad_input(main)

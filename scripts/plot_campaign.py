@@ -18,6 +18,7 @@ import argparse
 import collections
 import os
 import re
+import sys
 
 import h5py
 import matplotlib
@@ -25,6 +26,10 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
+import slung  # noqa: E402
+from slung._files import check_regular_file, reading  # noqa: E402
 
 FIXED = {"run", "status", "message", "seed"}
 # The metrics drawn against the keys (all metrics get a histogram).
@@ -42,17 +47,27 @@ def text_lines(ds):
 
 
 def load(path):
-    f = h5py.File(path, "r")
-    n = int(f.attrs["runs"])
+    """summary.h5's columns; a file that is not one raises NotASlungFile naming it."""
+    check_regular_file(path, "a campaign summary")  # before opening: a FIFO would block
+    try:
+        f = h5py.File(path, "r")
+    except OSError as e:
+        raise slung.NotASlungFile(f"'{path}' is not a campaign summary: it cannot be opened "
+                                  f"as HDF5 ({e})") from None
     numeric, texts, units = {}, {}, {}
-    for name in f:
-        ds = f[name]
-        if ds.dtype.kind == "f":
-            numeric[name] = ds[()]
-            u = ds.attrs.get("units", "")
-            units[name] = u.decode() if isinstance(u, bytes) else str(u)
-        else:
-            texts[name] = text_lines(ds)
+    with f, reading(path, "a column"):
+        n = int(f.attrs["runs"])
+        for name in f:
+            ds = f[name]
+            if ds.dtype.kind == "f":
+                numeric[name] = ds[()]
+                u = ds.attrs.get("units", "")
+                units[name] = u.decode() if isinstance(u, bytes) else str(u)
+            else:
+                texts[name] = text_lines(ds)
+    if len(texts.get("status", [])) != n or "message" not in texts:
+        raise slung.NotASlungFile(f"'{path}' is not a campaign summary: it has no text columns "
+                                  f"'status' (one line for each of its {n} runs) and 'message'")
     return n, numeric, texts, units
 
 
@@ -210,4 +225,4 @@ def main():
 
 
 if __name__ == "__main__":
-    main()
+    slung.exit_on_bad_input(main)

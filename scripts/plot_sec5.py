@@ -43,6 +43,10 @@ def main():
     path, outdir = sys.argv[1], sys.argv[2]
     os.makedirs(outdir, exist_ok=True)
     f = slung.load(path)
+    if f.attrs.get("experiment") != "sec5":
+        print(f"plot_sec5.py: error: '{path}' is a '{f.attrs.get('experiment')}' run; it draws "
+              "the file of `slung run sec5`", file=sys.stderr)
+        sys.exit(65)
     status = f.status
     if status != "ok":
         print(f"warning: {path} has status '{status}'", file=sys.stderr)
@@ -227,4 +231,4 @@ def main():
         print(f"{name}: {summary[name]:.4g}")
 
 if __name__ == "__main__":
-    main()
+    slung.exit_on_bad_input(main)

@@ -45,7 +45,11 @@ def summarize(f, name):
 
 def plot(path, outdir):
     f = slung.load(path)
-    name = f.attrs["experiment"]
+    name = f.attrs.get("experiment")
+    if not str(name).startswith("sec6-"):
+        print(f"plot_sec6.py: error: '{path}' is a '{name}' run; it draws the files of "
+              "`slung run sec6-*`", file=sys.stderr)
+        sys.exit(65)
     status = f.status
     if status != "ok":
         print(f"warning: {path} has status '{status}'", file=sys.stderr)
@@ -108,4 +112,4 @@ def main():
 
 
 if __name__ == "__main__":
-    main()
+    slung.exit_on_bad_input(main)

@@ -11,11 +11,18 @@
     summary = slung.load_campaign("campaign/")   # summary.csv as a DataFrame
     run7 = summary.slung.run(7)                  # opens campaign/runs/00007.h5
 
+Errors: a path that does not exist raises FileNotFoundError; a file that is
+not a readable Slung run or campaign (not HDF5, truncated, damaged, a
+directory or FIFO, a /config that is not TOML, a malformed summary.csv)
+raises slung.NotASlungFile (a ValueError) naming the path and the reason; a
+group, dataset or campaign run that does not exist raises KeyError.
+
 Pure Python on h5py and numpy; pandas is needed only for frame() and
 load_campaign().
 """
-from ._files import NotASlungFile
+from ._files import NotASlungFile, exit_on_bad_input
 from ._run import Metrics, Run, load
 from ._campaign import load_campaign, run_path
 
-__all__ = ["load", "load_campaign", "run_path", "Run", "Metrics", "NotASlungFile"]
+__all__ = ["load", "load_campaign", "run_path", "Run", "Metrics", "NotASlungFile",
+           "exit_on_bad_input"]

@@ -1,4 +1,5 @@
 """Campaign directories: DIR/spec.toml, DIR/runs/NNNNN.{toml,h5}, DIR/summary.csv."""
+import csv
 import os
 import stat
 
@@ -80,18 +81,37 @@ def _check_directory(directory):
         raise NotASlungFile(f"'{directory}' is not a campaign directory: it is {kind_text}")
 
 
+def _check_fields(summary):
+    """Every row has the header's number of fields. (pandas takes a row with
+    one field too many for an index, and pads a short row with NaN.)"""
+    with open(summary, newline="", encoding="utf-8") as f:
+        reader = csv.reader(f)
+        header = next(reader, None)
+        if not header:
+            raise NotASlungFile(f"'{summary}' is not a campaign summary: it has no header line")
+        for column in _COLUMNS:
+            if column not in header:
+                columns = ", ".join(header)
+                columns = columns if len(columns) <= 200 else columns[:197] + "..."
+                raise NotASlungFile(f"'{summary}' is not a campaign summary: it has no "
+                                    f"'{column}' column; its columns: {columns}")
+        for row in reader:
+            if row and len(row) != len(header):
+                raise NotASlungFile(f"'{summary}' is not a campaign summary: line "
+                                    f"{reader.line_num} has {len(row)} fields; its header has "
+                                    f"{len(header)}")
+
+
 def _read_summary(pd, summary):
     check_regular_file(summary, "a campaign summary")
     try:
+        _check_fields(summary)
         df = pd.read_csv(summary)
-    except Exception as e:  # noqa: BLE001 - pandas' ParserError, EmptyDataError, UnicodeDecodeError…
+    except NotASlungFile:
+        raise
+    except Exception as e:  # noqa: BLE001 - csv.Error, UnicodeDecodeError, pandas' ParserError…
         raise NotASlungFile(f"'{summary}' is not a campaign summary: it cannot be read as CSV "
                             f"({type(e).__name__}: {e})") from e
-    for column in _COLUMNS:
-        if column not in df.columns:
-            columns = short(", ".join(map(str, df.columns)), 200)
-            raise NotASlungFile(f"'{summary}' is not a campaign summary: it has no '{column}' "
-                                f"column; its columns: {columns}")
     runs = pd.to_numeric(df["run"], errors="coerce")
     bad = runs.isna() | (runs < 0) | (runs > 2**53) | (runs != runs.round())
     if bad.any():

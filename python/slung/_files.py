@@ -52,3 +52,22 @@ def reading(path, what):
     except Exception as e:  # noqa: BLE001 - see the docstring
         raise NotASlungFile(f"'{path}' is damaged or was not written by Slung: {what} cannot be "
                             f"read ({type(e).__name__}: {e})") from e
+
+
+def exit_on_bad_input(main):
+    """Runs a script's `main()`. A path that does not exist (exit 66), or a file
+    that is not what Slung writes (exit 65: NotASlungFile, a missing group or
+    dataset), ends it with one line naming it instead of a traceback, as the
+    `slung` commands exit."""
+    import sys
+
+    script = os.path.basename(sys.argv[0])
+    try:
+        main()
+    except FileNotFoundError as e:
+        print(f"{script}: error: {e}", file=sys.stderr)
+        sys.exit(66)
+    except (NotASlungFile, KeyError) as e:
+        print(f"{script}: error: {e.args[0] if isinstance(e, KeyError) and e.args else e}",
+              file=sys.stderr)
+        sys.exit(65)

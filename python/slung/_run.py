@@ -186,10 +186,14 @@ class Run:
     @property
     def groups(self):
         """Groups with a time axis `t`: "plant", "controller", … ("simbody/plant" … in a compare file)."""
-        found = []
-        with self._reading("the list of groups"):
-            self._file.visititems(lambda name, obj: found.append(name[:-2])
-                                  if name.endswith("/t") and isinstance(obj, h5py.Dataset) else None)
+        found, pending = [], [self._file]
+        while pending:  # a walk of our own, to name a damaged member (h5py's visit does not)
+            group = pending.pop()
+            for key, obj in self._children(group):
+                if isinstance(obj, h5py.Group):
+                    pending.append(obj)
+                elif key == "t" and isinstance(obj, h5py.Dataset) and group.name != "/":
+                    found.append(group.name.strip("/"))
         return sorted(found)
 
     def datasets(self, group):

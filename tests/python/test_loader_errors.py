@@ -58,7 +58,7 @@ def test_damaged_dataset_header_is_named(run_file):
             "plant/payload_position" in run
         with pytest.raises(slung.NotASlungFile, match=r"run.h5' is damaged"):
             run.frame("plant")
-        with pytest.raises(slung.NotASlungFile, match=r"the list of groups"):
+        with pytest.raises(slung.NotASlungFile, match=r"/plant/payload_position cannot be read"):
             run.groups
         with pytest.raises(slung.NotASlungFile, match=r"/plant/payload_position"):
             run["plant/cable_tension"]  # its group's complete rows cannot be counted
@@ -135,7 +135,7 @@ def test_real_run_damaged_in_the_middle(tmp_path):
         pytest.skip("SLUNG_BINARY is not set (ctest sets it)")
     path = tmp_path / "run.h5"
     subprocess.run([binary, "run", "sec6-position", "--set", "plant=kane", "--t-final", "2",
-                    "-o", str(path)], check=True, capture_output=True)
+                    "--out", str(path)], check=True, capture_output=True)
     with slung.load(path) as run:
         exercise(run)
         assert run.status == "ok"
