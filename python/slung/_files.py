@@ -1,7 +1,9 @@
 """Errors and the checks every reader makes before it opens a path."""
 import contextlib
+import mmap
 import os
 import stat
+import struct
 
 
 class NotASlungFile(ValueError):
@@ -31,6 +33,43 @@ def check_regular_file(path, what):
         raise NotASlungFile(f"'{path}' is not {what}: it cannot be examined ({e.strerror})") from e
     if not stat.S_ISREG(mode):
         raise NotASlungFile(f"'{path}' is not {what}: it is {kind(mode)}, not a regular file")
+
+
+def check_global_heaps(path):
+    """libhdf5 1.10 trusts the object sizes in a global heap collection (where
+    every variable-length string lives: each text attribute of a Slung file):
+    a damaged size makes the first string read copy past the collection (a
+    segmentation fault) or loop forever. Each collection is checked first."""
+    if os.path.getsize(path) < 16:
+        return
+    with open(path, "rb") as f, mmap.mmap(f.fileno(), 0, access=mmap.ACCESS_READ) as m:
+        at = m.find(b"GCOL")
+        while at != -1:
+            if m[at + 4:at + 8] == b"\x01\0\0\0":  # a version-1 header, not stray bytes
+                problem = _heap_problem(m, at)
+                if problem:
+                    raise NotASlungFile(f"'{path}' is damaged: the global heap collection at "
+                                        f"byte {at} {problem}")
+            at = m.find(b"GCOL", at + 1)
+
+
+def _heap_problem(m, at):
+    """What is wrong with the collection at `at` (8-byte lengths), or None. Its
+    objects must tile it: a 16-byte header (index, references, size), then the
+    size padded to 8 bytes; the free-space object (index 0) counts its header."""
+    if at + 16 > len(m):
+        return "is cut by the end of the file"
+    end = at + struct.unpack_from("<Q", m, at + 8)[0]
+    if end > len(m):
+        return "extends past the end of the file"
+    p = at + 16
+    while p + 16 <= end:
+        index, _, _, size = struct.unpack_from("<HHIQ", m, p)
+        need = size if index == 0 else 16 + (size + 7) // 8 * 8
+        if need > end - p or (index == 0 and need < 16):
+            return f"has an object (index {index}) of {size} bytes that does not fit in it"
+        p += need
+    return None
 
 
 def short(value, limit=60):

@@ -13,10 +13,13 @@ try:
 except ImportError:  # pragma: no cover
     tomllib = None
 
-from ._files import NotASlungFile, check_regular_file, reading, short  # noqa: E402
+from ._files import NotASlungFile, check_global_heaps, check_regular_file, reading, short  # noqa: E402
 
 # Root attributes Slung writes as text (slung_version always, the others when known).
 _TEXT_ATTRS = ("slung_version", "git_sha", "experiment", "status", "command_line")
+# A dataset may declare at most this many times its stored bytes, plus this many.
+_MAX_INFLATION = 1100
+_UNSTORED_BYTES = 256 << 20
 
 
 def _text(value):
@@ -88,7 +91,7 @@ class Run:
     """
 
     def __init__(self, path):
-        self.path = os.fspath(path)
+        self.path = os.fsdecode(path)
         check_regular_file(self.path, "a Slung run file")
         try:
             self._file = h5py.File(self.path, "r")
@@ -97,6 +100,7 @@ class Run:
                                 f"it cannot be opened as HDF5 ({e})") from None
         self._rows = {}
         try:
+            check_global_heaps(self.path)  # before the first string is read
             self._read_header()
         except BaseException:
             self._file.close()
@@ -139,24 +143,32 @@ class Run:
         (h5py reports a damaged object header as KeyError, and `in` says True
         for it: links are looked up one by one, then the object is opened.)"""
         node = self._file
-        with self._reading(f"/{name}"):
-            for part in filter(None, name.split("/")):
-                if not isinstance(node, h5py.Group) or not node.id.links.exists(part.encode()):
-                    return None
-                node = node[part]
+        for part in filter(None, name.split("/")):
+            with self._reading(f"/{name}"):
+                exists = isinstance(node, h5py.Group) and node.id.links.exists(part.encode())
+            if not exists:
+                return None
+            node = self._child(node, part)
         return node
+
+    def _child(self, group, key):
+        """Opens the member `key` of `group`: a hard link, as Slung writes only
+        those (a soft or external link could lead anywhere, a FIFO included)."""
+        where = f"{group.name.rstrip('/')}/{key}"
+        with self._reading(where):
+            link = group.id.links.get_info(key.encode()).type
+        if link != h5py.h5l.TYPE_HARD:
+            raise NotASlungFile(f"'{self.path}' is not a Slung run file: {where} is a soft or "
+                                "external link (Slung writes none)")
+        with self._reading(where):
+            return group[key]
 
     def _children(self, group):
         """(name, object) of each member of `group`. (h5py's items() and values()
         give None for a member whose header is damaged: each is opened here.)"""
-        name = group.name.strip("/")
-        with self._reading(f"group /{name}"):
+        with self._reading(f"group {group.name}"):
             keys = list(group.keys())
-        children = []
-        for key in keys:
-            with self._reading(f"/{name}/{key}".replace("//", "/")):
-                children.append((key, group[key]))
-        return children
+        return [(key, self._child(group, key)) for key in keys]
 
     @property
     def config(self):
@@ -265,6 +277,7 @@ class Run:
             raise KeyError(f"'{self.path}': /{name} is a time-series group; read "
                            f"run['{name}/<dataset>'] or run.frame('{name}')")
         dataset = self._dataset(name)
+        self._check_size(dataset)
         with self._reading(f"dataset /{name}"):
             values = dataset[()]
             if isinstance(values, bytes):
@@ -273,6 +286,17 @@ class Run:
         if dataset.shape and parent:
             values = values[: self.rows(parent)]
         return np.asarray(values)
+
+    def _check_size(self, dataset):
+        """A dataset's shape is only declared: a tiny file can claim terabytes,
+        which reading would allocate. Deflate inflates by at most 1032:1, and
+        chunks not yet written (a .partial) read as zeros: past that, refused."""
+        with self._reading(f"dataset {dataset.name}"):
+            declared, stored = dataset.size * dataset.dtype.itemsize, dataset.id.get_storage_size()
+        if declared > _MAX_INFLATION * stored + _UNSTORED_BYTES:
+            raise NotASlungFile(f"'{self.path}' is damaged or was not written by Slung: dataset "
+                                f"{dataset.name} declares {dataset.shape} {dataset.dtype} "
+                                f"({declared} bytes) but stores {stored} bytes")
 
     def units(self, path):
         """The `units` attribute of a dataset ("" when absent)."""

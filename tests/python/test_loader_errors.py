@@ -232,3 +232,56 @@ def test_crafted_time_axes_and_units(tmp_path):
             run.frame("plant")
         with pytest.raises(KeyError, match=r"has no dataset /plant/nothing"):
             run.units("plant/nothing")
+
+
+def test_declared_size_beyond_the_stored_bytes(tmp_path):
+    # 400 GB declared in a file of a few KiB: refused before numpy allocates it.
+    path = write_run(tmp_path / "run.h5")
+    with h5py.File(path, "a") as f:
+        f.create_dataset("plant/huge", shape=(2**34, 3), chunks=(1024, 3), dtype="f8")
+        f.create_dataset("estimator/t", shape=(2**36,), dtype="f8")  # contiguous, unallocated
+    assert os.path.getsize(path) < 1 << 20
+    with slung.load(path) as run:
+        with pytest.raises(slung.NotASlungFile, match=r"dataset /plant/huge declares "
+                                                      r"\(17179869184, 3\) float64 .* but stores 0 bytes"):
+            run["plant/huge"]
+        with pytest.raises(slung.NotASlungFile, match=r"dataset /estimator/t declares"):
+            run.time("estimator")
+        assert run["plant/payload_position"].shape == (ROWS, 3)  # rows() reads only shapes
+
+
+def test_soft_and_external_links_are_refused(tmp_path):
+    # An external link could open any file, a FIFO included (which would block).
+    path = write_run(tmp_path / "run.h5")
+    os.mkfifo(tmp_path / "fifo")
+    with h5py.File(path, "a") as f:
+        f["plant/alias"] = h5py.SoftLink("/plant/t")
+        f["elsewhere"] = h5py.ExternalLink(str(tmp_path / "fifo"), "/")
+    with slung.load(path) as run:
+        with pytest.raises(slung.NotASlungFile, match=r"/plant/alias is a soft or external link"):
+            run.frame("plant")
+        with pytest.raises(slung.NotASlungFile, match=r"/elsewhere is a soft or external link"):
+            run["elsewhere/t"]
+        with pytest.raises(slung.NotASlungFile, match=r"is a soft or external link"):
+            run.groups
+        assert run["controller/position_error"].shape == (ROWS, 3)
+
+
+@pytest.mark.parametrize("size", [2**40, 0])
+def test_damaged_global_heap_is_refused_before_hdf5_reads_it(run_file, size):
+    # libhdf5 1.10 copies a heap object of any size it reads (a segmentation
+    # fault), and loops forever on an empty free-space object: refused first.
+    data = open(run_file, "rb").read()
+    heap = data.find(b"GCOL\x01\0\0\0")
+    assert heap > 0
+    first = heap + 16  # the first object's header: index, references, reserved, size
+    overwrite(run_file, first, (b"\x01\0" if size else b"\0\0") + b"\x01\0\0\0\0\0"
+              + size.to_bytes(8, "little"))
+    refused(run_file, rf"is damaged: the global heap collection at byte {heap} has an object "
+                      rf"\(index {1 if size else 0}\) of {size} bytes that does not fit in it")
+
+
+def test_global_heap_larger_than_the_file(run_file):
+    heap = open(run_file, "rb").read().find(b"GCOL\x01\0\0\0")
+    overwrite(run_file, heap + 8, (2**40).to_bytes(8, "little"))  # the collection's size
+    refused(run_file, rf"the global heap collection at byte {heap} extends past the end")
