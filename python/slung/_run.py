@@ -119,6 +119,7 @@ class Run:
                                     f"is {short(self.attrs[name])}, not text (Slung writes a string)")
         self.complete = "status" in self.attrs and not self.path.endswith(".partial")
         self.status = self.attrs.get("status", "incomplete") if self.complete else "incomplete"
+        self._check_size(config)
         with self._reading("dataset /config"):
             self.config_text = _text(config[()])
         if not isinstance(self.config_text, str):

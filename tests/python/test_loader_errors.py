@@ -139,8 +139,7 @@ def test_real_run_damaged_in_the_middle(tmp_path):
     with slung.load(path) as run:
         exercise(run)
         assert run.status == "ok"
-        header = h5py.h5o.get_info(run._file["plant/payload_position"].id).addr
-    overwrite(path, header, b"\xff" * 32)
+    overwrite(path, object_address(path, "plant/payload_position"), b"\xff" * 32)
     with slung.load(path) as run:
         with pytest.raises(slung.NotASlungFile, match=r"/plant/payload_position cannot be read"):
             run["plant/payload_position"]
@@ -241,6 +240,10 @@ def test_declared_size_beyond_the_stored_bytes(tmp_path):
         f.create_dataset("plant/huge", shape=(2**34, 3), chunks=(1024, 3), dtype="f8")
         f.create_dataset("estimator/t", shape=(2**36,), dtype="f8")  # contiguous, unallocated
     assert os.path.getsize(path) < 1 << 20
+    config = write_run(tmp_path / "config.h5", config=None)
+    with h5py.File(config, "a") as f:
+        f.create_dataset("config", shape=(2**36,), dtype="u1")
+    refused(config, r"dataset /config declares \(68719476736,\) uint8")
     with slung.load(path) as run:
         with pytest.raises(slung.NotASlungFile, match=r"dataset /plant/huge declares "
                                                       r"\(17179869184, 3\) float64 .* but stores 0 bytes"):
