@@ -123,7 +123,11 @@ def grid(n):
 
 
 def histogram_grid(values, names, units, color, bins, title, path):
-    """One histogram per name (finite values only) on a grid, saved to path."""
+    """One histogram per name (finite values only) on a grid, saved to path
+    (none without names: an experiment that writes no metrics)."""
+    if not names:
+        print(f"no metrics: {os.path.basename(path)} not drawn")
+        return
     r, c = grid(len(names))
     fig, axs = plt.subplots(r, c, figsize=(3.2 * c, 2.4 * r), squeeze=False)
     for ax, m in zip(axs.flat, names):

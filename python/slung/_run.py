@@ -333,7 +333,7 @@ class Run:
                 continue  # not a time series of this group's axis
             with self._reading(f"the attributes of /{name}/{key}"):
                 attrs = [_text(dataset.attrs.get(a, "")) for a in ("units", "frame", "description")]
-            flat = values.reshape(values.shape[0], -1)
+            flat = values.reshape(values.shape[0], int(np.prod(values.shape[1:])))  # also 0 rows
             for k, column in enumerate(_component_names(key, values.shape)):
                 columns[column] = flat[:, k]
                 units[column], frames[column], descriptions[column] = attrs

@@ -5,6 +5,8 @@ import os
 import subprocess
 import sys
 
+import h5py
+import numpy as np
 import pytest
 
 import slung
@@ -161,3 +163,19 @@ def test_plot_campaign_refuses_bad_summary(tmp_path):
     assert_clean_refusal(script("plot_campaign.py", directory), "summary.h5' does not exist")
     (directory / "summary.h5").write_text("not hdf5\n")
     assert_clean_refusal(script("plot_campaign.py", directory), "summary.h5", "HDF5")
+
+
+def test_plot_campaign_without_metrics(tmp_path):
+    # A hover campaign's summary.h5 has no metric columns: nothing to draw, no crash.
+    directory = campaign(tmp_path)
+    with h5py.File(directory / "summary.h5", "w") as f:
+        f.attrs["runs"] = np.int64(2)
+        f["status"], f["message"], f["seed"] = "ok\nok\n", "\n\n", np.array([1.0, 2.0])
+    result = script("plot_campaign.py", directory, "--out", tmp_path / "figures")
+    assert result.returncode == 0, result.stderr
+    assert "no metrics: histograms.png not drawn" in result.stdout
+    (directory / "summary.h5").unlink()
+    with h5py.File(directory / "summary.h5", "w") as f:
+        f.attrs["runs"] = np.int64(3)
+        f["status"], f["message"] = "ok\nok\n", "\n\n"
+    assert_clean_refusal(script("plot_campaign.py", directory), "no text columns 'status'")

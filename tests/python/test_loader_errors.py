@@ -288,3 +288,14 @@ def test_global_heap_larger_than_the_file(run_file):
     heap = open(run_file, "rb").read().find(b"GCOL\x01\0\0\0")
     overwrite(run_file, heap + 8, (2**40).to_bytes(8, "little"))  # the collection's size
     refused(run_file, rf"the global heap collection at byte {heap} extends past the end")
+
+
+def test_group_with_no_rows_gives_an_empty_frame(tmp_path):
+    # As Slung's /diag/* event groups are in a run where nothing happened.
+    path = write_run(tmp_path / "run.h5")
+    with h5py.File(path, "a") as f:
+        f.create_dataset("diag/negative_tension/t", shape=(0,), maxshape=(None,), dtype="f8")
+        f.create_dataset("diag/negative_tension/value", shape=(0, 3), maxshape=(None, 3), dtype="f8")
+    with slung.load(path) as run:
+        df = run.frame("diag/negative_tension")
+        assert df.shape == (0, 3) and list(df.columns) == ["value_x", "value_y", "value_z"]
