@@ -40,17 +40,25 @@ def check_global_heaps(path):
     every variable-length string lives: each text attribute of a Slung file):
     a damaged size makes the first string read copy past the collection (a
     segmentation fault) or loop forever. Each collection is checked first."""
-    if os.path.getsize(path) < 16:
-        return
-    with open(path, "rb") as f, mmap.mmap(f.fileno(), 0, access=mmap.ACCESS_READ) as m:
-        at = m.find(b"GCOL")
+    with open(path, "rb") as f:
+        if os.fstat(f.fileno()).st_size < 16:
+            return
+        try:
+            data = mmap.mmap(f.fileno(), 0, access=mmap.ACCESS_READ)
+        except (OSError, ValueError):  # a file system without mmap, or a file that shrank
+            data = f.read()
+    try:
+        at = data.find(b"GCOL")
         while at != -1:
-            if m[at + 4:at + 8] == b"\x01\0\0\0":  # a version-1 header, not stray bytes
-                problem = _heap_problem(m, at)
+            if data[at + 4:at + 8] == b"\x01\0\0\0":  # a version-1 header, not stray bytes
+                problem = _heap_problem(data, at)
                 if problem:
                     raise NotASlungFile(f"'{path}' is damaged: the global heap collection at "
                                         f"byte {at} {problem}")
-            at = m.find(b"GCOL", at + 1)
+            at = data.find(b"GCOL", at + 1)
+    finally:
+        if isinstance(data, mmap.mmap):
+            data.close()
 
 
 def _heap_problem(m, at):
