@@ -199,12 +199,16 @@ class Run:
     @property
     def groups(self):
         """Groups with a time axis `t`: "plant", "controller", … ("simbody/plant" … in a compare file)."""
-        found, pending = [], [self._file]
+        found, pending, seen = [], [self._file], set()
         while pending:  # a walk of our own, to name a damaged member (h5py's visit does not)
             group = pending.pop()
             for key, obj in self._children(group):
                 if isinstance(obj, h5py.Group):
-                    pending.append(obj)
+                    with self._reading(f"group {obj.name}"):
+                        address = h5py.h5o.get_info(obj.id).addr
+                    if address not in seen:  # a group hard-linked into itself is walked once
+                        seen.add(address)
+                        pending.append(obj)
                 elif key == "t" and isinstance(obj, h5py.Dataset) and group.name != "/":
                     found.append(group.name.strip("/"))
         return sorted(found)

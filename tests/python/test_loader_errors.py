@@ -299,3 +299,11 @@ def test_group_with_no_rows_gives_an_empty_frame(tmp_path):
     with slung.load(path) as run:
         df = run.frame("diag/negative_tension")
         assert df.shape == (0, 3) and list(df.columns) == ["value_x", "value_y", "value_z"]
+
+
+def test_group_linked_into_itself_is_walked_once(tmp_path):
+    path = write_run(tmp_path / "run.h5")
+    with h5py.File(path, "a") as f:
+        f["plant/again"] = f["plant"]  # a second hard link: a cycle
+    with slung.load(path) as run:
+        assert run.groups == ["controller", "plant"]
