@@ -37,8 +37,7 @@ def test_crafted_campaign_reads(tmp_path):
     assert list(df["run"]) == [0, 1, 2] and str(df["run"].dtype) == "int64"
     with df.slung.run(2) as run:
         assert run.summary["max_path_error_arc_m"] == 0.25
-    assert [n for n, _ in [(n, r.close()) for n, r in
-                           ((0, df.slung.run(0)), (2, df.slung.run(2)))]] == [0, 2]
+    assert df.slung.path(0).endswith(os.path.join("runs", "00000.h5"))
 
 
 @pytest.mark.parametrize("csv, pattern", [
