@@ -15,6 +15,7 @@ add_library(slung_experiments
   cli/experiment_registry.cc
   cli/run_context.cc
   cli/stop_signals.cc
+  cli/test_hold.cc
   cli/plant_comparison.cc
   cli/check_gains_command.cc
   cli/inspect_command.cc

@@ -62,6 +62,7 @@ int RunContext::Simulate(Simulator* simulator, double t_final_s) {
   }
   if (file_) file_->Flush();  // the skeleton: a readable file before the first step
   ApplyFlushIntervalFromEnvironment();
+  hold_ = TestHold::FromEnvironment();
   pending_status_.clear();
   simulator->set_stop_flag(options_.stop_flag);
   InstallMonitor(simulator, t_final_s);
@@ -92,6 +93,10 @@ void RunContext::InstallMonitor(Simulator* simulator, double t_final_s) {
     ReportProgress(context.get_time(), t_final_s);
     try {
       if (file_) file_->MaybeFlush();
+      hold_.MaybeHold(context.get_time(), file_ ? file_->path() : std::string(), options_.stop_flag,
+                      options_.progress, [this] {
+                        if (file_) file_->Flush();
+                      });
     } catch (const Hdf5Error& e) {
       pending_status_ = std::string("failed: I/O error: ") + e.what();
       pending_code_ = exit_code::kIoError;

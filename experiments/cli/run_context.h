@@ -10,6 +10,7 @@
 
 #include "hdf5_file.h"
 #include "simulator.h"
+#include "test_hold.h"
 
 namespace slung::experiments {
 
@@ -82,6 +83,7 @@ class RunContext {
   Options options_;
   std::string status_ = "ok";
   std::vector<Simulator::Monitor> monitors_;
+  TestHold hold_;  ///< off unless SLUNG_TEST_HOLD is set (test_hold.h)
   std::string pending_status_;  ///< set by a check that stopped the run.
   int pending_code_ = 0;
   std::chrono::steady_clock::time_point start_;

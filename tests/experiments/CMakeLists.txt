@@ -100,12 +100,16 @@ add_dependencies(campaign_slurm_test slung)
 gtest_discover_tests(campaign_slurm_test PROPERTIES LABELS integration)
 # Faults: special files, write failures, signals, runaway runs, size, hostile
 # TOML, concurrent writers, late errors (each test runs many `slung` children).
-add_executable(fault_test fault_test.cc)
-target_include_directories(fault_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/framework)
-target_link_libraries(fault_test PRIVATE slung_experiments GTest::gtest_main)
-target_compile_definitions(fault_test PRIVATE SLUNG_EXECUTABLE="$<TARGET_FILE:slung>")
-add_dependencies(fault_test slung)
-gtest_discover_tests(fault_test PROPERTIES LABELS integration)
+# Signals and concurrent writers (fault_signal_test) hold each run at a known
+# point (SLUNG_TEST_HOLD, experiments/cli/test_hold.h).
+foreach(t fault_test fault_signal_test)
+  add_executable(${t} ${t}.cc)
+  target_include_directories(${t} PRIVATE ${PROJECT_SOURCE_DIR}/tests/framework)
+  target_link_libraries(${t} PRIVATE slung_experiments GTest::gtest_main)
+  target_compile_definitions(${t} PRIVATE SLUNG_EXECUTABLE="$<TARGET_FILE:slung>")
+  add_dependencies(${t} slung)
+  gtest_discover_tests(${t} PROPERTIES LABELS integration)
+endforeach()
 
 # The config schema: one field list per struct gives defaults, reader and keys.
 add_executable(config_schema_test config_schema_test.cc)

@@ -28,7 +28,19 @@ namespace {
 
 namespace fs = std::filesystem;
 using slung::testing::RunCommand;
+using slung::testing::HolderOutput;
+using slung::testing::kHoldSawStop;
 using slung::testing::TempDir;
+using slung::testing::WaitChild;
+using slung::testing::WaitForHold;
+using slung::testing::WaitForLog;
+using slung::testing::WaitUntil;
+
+int CountOk(const std::string& dir, int runs) {
+  int ok = 0;
+  for (int run = 0; run < runs; ++run) ok += RunStatusText(dir, run) == "ok" ? 1 : 0;
+  return ok;
+}
 
 TEST(CampaignRunTest, LocalRunWritesLayoutAndSummary) {
   TempDir dir("campaign_local");
@@ -162,10 +174,15 @@ TEST(CampaignRunTest, DivergedAndWallLimitRunsAreNamedInTheSummary) {
   EXPECT_NE(rows[1].find("monitors.max_payload_speed_mps"), std::string::npos) << rows[1];
   EXPECT_EQ(rows[2].rfind("1,ok,,", 0), 0u) << rows[2];
 
-  const std::string slow = dir.File("slow.toml");
+  const std::string slow = dir.File("slow.toml"), hold = dir.File("hold");
   std::ofstream(slow) << "experiment = \"sec5\"\nruns = 1\nseed = 1\n[base]\nplant = \"kane\"\nt_final_s = 100.0\n";
-  out = Campaign({"run", slow, "--out", dir.File("w"), "--time-limit", "0.002"}, &code);
-  ASSERT_EQ(code, 0) << out;
+  const pid_t driver =
+      SpawnCampaign({"run", slow, "--out", dir.File("w"), "--time-limit", "0.002"}, dir.File("w.log"), "1:" + hold);
+  ASSERT_TRUE(WaitForHold(hold, driver)) << ReadText(dir.File("w.log"));
+  // Held past its 0.12 s wall limit, the run ends at the hold, however fast it is.
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  fs::remove(hold);
+  ASSERT_EQ(WaitChild(driver), 0) << ReadText(dir.File("w.log"));
   rows = Lines(dir.File("w/summary.csv"));
   ASSERT_EQ(rows.size(), 2u);
   EXPECT_EQ(rows[1].rfind("0,failed,failed: WALL_LIMIT,", 0), 0u) << rows[1];
@@ -191,19 +208,22 @@ TEST(CampaignRunTest, ParallelEngineMatchesLocal) {
 void InterruptAndResume(int signal, const std::string& tag, const std::vector<std::string>& engine_args = {}) {
   TempDir dir(tag);
   const std::string spec = WriteSpec(dir.File("spec.toml"), 12, 15.0);
-  const std::string c = dir.File("c");
+  const std::string c = dir.File("c"), hold = dir.File("hold"), log = dir.File("driver.log");
   std::vector<std::string> args = {"run", spec, "--out", c, "-j", "2"};
   args.insert(args.end(), engine_args.begin(), engine_args.end());
-  const pid_t driver = SpawnCampaign(args, dir.File("driver.log"));
-  ASSERT_TRUE(WaitForFile(RunPath(c, 1, ".h5"))) << ReadText(dir.File("driver.log"));
+  // One run holds at t = 1 s (the others pass the hold by) until a run has finished.
+  const pid_t driver = SpawnCampaign(args, log, "1:" + hold);
+  ASSERT_TRUE(WaitForHold(hold, driver)) << ReadText(log);
+  ASSERT_TRUE(WaitUntil([&] { return CountOk(c, 12) > 0; }, driver)) << ReadText(log);
+  const std::string held_log = HolderOutput(hold).substr(0, HolderOutput(hold).size() - 3) + ".log";
   ASSERT_EQ(kill(driver, signal), 0);
-  int status = 0;
-  ASSERT_EQ(waitpid(driver, &status, 0), driver);
   if (signal == SIGINT) {
-    ASSERT_TRUE(WIFEXITED(status)) << ReadText(dir.File("driver.log"));
-    EXPECT_EQ(WEXITSTATUS(status), 130) << ReadText(dir.File("driver.log"));
+    ASSERT_TRUE(WaitForLog(held_log, kHoldSawStop, driver)) << ReadText(held_log);  // forwarded
+    fs::remove(hold);
+    EXPECT_EQ(WaitChild(driver), 130) << ReadText(log);
   } else {
-    ASSERT_TRUE(WIFSIGNALED(status));
+    EXPECT_EQ(WaitChild(driver), 128 + SIGKILL);  // its children have been sent SIGTERM
+    fs::remove(hold);
   }
   // The children stop too (SIGINT forwarded, or SIGTERM on the driver's death).
   ASSERT_TRUE(WaitUntilNoPartial(c, 12)) << "children still running";
@@ -212,7 +232,7 @@ void InterruptAndResume(int signal, const std::string& tag, const std::vector<st
     if (RunStatusText(c, run) == "ok") finished[run] = StampOf(RunPath(c, run, ".h5"));
   }
   ASSERT_GE(finished.size(), 1u);
-  ASSERT_LT(finished.size(), 12u) << "the interrupt came too late to test resuming";
+  ASSERT_LT(finished.size(), 12u);
   int code = 0;
   const std::string out = Campaign({"run", spec, "--out", c, "-j", "2"}, &code);
   ASSERT_EQ(code, 0) << out;

@@ -18,6 +18,7 @@
 
 #include <gtest/gtest.h>
 
+#include "child_test_util.h"
 #include "hdf5_reader.h"
 #include "hdf5_test_util.h"
 
@@ -51,21 +52,13 @@ inline std::string Campaign(const std::vector<std::string>& args, int* code) {
   return slung::testing::RunCommand(command, code);
 }
 
-inline pid_t SpawnCampaign(const std::vector<std::string>& args, const std::string& log) {
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    ::dup2(fd, 1);
-    ::dup2(fd, 2);
-    std::vector<std::string> all = {SLUNG_BINARY, "campaign"};
-    all.insert(all.end(), args.begin(), args.end());
-    std::vector<char*> argv;
-    for (auto& a : all) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    ::execv(argv[0], argv.data());
-    ::_exit(127);
-  }
-  return pid;
+/// `slung campaign ARGS` as a child (output to `log`); with `hold` ("T:PATH")
+/// one run at a time holds at simulated time T (experiments/cli/test_hold.h).
+inline pid_t SpawnCampaign(const std::vector<std::string>& args, const std::string& log,
+                           const std::string& hold = "") {
+  std::vector<std::string> all = {"campaign"};
+  all.insert(all.end(), args.begin(), args.end());
+  return slung::testing::SpawnChild(SLUNG_BINARY, all, log, hold);
 }
 
 inline std::string RunPath(const std::string& dir, int run, const std::string& ext) {

@@ -1,26 +1,20 @@
 // Fault tests of the `slung` executable: one table per fault class. Each row
 // checks the exit code, the message and the files left afterwards: a final
 // file that opens with the right status, or none, and never a corrupt one.
+// Signals and concurrent writers are in fault_signal_test.cc.
 #include <cerrno>
-#include <csignal>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <random>
 #include <string>
-#include <thread>
 #include <vector>
 
-#include <fcntl.h>
 #include <sys/mount.h>
 #include <sys/stat.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <gtest/gtest.h>
 
-#include "hdf5_reader.h"
-#include "hdf5_test_util.h"
+#include "fault_test_util.h"
 #include "run_context.h"
 
 namespace slung::experiments {
@@ -29,73 +23,7 @@ namespace {
 namespace fs = std::filesystem;
 using slung::testing::RunCommand;
 using slung::testing::TempDir;
-
-const std::string kSlung = SLUNG_EXECUTABLE;
-const std::vector<std::string> kKane = {"--set", "plant=kane"};
-
-std::string Quote(const std::string& arg) {
-  std::string q = "'";
-  for (char c : arg) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-std::string Command(const std::vector<std::string>& args) {
-  std::string command = kSlung;
-  for (const auto& a : args) command += " " + Quote(a);
-  return command;
-}
-
-std::string Slung(const std::vector<std::string>& args, int* code) { return RunCommand(Command(args), code); }
-
-std::vector<std::string> Cat(std::vector<std::string> a, const std::vector<std::string>& b) {
-  a.insert(a.end(), b.begin(), b.end());
-  return a;
-}
-
-bool Contains(const std::string& text, const std::string& fragment) {
-  return text.find(fragment) != std::string::npos;
-}
-
-// The status of a file that must open, or "<unreadable: …>".
-std::string StatusOf(const std::string& path) {
-  try {
-    Hdf5Reader reader(path);
-    return reader.Attribute("/", "status").value_or("<none>");
-  } catch (const std::exception& e) {
-    return std::string("<unreadable: ") + e.what() + ">";
-  }
-}
-
-pid_t Spawn(const std::vector<std::string>& args, const std::string& log) {
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    ::dup2(fd, 1);
-    ::dup2(fd, 2);
-    std::vector<char*> argv{const_cast<char*>(kSlung.c_str())};
-    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    ::execv(kSlung.c_str(), argv.data());
-    ::_exit(127);
-  }
-  return pid;
-}
-
-int Wait(pid_t pid) {
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-}
-
-bool WaitForFile(const std::string& path) {
-  for (int i = 0; i < 2000 && !fs::exists(path); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  return fs::exists(path);
-}
-
-std::string ReadFile(const std::string& path) {
-  std::ifstream in(path);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
+using namespace slung::experiments::fault;
 
 // 1. --force never turns a special file into a regular one; refused before running.
 TEST(FaultTest, SpecialFilesAreNeverReplaced) {
@@ -168,81 +96,10 @@ TEST(FaultTest, FullFileSystemGivesIoErrorAndReadableFile) {
   ::umount2(mount_point.c_str(), MNT_DETACH);
 }
 
-// 4. Seeded random signals at set-up, mid-run and closing, single and double:
-// every outcome is a final file with a status, or no file at all.
-TEST(FaultTest, RandomSignalsLeaveAFileWithStatusOrNothing) {
-  TempDir dir("fault_signals");
-  std::mt19937 rng(20261216);
-  const int signals[] = {SIGTERM, SIGINT, SIGHUP};
-  int interrupted = 0, finished = 0, none = 0;
-  for (int trial = 0; trial < 54; ++trial) {
-    const std::string out = dir.File("s" + std::to_string(trial) + ".h5");
-    const int sig = signals[trial % 3];
-    const bool twice = (trial / 3) % 2 == 1;
-    // Trials 0-17: 0-40 ms after the start, in set-up. The others: 0-400 ms after
-    // the .partial appears, mid-run or closing (the run takes ~0.3 s), so a slow,
-    // loaded machine shifts the start but not which phase the signal hits.
-    const bool setup = trial < 18;
-    const int delay_ms = std::uniform_int_distribution<int>(0, setup ? 40 : 400)(rng);
-    const pid_t pid = Spawn({"run", "hover-perturbed", "--out", out, "--t-final", "12", "--set", "plant=kane"},
-                            out + ".log");
-    if (!setup) WaitForFile(out + ".partial");
-    std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
-    ::kill(pid, sig);
-    if (twice) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(std::uniform_int_distribution<int>(0, 30)(rng)));
-      ::kill(pid, sig);
-    }
-    const int code = Wait(pid);
-    const std::string log = ReadFile(out + ".log");
-    SCOPED_TRACE("trial " + std::to_string(trial) + " signal " + std::to_string(sig) +
-                 (twice ? " twice" : " once") + " after " + std::to_string(delay_ms) + " ms\n" + log);
-    EXPECT_FALSE(fs::exists(out + ".partial"));
-    if (!fs::exists(out)) {
-      EXPECT_EQ(code, 128 + sig);
-      ++none;
-      continue;
-    }
-    const std::string status = StatusOf(out);
-    if (status == "interrupted") {
-      EXPECT_EQ(code, 128 + sig);
-      ++interrupted;
-    } else {
-      EXPECT_EQ(status, "ok");
-      EXPECT_EQ(code, 0);
-      ++finished;
-    }
-  }
-  // The seed covers every outcome.
-  EXPECT_GT(interrupted, 0);
-  EXPECT_GT(none + finished, 0);
-}
-
-// A third signal escalates to an immediate exit; the skeleton keeps the .partial readable.
-TEST(FaultTest, ThirdSignalExitsAndLeavesReadablePartial) {
-  TempDir dir("fault_third");
-  const std::string out = dir.File("t.h5");
-  const pid_t pid = Spawn(Cat({"run", "hover-perturbed", "--out", out, "--t-final", "200"}, kKane), out + ".log");
-  ASSERT_TRUE(WaitForFile(out + ".partial"));
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
-  for (int i = 0; i < 3; ++i) {
-    ::kill(pid, SIGTERM);
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
-  }
-  const int code = Wait(pid);
-  const std::string log = ReadFile(out + ".log");
-  if (fs::exists(out)) GTEST_SKIP() << "the run closed before the third signal";
-  EXPECT_EQ(code, 143) << log;
-  EXPECT_TRUE(Contains(log, "repeated stop signal: exiting now")) << log;
-  Hdf5Reader reader(out + ".partial");
-  EXPECT_TRUE(reader.IsDataset("/config"));
-  EXPECT_TRUE(reader.IsDataset("/plant/payload_position"));
-}
-
 // 5. Sanity monitors and the wall limit end runaway runs with a named status.
 TEST(FaultTest, MonitorsEndRunawayRuns) {
   TempDir dir("fault_monitors");
-  struct Row { std::vector<std::string> args; std::string status; };
+  struct Row { std::vector<std::string> args; std::string status; int held_ms = 0; };
   const std::vector<Row> rows = {
       {{"--set", "monitors.tension_weight_multiple=0.01"}, "failed: DIVERGED: cable 1 tension"},
       {{"--set", "monitors.max_payload_speed_mps=0.01"}, "failed: DIVERGED: payload speed"},
@@ -252,7 +109,7 @@ TEST(FaultTest, MonitorsEndRunawayRuns) {
        "failed: DIVERGED: stall: the mean step"},
       {{"--set", "monitors.min_realtime_factor=1e9", "--set", "monitors.realtime_window_s=0.1", "--t-final", "200"},
        "failed: DIVERGED: stall: "},
-      {{"--max-wall-s", "0.2", "--t-final", "200"}, "failed: WALL_LIMIT"},
+      {{"--max-wall-s", "0.2", "--t-final", "200"}, "failed: WALL_LIMIT", 300},
       {{"--set", "plant=simbody", "--set",
         "quadrotor=[{initial_cable_tip_m=[0.9, 0], initial_cable_tip_velocity_mps=[6, 0]}, {}, {}]"},
        "failed: DIVERGED: cable 1 has been below the horizontal"},
@@ -261,7 +118,8 @@ TEST(FaultTest, MonitorsEndRunawayRuns) {
   for (const Row& row : rows) {
     const std::string out = dir.File("m" + std::to_string(i++) + ".h5");
     int code = 0;
-    const std::string text = Slung(Cat(Cat({"run", "hover-perturbed", "--out", out, "--t-final", "4"}, kKane), row.args), &code);
+    const auto args = Cat(Cat({"run", "hover-perturbed", "--out", out, "--t-final", "4"}, kKane), row.args);
+    const std::string text = row.held_ms > 0 ? SlungHeld(args, row.held_ms, out + ".log", &code) : Slung(args, &code);
     EXPECT_EQ(code, 3) << text;
     const std::string status = StatusOf(out);
     EXPECT_EQ(status.rfind(row.status, 0), 0u) << status << "\n" << text;
@@ -286,12 +144,11 @@ TEST(FaultTest, SizeBoundsAndOutOfMemory) {
   EXPECT_FALSE(fs::exists(dir.File("r.h5.partial")));
 
   const std::string warn = dir.File("w.h5");
-  text = Slung(Cat({"run", "hover-perturbed", "--out", warn, "--set", "log_period_s=1e-4", "--t-final", "100",
-                    "--max-wall-s", "0.3"}, kKane), &code);
+  text = SlungHeld(Cat({"run", "hover-perturbed", "--out", warn, "--set", "log_period_s=1e-4", "--t-final", "100",
+                        "--max-wall-s", "0.3"}, kKane), 400, warn + ".log", &code);
   EXPECT_EQ(code, 3) << text;
   EXPECT_TRUE(Contains(text, "slung: warning: this run logs 1000001 rows x 133 values (about 1064 MB")) << text;
   EXPECT_EQ(StatusOf(warn), "failed: WALL_LIMIT");
-
 }
 
 // Out of memory anywhere in a run (the Simulator lets std::bad_alloc through)
@@ -329,29 +186,6 @@ TEST(FaultTest, HostileTomlIsRefusedBeforeParsing) {
     EXPECT_TRUE(Contains(text, row.message)) << text.substr(0, 400);
     EXPECT_LT(text.size(), 2000u);
   }
-}
-
-// 9. Two writers of one output: the second is refused; a vanished .partial fails the first.
-TEST(FaultTest, ConcurrentWritersNeverLoseARunSilently) {
-  TempDir dir("fault_concurrent");
-  const std::string out = dir.File("c.h5");
-  const pid_t first = Spawn(Cat({"run", "hover-perturbed", "--out", out, "--t-final", "100"}, kKane), out + ".log");
-  ASSERT_TRUE(WaitForFile(out + ".partial"));
-  int code = 0;
-  const std::string text = Slung(Cat({"run", "hover-perturbed", "--out", out, "--force", "--t-final", "1"}, kKane), &code);
-  EXPECT_EQ(code, 73) << text;
-  EXPECT_TRUE(Contains(text, "is being written by another slung run")) << text;
-  EXPECT_EQ(Wait(first), 0) << ReadFile(out + ".log");
-  EXPECT_EQ(StatusOf(out), "ok");
-
-  const std::string gone = dir.File("g.h5");
-  const pid_t victim = Spawn(Cat({"run", "hover-perturbed", "--out", gone, "--t-final", "100"}, kKane), gone + ".log");
-  ASSERT_TRUE(WaitForFile(gone + ".partial"));
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
-  fs::remove(gone + ".partial");
-  EXPECT_EQ(Wait(victim), 74);
-  EXPECT_TRUE(Contains(ReadFile(gone + ".log"), "was removed or replaced by another process")) << ReadFile(gone + ".log");
-  EXPECT_FALSE(fs::exists(gone));
 }
 
 // 10. Errors that came late or misled.

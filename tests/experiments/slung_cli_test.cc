@@ -4,7 +4,6 @@
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include <fcntl.h>
@@ -15,6 +14,7 @@
 
 #include "exit_codes.h"
 #include "hdf5_reader.h"
+#include "child_test_util.h"
 #include "hdf5_test_util.h"
 
 namespace slung::experiments {
@@ -23,6 +23,9 @@ namespace {
 namespace fs = std::filesystem;
 using slung::testing::RunCommand;
 using slung::testing::TempDir;
+using slung::testing::WaitChild;
+using slung::testing::WaitForHold;
+using slung::testing::WaitForLog;
 
 const std::string kSlung = SLUNG_EXECUTABLE;
 
@@ -39,29 +42,9 @@ std::string Slung(const std::vector<std::string>& args, int* code) {
   return RunCommand(command, code);
 }
 
-// Starts slung with `args` (stdout/stderr to `log`) and returns its pid.
-pid_t Spawn(const std::vector<std::string>& args, const std::string& log) {
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    ::dup2(fd, 1);
-    ::dup2(fd, 2);
-    std::vector<char*> argv{const_cast<char*>(kSlung.c_str())};
-    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    ::execv(kSlung.c_str(), argv.data());
-    ::_exit(127);
-  }
-  return pid;
-}
-
-// Waits until `path` exists (up to 20 s); returns whether it appeared.
-bool WaitForFile(const std::string& path) {
-  for (int i = 0; i < 2000; ++i) {
-    if (fs::exists(path)) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  return false;
+// Starts slung with `args` (stdout/stderr to `log`), held at `hold` ("T:PATH") if given.
+pid_t Spawn(const std::vector<std::string>& args, const std::string& log, const std::string& hold = "") {
+  return slung::testing::SpawnChild(kSlung, args, log, hold);
 }
 
 bool Contains(const std::string& text, const std::string& fragment) {
@@ -151,14 +134,13 @@ TEST(SlungCliTest, IoAndUsageErrors) {
 TEST(SlungCliTest, SigintClosesFileAsInterrupted) {
   TempDir dir("cli_sigint");
   const std::string out = dir.File("run.h5");
-  const pid_t pid = Spawn({"run", "demo", "--out", out, "--t-final", "1000"}, dir.File("log"));
-  ASSERT_TRUE(WaitForFile(out + ".partial"));
-  std::this_thread::sleep_for(std::chrono::milliseconds(700));
+  const std::string hold = dir.File("hold");
+  const pid_t pid = Spawn({"run", "demo", "--out", out, "--t-final", "1000"}, dir.File("log"), "3:" + hold);
+  ASSERT_TRUE(WaitForHold(hold, pid));
   ::kill(pid, SIGINT);
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 130);
+  ASSERT_TRUE(WaitForLog(dir.File("log"), slung::testing::kHoldSawStop, pid));
+  fs::remove(hold);
+  EXPECT_EQ(WaitChild(pid), 130);
   ASSERT_TRUE(fs::exists(out));
   EXPECT_FALSE(fs::exists(out + ".partial"));
   Hdf5Reader reader(out);
@@ -173,14 +155,13 @@ TEST(SlungCliTest, SigintClosesFileAsInterrupted) {
 TEST(SlungCliTest, SigtermClosesFileAsInterrupted) {
   TempDir dir("cli_sigterm");
   const std::string out = dir.File("run.h5");
-  const pid_t pid = Spawn({"run", "demo", "--out", out, "--t-final", "1000"}, dir.File("log"));
-  ASSERT_TRUE(WaitForFile(out + ".partial"));
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  const std::string hold = dir.File("hold");
+  const pid_t pid = Spawn({"run", "demo", "--out", out, "--t-final", "1000"}, dir.File("log"), "3:" + hold);
+  ASSERT_TRUE(WaitForHold(hold, pid));
   ::kill(pid, SIGTERM);
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 143);
+  ASSERT_TRUE(WaitForLog(dir.File("log"), slung::testing::kHoldSawStop, pid));
+  fs::remove(hold);
+  EXPECT_EQ(WaitChild(pid), 143);
   EXPECT_EQ(Hdf5Reader(out).Attribute("/", "status").value(), "interrupted");
 }
 
@@ -188,13 +169,11 @@ TEST(SlungCliTest, SigtermClosesFileAsInterrupted) {
 TEST(SlungCliTest, SigkillLeavesOnlyRecoverablePartial) {
   TempDir dir("cli_sigkill");
   const std::string out = dir.File("run.h5");
-  const pid_t pid = Spawn({"run", "demo", "--out", out, "--t-final", "1000"}, dir.File("log"));
-  ASSERT_TRUE(WaitForFile(out + ".partial"));
-  std::this_thread::sleep_for(std::chrono::milliseconds(2500));  // past at least one 1 s flush.
+  const std::string hold = dir.File("hold");
+  const pid_t pid = Spawn({"run", "demo", "--out", out, "--t-final", "1000"}, dir.File("log"), "3:" + hold);
+  ASSERT_TRUE(WaitForHold(hold, pid));  // the hold flushed every row up to t = 3 s
   ::kill(pid, SIGKILL);
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  ASSERT_TRUE(WIFSIGNALED(status));
+  EXPECT_EQ(WaitChild(pid), 128 + SIGKILL);
   EXPECT_FALSE(fs::exists(out));
   ASSERT_TRUE(fs::exists(out + ".partial"));
   Hdf5Reader reader(out + ".partial");

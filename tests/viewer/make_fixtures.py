@@ -35,26 +35,22 @@ def slung(binary, *args, check=True):
 
 
 def killed_run(binary, out):
-    """Starts a long run and kills it once its .partial holds plant rows."""
-    partial = out + ".partial"
+    """Kills a sec5 run held at t = 2 s (SLUNG_TEST_HOLD: the hold flushed
+    every row so far into the .partial)."""
+    partial, hold = out + ".partial", out + ".hold"
+    env = dict(os.environ, SLUNG_TEST_HOLD=f"2:{hold}")
     proc = subprocess.Popen([binary, "run", "sec5", "--set", "plant=kane", "--out", out],
-                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    deadline = time.time() + 60
+                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=env)
+    deadline = time.time() + 120
     try:
-        while time.time() < deadline and proc.poll() is None:
-            time.sleep(0.3)
-            try:
-                with h5py.File(partial, "r", locking=False) as f:
-                    if "plant/t" in f and f["plant/t"].shape[0] > 10 and \
-                            f["plant/cable_taut"].shape[0] > 10:
-                        break
-            except (OSError, KeyError, TypeError):
-                continue
+        while time.time() < deadline and proc.poll() is None and not os.path.exists(hold):
+            time.sleep(0.01)
     finally:
         proc.send_signal(signal.SIGKILL)
         proc.wait()
-    if not os.path.exists(partial) or os.path.exists(out):
-        sys.exit("the killed sec5 run left no .partial file")
+    if not os.path.exists(hold) or not os.path.exists(partial) or os.path.exists(out):
+        sys.exit("the held sec5 run left no .partial file")
+    os.remove(hold)
 
 
 def campaign(binary, root):
