@@ -3,7 +3,10 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <cerrno>
+#include <cmath>
 #include <csignal>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 
@@ -20,6 +23,8 @@
 namespace slung::experiments::campaign {
 
 namespace {
+
+constexpr long long kMaxJobs = 10000;
 
 std::atomic<int> g_campaign_signal{0};
 extern "C" void HandleCampaignSignal(int signal) { g_campaign_signal.store(signal); }
@@ -67,31 +72,74 @@ int LoadSpec(const std::string& path, std::string* text, CampaignSpec* spec) {
   return exit_code::kDataError;
 }
 
+// -j and --time-limit (CLI::PositiveNumber would accept nan and print its
+// double range, 300 digits, for -j 0).
+std::string CheckJobs(const std::string& text) {
+  char* end = nullptr;
+  errno = 0;
+  const long long n = std::strtoll(text.c_str(), &end, 10);
+  if (end != text.c_str() && *end == '\0' && errno == 0 && n >= 1 && n <= kMaxJobs) return "";
+  return "-j " + text.substr(0, 40) + ": give the number of concurrent runs, a whole number from 1 to " +
+         std::to_string(kMaxJobs) + " (default: the number of cores)";
+}
+
+std::string CheckTimeLimit(const std::string& text) {
+  char* end = nullptr;
+  const double minutes = std::strtod(text.c_str(), &end);
+  if (end != text.c_str() && *end == '\0' && std::isfinite(minutes) && minutes > 0.0 && minutes <= 1e7) return "";
+  return "--time-limit " + text.substr(0, 40) + ": give the per-run wall limit in minutes, a number > 0 and <= 1e7";
+}
+
 void PrintCounts(const StatusCounts& c, std::int64_t total) {
   std::cout << "ok: " << c.ok << "\nfailed: " << c.failed << "\ninvalid: " << c.invalid
             << "\nmissing: " << c.missing << "\ntotal: " << total << "\n";
 }
 
-// Prepares DIR for `spec`: refuses another campaign's DIR (unless force), and
-// writes spec.toml and every run's config.
-int PrepareDirectory(const std::string& text, bool force, const Layout& layout) {
+// Whether DIR holds anything but a lock file (a driver that died before
+// writing spec.toml leaves only that).
+bool HoldsOtherFiles(const Layout& layout) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  for (fs::directory_iterator it(layout.dir, ec), end; !ec && it != end; it.increment(ec)) {
+    if (it->path().filename() != "lock") return true;
+  }
+  return false;
+}
+
+// Prepares DIR for `spec`: refuses another campaign's DIR (unless force) and
+// a DIR another driver holds (*lock), and writes spec.toml.
+int PrepareDirectory(const std::string& text, bool force, const Layout& layout, DirectoryLock* lock) {
   namespace fs = std::filesystem;
   std::error_code ec;
   std::string old;
-  if (ReadFile(layout.Spec(), &old) && CampaignIdentity(old) != CampaignIdentity(text)) {
-    if (!force) {
-      std::cerr << "slung campaign: '" << layout.dir
-                << "' holds a different campaign (its spec.toml differs in more than `runs`); pass "
-                   "--force to discard its runs or choose another --out\n";
-      return exit_code::kCannotCreate;
-    }
-    for (const char* name : {"runs", "slurm", "summary.csv", "summary.h5", "joblog", "pending.txt"}) {
-      fs::remove_all(layout.dir + "/" + name, ec);
-    }
-  } else if (old.empty() && fs::exists(layout.dir, ec) && !fs::is_empty(layout.dir, ec) && !force) {
+  const bool other = ReadFile(layout.Spec(), &old) && CampaignIdentity(old) != CampaignIdentity(text);
+  if (other && !force) {
+    std::cerr << "slung campaign: '" << layout.dir
+              << "' holds a different campaign (its spec.toml differs in more than `runs`); pass "
+                 "--force to discard its runs or choose another --out\n";
+    return exit_code::kCannotCreate;
+  }
+  if (old.empty() && fs::exists(layout.dir, ec) && HoldsOtherFiles(layout) && !force) {
     std::cerr << "slung campaign: '" << layout.dir
               << "' exists and is not a campaign directory (no spec.toml); pass --force or choose another --out\n";
     return exit_code::kCannotCreate;
+  }
+  fs::create_directories(layout.dir, ec);
+  std::string holder;
+  const DirectoryLock::Result locked = ec ? DirectoryLock::Result::kError : lock->Acquire(layout, &holder);
+  if (locked == DirectoryLock::Result::kBusy) {
+    std::cerr << "slung campaign: '" << layout.dir << "' is in use by another campaign driver (" << holder
+              << "); wait for it to end or stop it, then run this command again\n";
+    return exit_code::kCannotCreate;
+  }
+  if (locked == DirectoryLock::Result::kError) {
+    std::cerr << "slung campaign: " << (ec ? "cannot create '" + layout.dir + "': " + ec.message() : holder) << "\n";
+    return exit_code::kIoError;
+  }
+  if (other) {
+    for (const char* name : {"runs", "slurm", "summary.csv", "summary.h5", "joblog", "pending.txt"}) {
+      fs::remove_all(layout.dir + "/" + name, ec);
+    }
   }
   fs::create_directories(layout.Runs(), ec);
   if (ec) {
@@ -126,10 +174,11 @@ std::vector<std::int64_t> PlanRuns(const CampaignSpec& spec, const Layout& layou
     const RunStatus status = ReadRunStatus(layout, run);
     if (status.state == RunStatus::State::kOk) continue;
     if (status.state == RunStatus::State::kFailed && !retry_failed) continue;
-    if (clean) {  // a stale file of a run to run again
+    if (clean) {  // a stale file of a run to run again; a special file stays (the run refuses it)
       std::error_code ec;
-      std::filesystem::remove(layout.H5(run), ec);
-      std::filesystem::remove(layout.H5(run) + ".partial", ec);
+      for (const std::string& p : {layout.H5(run), layout.H5(run) + ".partial"}) {
+        if (std::filesystem::is_regular_file(std::filesystem::symlink_status(p, ec))) std::filesystem::remove(p, ec);
+      }
     }
     pending.push_back(run);
   }
@@ -161,13 +210,13 @@ CampaignCommand::CampaignCommand(CLI::App* app) : options_(std::make_unique<Opti
   o.run->add_option("--engine", o.engine.engine, "local (default), parallel (GNU parallel) or slurm")
       ->check(CLI::IsMember({"local", "parallel", "slurm"}));
   o.run->add_option("-j,--jobs", o.engine.jobs, "Concurrent runs (default: the number of cores; slurm: %MAX, 100)")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Validator(CheckJobs, "INT in [1, 10000]"));
   o.run->add_flag("--dry-run", o.engine.dry_run, "Write the configs (and the slurm script) but run nothing");
   o.run->add_option("--sshloginfile", o.engine.sshloginfile, "parallel: hosts sharing DIR and the build");
   o.run->add_option("--partition", o.engine.partition, "slurm: partition");
   o.run->add_option("--time-limit", o.engine.time_limit_min,
                     "Per-run wall limit, min (slurm --time; `slung run --max-wall-s` where available)")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Validator(CheckTimeLimit, "MINUTES > 0"));
   o.run->add_flag("--process-per-run", o.engine.process_per_run,
                  "local: one `slung run` process per run (default: each of the -j workers runs a queue of runs)");
   o.run->add_flag("--force", o.force, "Discard a different campaign in DIR");
@@ -189,6 +238,16 @@ CampaignCommand::~CampaignCommand() = default;
 bool CampaignCommand::selected() const { return options_->campaign->parsed(); }
 
 int CampaignCommand::Run() const {
+  try {
+    return RunUnguarded();
+  } catch (const CampaignIoError& e) {
+    std::cerr << "slung campaign: " << e.what() << "; free space (or fix the permissions), then run the same "
+              << "command again: finished runs are kept\n";
+    return exit_code::kIoError;
+  }
+}
+
+int CampaignCommand::RunUnguarded() const {
   const Options& o = *options_;
   std::string text;
   CampaignSpec spec;
@@ -211,7 +270,8 @@ int CampaignCommand::Run() const {
   }
   if (int code = LoadSpec(o.spec_path, &text, &spec); code != exit_code::kOk) return code;
   const Layout layout{Absolute(o.out)};
-  if (int code = PrepareDirectory(text, o.force, layout); code != exit_code::kOk) return code;
+  DirectoryLock lock;
+  if (int code = PrepareDirectory(text, o.force, layout, &lock); code != exit_code::kOk) return code;
   EngineOptions engine = o.engine;
   engine.experiment = spec.experiment;
   engine.slung = Absolute(std::filesystem::read_symlink("/proc/self/exe").string());
@@ -245,6 +305,13 @@ int CampaignCommand::Run() const {
   PrintCounts(counts, spec.total_runs());
   std::cerr << "slung campaign: wrote " << layout.dir << "/summary.csv and summary.h5"
             << (code >= 128 ? "; interrupted: run the same command again to resume" : "") << "\n";
+  if (code == exit_code::kOk && counts.missing > 0) {
+    // An engine or a worker failed: the campaign is not done, whatever the engine said.
+    std::cerr << "slung campaign: incomplete: " << counts.missing << " of " << spec.total_runs()
+              << " runs have no result (see the messages above and " << layout.Runs()
+              << "/*.log); run the same command again to resume\n";
+    return exit_code::kIncomplete;
+  }
   return code;
 }
 

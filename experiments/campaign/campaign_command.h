@@ -15,10 +15,12 @@ class CampaignCommand {
   explicit CampaignCommand(CLI::App* app);
   ~CampaignCommand();
   bool selected() const;
-  /// Runs the selected sub-subcommand; returns the process exit code.
+  /// Runs the selected sub-subcommand; returns the process exit code (74
+  /// when a campaign file cannot be written, 75 when runs stay pending).
   int Run() const;
 
  private:
+  int RunUnguarded() const;
   struct Options;
   std::unique_ptr<Options> options_;
 };

@@ -19,6 +19,7 @@
 #include <thread>
 
 #include "campaign_progress.h"
+#include "exit_codes.h"
 #include "text_format.h"
 
 namespace slung::experiments::campaign {
@@ -176,10 +177,17 @@ int RunParallel(const Layout& layout, const std::vector<std::int64_t>& pending, 
   if (code < 0 || code == 127) {
     std::cerr << "slung campaign: GNU parallel did not run (exit " << code
               << "); install the Debian package 'parallel'\n";
-    return 69;
+    return exit_code::kUnavailable;
   }
   const int stop = StopSignal(options);
-  return stop != 0 ? 128 + stop : 0;  // parallel's code counts failed runs: results, not errors
+  if (stop != 0) return 128 + stop;
+  if (code == 255) {
+    std::cerr << "slung campaign: GNU parallel failed (exit 255; see its message above)\n";
+  } else if (code != 0) {
+    std::cerr << "slung campaign: GNU parallel counts " << code << " job(s) that ended non-zero (failed runs, "
+              << "or exit 255 in " << layout.dir << "/joblog: a host it could not reach)\n";
+  }
+  return 0;  // the runs' files, not parallel's code, tell whether the campaign is complete
 }
 
 std::string SlurmScript(const Layout& layout, std::size_t tasks, const EngineOptions& options) {
@@ -220,11 +228,15 @@ int RunSlurm(const Layout& layout, const std::vector<std::int64_t>& pending, con
   const int code = RunChild({"sbatch", "--wait", script}, options);
   if (code < 0 || code == 127) {
     std::cerr << "slung campaign: sbatch did not run; install slurm-client or submit " << script << " by hand\n";
-    return 69;
+    return exit_code::kUnavailable;
   }
   const int stop = StopSignal(options);
   if (stop != 0) return 128 + stop;
-  return 0;  // sbatch --wait exits non-zero when a task failed: failed runs are results
+  if (code != 0) {
+    std::cerr << "slung campaign: sbatch exited " << code << " (the submission failed, or a task did: see "
+              << slurm << "/task-*.log)\n";
+  }
+  return 0;  // the runs' files, not sbatch's code, tell whether the campaign is complete
 }
 
 }  // namespace slung::experiments::campaign

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <map>
@@ -97,6 +98,34 @@ StatusCounts CountStatuses(const Layout& layout, std::int64_t runs) {
   return counts;
 }
 
+namespace {
+
+// summary.h5: one dataset per column (numeric ones as float64 with units).
+void WriteSummaryH5(const CampaignSpec& spec, const Table& table, const std::string& path) {
+  Hdf5File file(path, /*overwrite=*/true);
+  file.SetAttribute("experiment", spec.experiment);
+  file.SetAttribute("runs", static_cast<std::int64_t>(table.rows));
+  for (const std::string& name : table.names) {
+    std::vector<double> values(table.rows);
+    bool numeric = name != "status" && name != "message";
+    for (std::size_t row = 0; numeric && row < table.rows; ++row) {
+      numeric = ParseNumber(table.Get(name, row), &values[row]) || table.Get(name, row) == "nan";
+      if (table.Get(name, row) == "nan") values[row] = std::numeric_limits<double>::quiet_NaN();
+    }
+    if (numeric) {
+      const auto u = table.units.find(name);
+      file.WriteVector("/" + name, values, u == table.units.end() ? "" : u->second, "one value per run");
+    } else {
+      std::string text;
+      for (std::size_t row = 0; row < table.rows; ++row) text += table.Get(name, row) + "\n";
+      file.WriteText("/" + name, text);
+    }
+  }
+  file.Close("ok");
+}
+
+}  // namespace
+
 StatusCounts WriteCampaignSummary(const CampaignSpec& spec, const Layout& layout) {
   StatusCounts counts;
   Table table;
@@ -129,27 +158,14 @@ StatusCounts WriteCampaignSummary(const CampaignSpec& spec, const Layout& layout
     csv << "\n";
   }
   WriteFileAtomically(layout.dir + "/summary.csv", csv.str());
-
-  Hdf5File file(layout.dir + "/summary.h5", /*overwrite=*/true);
-  file.SetAttribute("experiment", spec.experiment);
-  file.SetAttribute("runs", static_cast<std::int64_t>(runs));
-  for (const std::string& name : table.names) {
-    std::vector<double> values(table.rows);
-    bool numeric = name != "status" && name != "message";
-    for (std::size_t row = 0; numeric && row < table.rows; ++row) {
-      numeric = ParseNumber(table.Get(name, row), &values[row]) || table.Get(name, row) == "nan";
-      if (table.Get(name, row) == "nan") values[row] = std::numeric_limits<double>::quiet_NaN();
-    }
-    if (numeric) {
-      const auto u = table.units.find(name);
-      file.WriteVector("/" + name, values, u == table.units.end() ? "" : u->second, "one value per run");
-    } else {
-      std::string text;
-      for (std::size_t row = 0; row < table.rows; ++row) text += table.Get(name, row) + "\n";
-      file.WriteText("/" + name, text);
-    }
+  const std::string h5 = layout.dir + "/summary.h5";
+  try {
+    WriteSummaryH5(spec, table, h5);
+  } catch (const std::exception& e) {
+    std::error_code ec;
+    std::filesystem::remove(Hdf5File::PartialPathFor(h5), ec);  // the old summary.h5 stays whole
+    throw CampaignIoError("cannot write '" + h5 + "': " + e.what());
   }
-  file.Close("ok");
   return counts;
 }
 

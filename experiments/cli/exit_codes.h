@@ -12,10 +12,14 @@ constexpr int kNumericalFailure = 3;  ///< the simulation failed; file status "f
 constexpr int kUsage = 64;            ///< EX_USAGE: bad command line.
 constexpr int kDataError = 65;        ///< EX_DATAERR: bad configuration value or key.
 constexpr int kNoInput = 66;          ///< EX_NOINPUT: a --config or inspected file is missing.
+constexpr int kUnavailable = 69;      ///< EX_UNAVAILABLE: a campaign engine (GNU parallel, sbatch) is missing.
 constexpr int kSoftware = 70;         ///< EX_SOFTWARE: internal error (a bug).
 constexpr int kOutOfMemory = 71;      ///< EX_OSERR: out of memory; status "failed: OUT_OF_MEMORY".
 constexpr int kCannotCreate = 73;     ///< EX_CANTCREAT: the output exists (use --force).
 constexpr int kIoError = 74;          ///< EX_IOERR: the output cannot be written.
+/// EX_TEMPFAIL: a campaign ended with runs still pending (an engine or a
+/// worker failed); the same command resumes it.
+constexpr int kIncomplete = 75;
 constexpr int kSigHup = 129;          ///< 128 + SIGHUP.
 constexpr int kSigInt = 130;          ///< 128 + SIGINT.
 constexpr int kSigTerm = 143;         ///< 128 + SIGTERM.
@@ -32,10 +36,12 @@ inline constexpr Meaning kMeanings[] = {
     {kUsage, "usage"},
     {kDataError, "bad configuration"},
     {kNoInput, "missing input file"},
+    {kUnavailable, "campaign engine not installed"},
     {kSoftware, "internal error"},
     {kOutOfMemory, "out of memory"},
     {kCannotCreate, "output exists (use --force)"},
     {kIoError, "I/O error"},
+    {kIncomplete, "campaign incomplete: run the same command again to resume"},
     {kSigHup, "interrupted by SIGHUP"},
     {kSigInt, "interrupted by SIGINT"},
     {kSigTerm, "interrupted by SIGTERM"},

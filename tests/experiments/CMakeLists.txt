@@ -81,6 +81,13 @@ target_link_libraries(campaign_run_test PRIVATE slung_hdf5 GTest::gtest_main)
 target_compile_definitions(campaign_run_test PRIVATE SLUNG_BINARY="$<TARGET_FILE:slung>")
 add_dependencies(campaign_run_test slung)
 gtest_discover_tests(campaign_run_test PROPERTIES LABELS integration)
+# Incomplete campaigns (exit 75), bad -j, and the directory lock.
+add_executable(campaign_fault_test campaign_fault_test.cc)
+target_include_directories(campaign_fault_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/framework)
+target_link_libraries(campaign_fault_test PRIVATE slung_hdf5 GTest::gtest_main)
+target_compile_definitions(campaign_fault_test PRIVATE SLUNG_BINARY="$<TARGET_FILE:slung>")
+add_dependencies(campaign_fault_test slung)
+gtest_discover_tests(campaign_fault_test PROPERTIES LABELS integration)
 # The local engine's worker mode against one process per run.
 add_executable(campaign_worker_test campaign_worker_test.cc)
 target_include_directories(campaign_worker_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/framework)

@@ -5,11 +5,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <chrono>
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -75,22 +74,27 @@ TEST(CampaignWorkerTest, KilledWorkerLosesOnlyItsRun) {
   TempDir dir("campaign_worker_kill");
   const std::string spec = WriteSpec(dir.File("spec.toml"), 8, 15.0);
   const std::string c = dir.File("c");
-  const pid_t driver = SpawnCampaign({"run", spec, "--out", c, "-j", "2"}, dir.File("driver.log"));
-  ASSERT_TRUE(WaitForFile(RunPath(c, 1, ".log"))) << ReadText(dir.File("driver.log"));
-  std::vector<pid_t> workers;
-  for (int i = 0; i < 500 && workers.size() < 2; ++i) {
-    workers = WorkersOf(c);
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  ASSERT_EQ(workers.size(), 2u);
-  ASSERT_EQ(kill(workers[0], SIGKILL), 0);
-  int status = 0;
-  ASSERT_EQ(waitpid(driver, &status, 0), driver);
+  const std::string hold = dir.File("hold");
+  // One run holds at t = 1 s; its worker is killed there. The hold file
+  // stays, so no other run holds.
+  const pid_t driver = SpawnCampaign({"run", spec, "--out", c, "-j", "2"}, dir.File("driver.log"), "1:" + hold);
+  ASSERT_TRUE(slung::testing::WaitForHold(hold, driver)) << ReadText(dir.File("driver.log"));
+  const pid_t worker = slung::testing::HolderPid(hold);
+  using slung::testing::HolderOutput;
+  const std::vector<pid_t> workers = WorkersOf(c);
+  ASSERT_NE(std::find(workers.begin(), workers.end(), worker), workers.end()) << worker;
+  ASSERT_EQ(kill(worker, SIGKILL), 0);
+  const int driver_code = slung::testing::WaitChild(driver);
   const std::string log = ReadText(dir.File("driver.log"));
-  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << log;
-  // A replacement worker ran the rest: exactly the killed run is missing.
+  // A replacement worker ran the rest: exactly the killed run is missing,
+  // and the campaign is incomplete.
+  EXPECT_EQ(driver_code, 75) << log;
   EXPECT_NE(log.find("ok: 7\nfailed: 0\ninvalid: 0\nmissing: 1\n"), std::string::npos) << log;
-  EXPECT_NE(log.find("ended during the run; it stays pending"), std::string::npos) << log;
+  EXPECT_NE(log.find("the worker of run " + HolderOutput(hold).substr(c.size() + 6, 5) +
+                     " ended during the run; it stays pending"),
+            std::string::npos)
+      << log;
+  EXPECT_NE(log.find("incomplete: 1 of 8 runs have no result"), std::string::npos) << log;
   const std::vector<Stamp> before = Stamps(c, 8);
   int code = 0;
   const std::string out = Campaign({"run", spec, "--out", c, "-j", "2"}, &code);
