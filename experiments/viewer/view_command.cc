@@ -1,7 +1,11 @@
 #include "view_command.h"
 
-#include <cstdlib>
+#include <fcntl.h>
+#include <unistd.h>
 
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -9,6 +13,8 @@
 
 #include "campaign_data.h"
 #include "exit_codes.h"
+#include "hdf5_file.h"
+#include "stop_signals.h"
 #include "view_data.h"
 
 namespace slung::experiments {
@@ -27,6 +33,9 @@ fs::path BundlePath() {
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
   return exe.parent_path().parent_path() / "share" / "slung" / "viewer.js";
 }
+
+// The temporary name of a page being written.
+std::string PartialPage(const std::string& out) { return out + ".partial"; }
 
 std::string DefaultOutput(const std::string& input, bool campaign) {
   if (campaign) return (fs::path(input) / "view.html").string();
@@ -69,29 +78,92 @@ std::string HtmlEscape(const std::string& text) {
   return out;
 }
 
-int CheckPaths(const ViewOptions& options, const std::string& out) {
+// The input must be a run file or a campaign directory: reading a FIFO or a
+// device would block or never end.
+int CheckInput(const std::string& input) {
   std::error_code ec;
-  if (!fs::exists(options.input, ec)) {
+  if (!fs::exists(input, ec)) {
     std::string hint;
-    if (fs::exists(options.input + ".partial", ec)) {
-      hint = "; '" + options.input + ".partial' exists (an incomplete run): view that";
+    if (fs::exists(input + ".partial", ec)) {
+      hint = "; '" + input + ".partial' exists (an incomplete run): view that";
     }
-    std::cerr << "slung: '" << options.input << "' does not exist" << hint << "\n";
+    std::cerr << "slung: '" << input << "' does not exist" << hint << "\n";
     return exit_code::kNoInput;
   }
+  const fs::file_status status = fs::status(input, ec);
+  if (!fs::is_regular_file(status) && !fs::is_directory(status)) {
+    std::cerr << "slung: '" << input << "' is " << Hdf5File::NonRegularKind(fs::canonical(input, ec).string())
+              << "; give a run file or a campaign directory\n";
+    return exit_code::kNoInput;
+  }
+  return exit_code::kOk;
+}
+
+// The page and its .partial: only regular files are replaced (with --force),
+// never through a symbolic link, as `slung run` does.
+int CheckPaths(const ViewOptions& options, const std::string& out) {
+  if (int code = CheckInput(options.input); code != exit_code::kOk) return code;
   if (options.max_frames < 2) {
     std::cerr << "slung: --max-frames must be at least 2, got " << options.max_frames << "\n";
     return exit_code::kUsage;
   }
-  if (!options.force && fs::exists(out, ec)) {
-    std::cerr << "slung: output '" << out
-              << "' already exists; pass --force to overwrite it or choose another -o\n";
-    return exit_code::kCannotCreate;
+  std::error_code ec;
+  for (const std::string& p : {out, PartialPage(out)}) {
+    if (const std::string kind = Hdf5File::NonRegularKind(p); !kind.empty()) {
+      std::cerr << "slung: output '" << p << "' is " << kind
+                << "; slung replaces only regular files: choose another -o\n";
+      return exit_code::kCannotCreate;
+    }
+    if (!options.force && fs::exists(p, ec)) {
+      std::cerr << "slung: output '" << p
+                << "' already exists; pass --force to overwrite it or choose another -o\n";
+      return exit_code::kCannotCreate;
+    }
   }
   const fs::path parent = fs::path(out).parent_path();
   if (!parent.empty() && !fs::is_directory(parent, ec)) {
     std::cerr << "slung: output directory '" << parent.string()
               << "' does not exist; create it or choose another -o\n";
+    return exit_code::kIoError;
+  }
+  return exit_code::kOk;
+}
+
+// Writes `text` to `fd`; returns 0 or the errno of the failure.
+int WriteAll(int fd, const std::string& text) {
+  std::size_t done = 0;
+  while (done < text.size()) {
+    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return n < 0 ? errno : ENOSPC;
+    done += static_cast<std::size_t>(n);
+  }
+  return ::fsync(fd) == 0 ? 0 : errno;
+}
+
+// Writes the page as OUT.partial and renames it to OUT, so OUT is a whole
+// page or absent. A stop signal before the rename removes the .partial.
+int WritePage(const std::string& out, const std::string& text) {
+  const std::string partial = PartialPage(out);
+  ::unlink(partial.c_str());  // CheckPaths allowed a regular file (--force)
+  const int fd = ::open(partial.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC | O_NOFOLLOW, 0644);
+  int error = fd < 0 ? errno : WriteAll(fd, text);
+  if (fd >= 0 && ::close(fd) != 0 && error == 0) error = errno;
+  if (error == 0 && StopSignals::requested()) {
+    ::unlink(partial.c_str());
+    std::cerr << "slung: stopped by a signal; no page written\n";
+    return StopSignals::ExitCode();
+  }
+  if (const std::string kind = Hdf5File::NonRegularKind(out); error == 0 && !kind.empty()) {
+    ::unlink(partial.c_str());
+    std::cerr << "slung: output '" << out << "' became " << kind << " meanwhile; no page written\n";
+    return exit_code::kCannotCreate;
+  }
+  if (error == 0 && ::rename(partial.c_str(), out.c_str()) != 0) error = errno;
+  if (error != 0) {
+    if (fd >= 0) ::unlink(partial.c_str());
+    std::cerr << "slung: cannot write '" << (fd < 0 ? partial : out) << "': " << std::strerror(error) << " (errno "
+              << error << "); no page written\n";
     return exit_code::kIoError;
   }
   return exit_code::kOk;
@@ -118,6 +190,7 @@ CLI::App* AddViewCommand(CLI::App& app, ViewOptions* options) {
 }
 
 int RunView(const ViewOptions& options) {
+  StopSignals::Install();
   std::error_code ec;
   const bool campaign = fs::is_directory(options.input, ec);
   const std::string out = options.out.empty() ? DefaultOutput(options.input, campaign) : options.out;
@@ -154,14 +227,13 @@ int RunView(const ViewOptions& options) {
     std::cerr << "slung: cannot read '" << options.input << "': " << e.what() << "\n";
     return exit_code::kIoError;
   }
-  std::ofstream page(out, std::ios::binary | std::ios::trunc);
-  page << Page(HtmlEscape(options.input), json.text(), bundle);
-  page.close();
-  if (!page) {
-    std::cerr << "slung: cannot write '" << out << "'\n";
-    return exit_code::kIoError;
+  if (StopSignals::requested()) {
+    std::cerr << "slung: stopped by a signal; no page written\n";
+    return StopSignals::ExitCode();
   }
-  std::cerr << "slung: wrote " << out << " (" << (fs::file_size(out, ec) + 512) / 1024 << " KiB)\n";
+  const std::string page = Page(HtmlEscape(options.input), json.text(), bundle);
+  if (int code = WritePage(out, page); code != exit_code::kOk) return code;
+  std::cerr << "slung: wrote " << out << " (" << (page.size() + 512) / 1024 << " KiB)\n";
   return exit_code::kOk;
 }
 

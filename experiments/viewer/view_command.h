@@ -20,9 +20,14 @@ CLI::App* AddViewCommand(CLI::App& app, ViewOptions* options);
 
 /// `slung view`: writes one self-contained HTML page (the three.js bundle and
 /// the decimated data embedded; no network, no server) that replays a run in
-/// 3-D or overlays a campaign's payload paths. Returns the exit code: 0, 64
-/// (bad --color-by), 65 (not a Slung run or campaign), 66 (input missing),
-/// 70 (the bundle was not built), 73 (output exists, no --force), 74 (I/O).
+/// 3-D or overlays a campaign's payload paths. The page is written as
+/// OUT.partial and renamed, so OUT is a whole page or absent; a stop signal
+/// (SIGINT, SIGTERM, SIGHUP) before the rename removes the .partial.
+/// Returns the exit code: 0, 64 (bad --color-by), 65 (not a Slung run or
+/// campaign), 66 (input missing, or not a regular file or directory), 70 (the
+/// bundle was not built), 73 (output or its .partial exists without --force,
+/// or is not a regular file: a link, FIFO, device, directory), 74 (I/O),
+/// 128 + signal (stopped; no page).
 int RunView(const ViewOptions& options);
 
 }  // namespace slung::experiments

@@ -159,12 +159,35 @@ void WriteController(const Hdf5Reader& reader, const std::string& path, const st
   json->EndObject();
 }
 
+// The plant signals a track replays, in the order WriteTrack reads them.
+const std::vector<std::string>& TrackNames() {
+  static const std::vector<std::string> names = {"t", "payload_position", "payload_quaternion",
+                                                 "quad_position", "quad_quaternion", "cable_vector",
+                                                 "cable_tension", "cable_taut"};
+  return names;
+}
+
+// Names the first missing signal; a campaign run keeps only the payload path.
+void CheckTrackDatasets(const Hdf5Reader& reader, const std::string& path, const std::string& prefix) {
+  std::vector<std::string> missing;
+  for (const std::string& name : TrackNames()) {
+    if (!reader.IsDataset(prefix + "/plant/" + name)) missing.push_back(prefix + "/plant/" + name);
+  }
+  if (missing.empty()) return;
+  const std::string more = missing.size() > 1 ? " (and " + std::to_string(missing.size() - 1) + " more)" : "";
+  const bool payload_only = reader.IsDataset(prefix + "/plant/payload_position");
+  throw ViewInputError(
+      "'" + path + "' has no " + missing.front() + more +
+      (payload_only ? ": it keeps only the payload path, as a campaign's runs do (log.keep); view the campaign "
+                      "directory, or rerun the run with every signal: slung run EXPERIMENT --config "
+                      "DIR/runs/NNNNN.toml --set 'log.keep=[\"*\"]' --out FULL.h5"
+                    : "; slung view replays the payload, quadrotor and cable signals of slung-load runs"));
+}
+
 void WriteTrack(const Hdf5Reader& reader, const std::string& path, const std::string& prefix,
                 std::size_t max_frames, JsonWriter* json) {
   const std::string group = prefix + "/plant";
-  const std::vector<std::string> names = {"t", "payload_position", "payload_quaternion",
-                                          "quad_position", "quad_quaternion", "cable_vector",
-                                          "cable_tension", "cable_taut"};
+  const std::vector<std::string>& names = TrackNames();
   const std::size_t rows = RowCount(reader, group, names);
   if (rows == 0) throw ViewInputError("'" + path + "': " + group + " has no complete row yet");
   std::vector<Rows> data;
@@ -207,6 +230,7 @@ void WriteRunData(const std::string& path, std::size_t max_frames, JsonWriter* j
                          (experiment ? " (experiment '" + *experiment + "')" : std::string()) +
                          "; slung view replays slung-load runs (slung run or slung compare files)");
   }
+  for (const std::string& prefix : prefixes) CheckTrackDatasets(reader, path, prefix);
   const std::vector<std::vector<double>> anchors = Anchors(reader, path);
   const std::vector<std::uint64_t> quad_shape = reader.Shape(prefixes[0] + "/plant/quad_position");
   const std::size_t n_quads = quad_shape.size() == 3 ? static_cast<std::size_t>(quad_shape[1]) : 0;

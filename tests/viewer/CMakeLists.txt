@@ -13,6 +13,13 @@ set_tests_properties(viewer_command_test PROPERTIES
   FIXTURES_REQUIRED viewer_data LABELS integration
   ENVIRONMENT "SLUNG_FIXTURES=${SLUNG_VIEWER_FIXTURES};SLUNG_BINARY=$<TARGET_FILE:slung>")
 
+add_test(NAME viewer_fault_test
+         COMMAND /usr/bin/python3 -m unittest -v test_view_faults
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(viewer_fault_test PROPERTIES
+  FIXTURES_REQUIRED viewer_data LABELS integration
+  ENVIRONMENT "SLUNG_FIXTURES=${SLUNG_VIEWER_FIXTURES};SLUNG_BINARY=$<TARGET_FILE:slung>")
+
 # chromium comes from the Debian archive (data/debian-packages.txt).
 add_test(NAME viewer_browser_deps COMMAND ${PROJECT_SOURCE_DIR}/scripts/install-deps)
 set_tests_properties(viewer_browser_deps PROPERTIES FIXTURES_SETUP viewer_browser LABELS integration)
