@@ -177,9 +177,10 @@ TEST(CampaignRunTest, DivergedAndWallLimitRunsAreNamedInTheSummary) {
   const std::string slow = dir.File("slow.toml"), hold = dir.File("hold");
   std::ofstream(slow) << "experiment = \"sec5\"\nruns = 1\nseed = 1\n[base]\nplant = \"kane\"\nt_final_s = 100.0\n";
   const pid_t driver =
-      SpawnCampaign({"run", slow, "--out", dir.File("w"), "--time-limit", "0.002"}, dir.File("w.log"), "1:" + hold);
+      SpawnCampaign({"run", slow, "--out", dir.File("w"), "--time-limit", "0.002"}, dir.File("w.log"), "0:" + hold);
   ASSERT_TRUE(WaitForHold(hold, driver)) << ReadText(dir.File("w.log"));
-  // Held past its 0.12 s wall limit, the run ends at the hold, however fast it is.
+  // Held at its first step (before the wall limit is checked) past its 0.12 s
+  // limit, the run ends there, however fast or slow it is.
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
   fs::remove(hold);
   ASSERT_EQ(WaitChild(driver), 0) << ReadText(dir.File("w.log"));

@@ -57,14 +57,15 @@ inline pid_t Spawn(const std::vector<std::string>& args, const std::string& log,
   return slung::testing::SpawnChild(kSlung, args, log, hold);
 }
 
-/// Runs `slung ARGS` held at simulated time 1 s for at least `held_ms` of wall
-/// time, so that a --max-wall-s below it is reached at the hold however fast
-/// the run (the sleep bounds the wall time from below: it races nothing).
+/// Runs `slung ARGS` held at its first step (the wall limit is checked only
+/// after the hold) for at least `held_ms` of wall time, so that a
+/// --max-wall-s below it is reached there however fast or slow the run (the
+/// sleep bounds the wall time from below: it races nothing).
 /// Returns the output; *code gets the exit code.
 inline std::string SlungHeld(const std::vector<std::string>& args, int held_ms, const std::string& log,
                              int* code) {
   const std::string hold = log + ".hold";
-  const pid_t pid = Spawn(args, log, "1:" + hold);
+  const pid_t pid = Spawn(args, log, "0:" + hold);
   if (slung::testing::WaitForHold(hold, pid)) {
     std::this_thread::sleep_for(std::chrono::milliseconds(held_ms));
     std::filesystem::remove(hold);
