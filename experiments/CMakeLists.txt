@@ -12,6 +12,7 @@
 add_subdirectory(config)
 
 add_library(slung_experiments
+  cli/config_options.cc
   cli/experiment_registry.cc
   cli/run_context.cc
   cli/stop_signals.cc

@@ -19,6 +19,14 @@ int RunInspect(const std::string& path) {
     std::cerr << "slung: file '" << path << "' does not exist" << hint << "\n";
     return exit_code::kNoInput;
   }
+  // stat, not lstat: a link names its target. A FIFO or a device would block the reader.
+  if (const std::filesystem::file_status st = std::filesystem::status(path, ec);
+      !std::filesystem::is_regular_file(st)) {
+    std::cerr << "slung: '" << path << "' is "
+              << Hdf5File::NonRegularKind(std::filesystem::canonical(path, ec).string())
+              << "; give an HDF5 file\n";
+    return exit_code::kNoInput;
+  }
   try {
     Hdf5Inspector inspector(path);
     inspector.Print(std::cout);

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -13,6 +14,7 @@
 #include "check_gains_command.h"
 #include "campaign/campaign_command.h"
 #include "config_builder.h"
+#include "config_options.h"
 #include "exit_codes.h"
 #include "experiment_registry.h"
 #include "hdf5_error.h"
@@ -29,67 +31,6 @@
 namespace slung::experiments {
 
 namespace {
-
-struct ConfigOptions {
-  std::string experiment;
-  std::string config_file;
-  std::vector<std::string> sets;
-  std::string t_final;
-  std::string seed;
-};
-
-void AddConfigOptions(CLI::App* command, ConfigOptions* options) {
-  command->add_option("experiment", options->experiment, "Experiment name (see `slung list`)")
-      ->required();
-  // Single-valued options given twice: the last one wins, as in most tools.
-  command
-      ->add_option("--config,-c", options->config_file,
-                   "TOML file overriding the defaults (keys as in `slung config EXPERIMENT`)")
-      ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
-  command
-      ->add_option("--set", options->sets,
-                   "Override one key: key.path=value, value in TOML syntax (1.5, 3, true, "
-                   "[1, 2]); bare words are strings. Repeatable; applied after --config")
-      ->allow_extra_args(false);
-  command->add_option("--t-final", options->t_final, "Final time, s (sets t_final_s, after --set)")
-      ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
-  command->add_option("--seed", options->seed, "Random seed (sets seed, after --set)")
-      ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
-}
-
-// Runs the config pipeline; on failure prints the problems and returns the exit code.
-int BuildConfig(const ConfigOptions& options, const Experiment** experiment, toml::table* config) {
-  *experiment = ExperimentRegistry::Global().Find(options.experiment);
-  if (*experiment == nullptr) {
-    std::cerr << "slung: unknown experiment '" << options.experiment
-              << "'; available: " << ExperimentRegistry::Global().Names() << "\n";
-    return exit_code::kUsage;
-  }
-  ConfigBuilder builder((*experiment)->DefaultConfig(), (*experiment)->OptionalConfig());
-  try {
-    if (!options.config_file.empty()) builder.MergeFile(options.config_file);
-    for (const std::string& set : options.sets) builder.Set(set, "--set");
-    if (!options.t_final.empty()) builder.Set("t_final_s=" + options.t_final, "--t-final");
-    if (!options.seed.empty()) builder.Set("seed=" + options.seed, "--seed");
-  } catch (const ConfigFileNotFound& e) {
-    std::cerr << "slung: " << e.what() << "\n";
-    return exit_code::kNoInput;
-  } catch (const std::invalid_argument& e) {
-    std::cerr << "slung: " << e.what() << "\n";
-    return exit_code::kUsage;
-  }
-  std::vector<std::string> problems = builder.Errors();
-  if (problems.empty()) problems = (*experiment)->Validate(builder.config());
-  if (!problems.empty()) {
-    for (const auto& p : problems) std::cerr << "slung: config error: " << p << "\n";
-    std::cerr << "slung: " << problems.size() << " configuration problem"
-              << (problems.size() == 1 ? "" : "s") << "; see `slung config " << options.experiment
-              << "` for every key and its default\n";
-    return exit_code::kDataError;
-  }
-  *config = builder.config();
-  return exit_code::kOk;
-}
 
 // Refuses an existing output (without --force), a target that is not a
 // regular file, or a missing directory, before anything runs.
@@ -276,7 +217,12 @@ CLI::App* AddRunCommand(CLI::App& app, RunOptions* o) {
   run->add_flag("--timing", o->timing, "Print simulator statistics as key: value lines");
   run->add_option("--max-wall-s", o->max_wall_s,
                   "Stop after this much wall time, s: status 'failed: WALL_LIMIT', exit 3")
-      ->check(CLI::Range(1e-3, 1e9));
+      ->check([](const std::string& text) -> std::string {
+        char* end = nullptr;
+        const double s = std::strtod(text.c_str(), &end);  // CLI::Range lets nan through
+        if (end != text.c_str() && *end == '\0' && s >= 1e-3 && s <= 1e9) return "";
+        return "--max-wall-s " + text.substr(0, 40) + ": give a wall time in seconds from 0.001 to 1e9";
+      });
   return run;
 }
 
@@ -322,7 +268,8 @@ CLI::App* AddCompareCommand(CLI::App& app, CompareOptions* o) {
 
 }  // namespace
 
-int SlungMain(int argc, char** argv, std::vector<std::unique_ptr<Experiment>> extra_experiments) {
+// SlungMain without its last-resort handler.
+int SlungMainUnguarded(int argc, char** argv, std::vector<std::unique_ptr<Experiment>> extra_experiments) {
   try {
     for (auto& e : extra_experiments) ExperimentRegistry::Global().Register(std::move(e));
   } catch (const std::logic_error& e) {
@@ -395,6 +342,20 @@ int SlungMain(int argc, char** argv, std::vector<std::unique_ptr<Experiment>> ex
   }
   if (app.got_subcommand(view)) return RunView(view_options);
   return RunInspect(inspect_path);
+}
+
+int SlungMain(int argc, char** argv, std::vector<std::unique_ptr<Experiment>> extra_experiments) {
+  // No command ends in an uncaught exception (abort, exit 134): what a
+  // command did not handle is reported with its message.
+  try {
+    return SlungMainUnguarded(argc, argv, std::move(extra_experiments));
+  } catch (const std::bad_alloc&) {
+    std::cerr << "slung: out of memory\n";
+    return exit_code::kOutOfMemory;
+  } catch (const std::exception& e) {
+    std::cerr << "slung: internal error: " << e.what() << " (please report it)\n";
+    return exit_code::kSoftware;
+  }
 }
 
 }  // namespace slung::experiments

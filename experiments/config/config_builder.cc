@@ -165,6 +165,10 @@ void ConfigBuilder::MergeFile(const std::string& path) {
     in.read(block, static_cast<std::streamsize>(want));
     text.append(block, static_cast<std::size_t>(in.gcount()));
   }
+  if (in.bad()) {  // a read error (EIO): never go on with what came before it
+    throw ConfigFileNotFound("config file '" + path + "' could not be read (an I/O error after " +
+                             std::to_string(text.size()) + " bytes); check the file and its disk");
+  }
   MergeText(text, path);
 }
 

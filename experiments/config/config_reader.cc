@@ -1,6 +1,7 @@
 #include "config_reader.h"
 
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 namespace slung::experiments {
@@ -34,6 +35,32 @@ bool ToDouble(const toml::node& node, double* out) {
   }
   return false;
 }
+}  // namespace
+
+namespace {
+
+// A user's string quoted in a message: control bytes (C0, DEL, C1) as \xNN,
+// never raw to a terminal, and at most 40 characters, with the length when cut.
+std::string Excerpt(const std::string& text) {
+  std::string out;
+  std::size_t i = 0;
+  for (int shown = 0; i < text.size() && shown < 40; ++i) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    const bool c1 = c == 0xC2 && i + 1 < text.size() && (static_cast<unsigned char>(text[i + 1]) & 0xE0) == 0x80;
+    if (c < 0x20 || c == 0x7F || c1) {
+      char hex[8];
+      std::snprintf(hex, sizeof(hex), "\\x%02X", c1 ? static_cast<unsigned char>(text[++i]) : c);
+      out += hex;
+    } else {
+      out += text[i];
+    }
+    if ((c & 0xC0) != 0x80) ++shown;
+  }
+  while (i < text.size() && (static_cast<unsigned char>(text[i]) & 0xC0) == 0x80) out += text[i++];
+  if (i < text.size()) out += "... (" + std::to_string(text.size()) + " bytes)";
+  return out;
+}
+
 }  // namespace
 
 void ConfigReader::Problem(const std::string& key, const std::string& message) const {
@@ -98,7 +125,7 @@ std::string ConfigReader::String(const std::string& key, const std::string& fall
   }
   std::string list;
   for (const auto& a : allowed) list += (list.empty() ? "\"" : ", \"") + a + "\"";
-  Problem(key, "= \"" + s->get() + "\" is not one of " + list);
+  Problem(key, "= \"" + Excerpt(s->get()) + "\" is not one of " + list);
   return fallback;
 }
 

@@ -219,6 +219,16 @@ TEST(FaultTest, EarlyAndPreciseErrors) {
   EXPECT_EQ(code, 65) << text.substr(0, 400);
   EXPECT_LT(text.size(), 2000u);
 
+  // A choice value is quoted in at most 40 characters, control bytes escaped.
+  const std::string choice = dir.File("choice.toml");
+  std::ofstream(choice) << "plant = \"\\u001b[2J\\u0085" << std::string(2000, 'k') << "\"\n";
+  text = Slung({"run", "sec5", "--config", choice, "--out", dir.File("x.h5")}, &code);
+  EXPECT_EQ(code, 65) << text;
+  EXPECT_TRUE(Contains(text, "plant: = \"\\x1B[2J\\x85kkkk")) << text;
+  EXPECT_TRUE(Contains(text, "... (2006 bytes)\" is not one of")) << text;
+  EXPECT_EQ(text.find('\x1b'), std::string::npos) << text;
+  EXPECT_LT(text.find('\n'), 160u) << text;
+
   const std::string evil = dir.File("evil\x1b]0;owned\x07\x1b[2J.h5");
   text = Slung(Cat({"run", "sec5", "--out", evil, "--t-final", "0.1"}, kKane), &code);
   ASSERT_EQ(code, 0) << text;

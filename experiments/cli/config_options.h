@@ -1,0 +1,30 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "experiment.h"
+
+namespace slung::experiments {
+
+/// The configuration options shared by `slung config`, `run` and `compare`:
+/// EXPERIMENT [--config FILE.toml] [--set key.path=value]... [--t-final S] [--seed N].
+struct ConfigOptions {
+  std::string experiment;
+  std::string config_file;
+  std::vector<std::string> sets;
+  std::string t_final;
+  std::string seed;
+};
+
+/// Registers the options on `command`.
+void AddConfigOptions(CLI::App* command, ConfigOptions* options);
+
+/// Runs the config pipeline (defaults, --config, --set, --t-final, --seed,
+/// validation); on failure prints the problems and returns the exit code
+/// (64 unknown experiment or malformed --set, 65 bad values, 66 missing --config).
+int BuildConfig(const ConfigOptions& options, const Experiment** experiment, toml::table* config);
+
+}  // namespace slung::experiments
