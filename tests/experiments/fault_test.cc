@@ -239,5 +239,23 @@ TEST(FaultTest, EarlyAndPreciseErrors) {
   EXPECT_TRUE(Contains(text, "evil\\x1B]0;owned\\x07\\x1B[2J.h5")) << text;
 }
 
+// 11. Inputs that are not what they seem: a --config read error (EIO), a FIFO
+// to inspect (it would block), a NaN wall limit (it would turn the limit off).
+TEST(FaultTest, UnreadableAndSpecialInputsAreRefused) {
+  TempDir dir("fault_inputs");
+  int code = 0;
+  std::string text = Slung({"run", "sec5", "--config", "/proc/self/mem", "--out", dir.File("x.h5")}, &code);
+  EXPECT_EQ(code, 66) << text;
+  EXPECT_TRUE(Contains(text, "config file '/proc/self/mem' could not be read (an I/O error after 0 bytes)")) << text;
+  EXPECT_FALSE(fs::exists(dir.File("x.h5")));
+  ASSERT_EQ(::mkfifo(dir.File("f.h5").c_str(), 0644), 0);
+  text = Slung({"inspect", dir.File("f.h5")}, &code);
+  EXPECT_EQ(code, 66) << text;
+  EXPECT_TRUE(Contains(text, "'" + dir.File("f.h5") + "' is a FIFO; give an HDF5 file")) << text;
+  text = Slung({"run", "sec5", "--out", dir.File("x.h5"), "--max-wall-s", "nan"}, &code);
+  EXPECT_EQ(code, 64) << text;
+  EXPECT_TRUE(Contains(text, "--max-wall-s nan: give a wall time in seconds from 0.001 to 1e9")) << text;
+}
+
 }  // namespace
 }  // namespace slung::experiments
