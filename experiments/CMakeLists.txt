@@ -12,9 +12,11 @@
 add_subdirectory(config)
 
 add_library(slung_experiments
+  cli/config_options.cc
   cli/experiment_registry.cc
   cli/run_context.cc
   cli/stop_signals.cc
+  cli/test_hold.cc
   cli/plant_comparison.cc
   cli/check_gains_command.cc
   cli/inspect_command.cc
