@@ -7,6 +7,7 @@ add_library(slung_control
   equilibrium_lift.cc
   virtual_control_law.cc
   path_following_controller.cc
+  switch_guard.cc
   attitude_reference.cc
   attitude_loop_inputs.cc
   attitude_tracker.cc

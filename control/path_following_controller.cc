@@ -31,6 +31,12 @@ PathFollowingController::PathFollowingController(std::string name,
   DeclareDiscreteState(Eigen::VectorXd::Zero(6));  // kFilterGroup
   DeclareDiscreteState(Eigen::VectorXd::Zero(1));  // kSegmentGroup
   DeclareOutputs(model);
+  if (config_.switch_guard.kind != SwitchGuardConfig::Kind::kNone) {
+    if (!(config_.switch_guard.blend_time_s > 0.0)) {
+      throw std::invalid_argument("PathFollowingController: switch_guard.blend_time_s must be > 0");
+    }
+    switch_group_ = DeclareDiscreteState(Eigen::VectorXd::Zero(8));
+  }
   DeclarePeriodicDiscreteUpdate(
       config_.period_s, config_.offset_s,
       [this](const Context& c, DiscreteValues* next) { Update(c, next); },
@@ -97,9 +103,10 @@ void PathFollowingController::Update(const Context& context, DiscreteValues* nex
   const Eigen::Vector3d F2 = filters.tail<3>();
   const int old_index = static_cast<int>(std::lround(context.get_discrete_state(kSegmentGroup)(0)));
   const int index = path_.Advance(old_index, t, m.p_IP_I_m);
-  const PathReference ref = path_.Evaluate(index, m.p_IP_I_m, m.v_IP_I_mps);
-  const double psi_d = path_.PayloadYaw(index);
-  const Eigen::Matrix3d R_d = path_.PayloadAttitudeCommand(index);
+  const GuardedReference g = Reference(context, old_index, index, m, next);
+  const PathReference& ref = g.ref;
+  const double psi_d = g.psi_d;
+  const Eigen::Matrix3d& R_d = g.R_d;
 
   const VirtualControlResult r = law_.Calc(m, ref, R_d, F1, F2, delta_T, delta_R, delta_perp);
 
@@ -123,6 +130,42 @@ void PathFollowingController::Update(const Context& context, DiscreteValues* nex
   y[out_.payload_yaw_command](0) = psi_d;
   y[out_.filter_state].head<3>() = F1;
   y[out_.filter_state].tail<3>() = F2;
+}
+
+PathFollowingController::GuardedReference PathFollowingController::Reference(
+    const Context& context, int old_index, int index, const SlungLoadMeasurement& m,
+    DiscreteValues* next) const {
+  GuardedReference g;
+  g.ref = path_.Evaluate(index, m.p_IP_I_m, m.v_IP_I_mps);
+  g.psi_d = path_.PayloadYaw(index);
+  g.R_d = path_.PayloadAttitudeCommand(index);
+  if (switch_group_ < 0) return g;
+  const double t = context.get_time(), T_b = config_.switch_guard.blend_time_s;
+  const Eigen::VectorXd& st = context.get_discrete_state(switch_group_);
+  double t_switch = st(0);
+  ReferenceJump jump;
+  jump.e_p_m = st.segment<3>(1);
+  jump.v_d_mps = st.segment<3>(4);
+  jump.psi_d_rad = st(7);
+  double s_rate = 0.0;
+  if (index != old_index) {
+    // The step is taken against the guarded reference of the segment just
+    // left, so a switch during a blend is continuous too.
+    const double s_old = BlendWeight(t - t_switch, T_b, &s_rate);
+    const PathReference old_ref =
+        RemoveJump(path_.Evaluate(old_index, m.p_IP_I_m, m.v_IP_I_mps), jump, s_old, s_rate, m.v_IP_I_mps);
+    const double old_psi = RemoveYawJump(path_.PayloadYaw(old_index), jump, s_old);
+    jump = JumpBetween(old_ref, old_psi, g.ref, g.psi_d);
+    t_switch = t;
+  }
+  Eigen::VectorXd& out = (*next)[switch_group_];
+  out << t_switch, jump.e_p_m, jump.v_d_mps, jump.psi_d_rad;
+  const double s = BlendWeight(t - t_switch, T_b, &s_rate);
+  if (s >= 1.0) return g;
+  g.ref = RemoveJump(g.ref, jump, s, s_rate, m.v_IP_I_mps);
+  g.psi_d = RemoveYawJump(g.psi_d, jump, s);
+  g.R_d = math::RotationZYX(g.psi_d, 0.0, 0.0);
+  return g;
 }
 
 }  // namespace slung::control

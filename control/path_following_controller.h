@@ -8,6 +8,7 @@
 #include "path_following_gains.h"
 #include "slung_load_description.h"
 #include "slung_load_measurement_inputs.h"
+#include "switch_guard.h"
 #include "virtual_control_law.h"
 
 namespace slung::control {
@@ -24,6 +25,8 @@ struct PathFollowingControllerConfig {
   /// Sec. V path: its 90° yaw step commands ω_d = (π/2)/T_s (README, Findings).
   enum class QuadYaw { kPayloadYaw, kZero };
   QuadYaw quad_yaw = QuadYaw::kZero;
+  /// The remedy applied at a segment switch; kNone is the paper's controller.
+  SwitchGuardConfig switch_guard;
 };
 
 /// Outer loop: the path-following virtual control force, Eq. (14)–(15), with
@@ -73,6 +76,10 @@ class PathFollowingController : public LeafSystem {
   /// Discrete state groups; each output port then exposes a group of its own.
   static constexpr int kFilterGroup = 0;   ///< [F̂_1; F̂_2] (6).
   static constexpr int kSegmentGroup = 1;  ///< [active segment index] (1).
+  /// With a switch guard only: [time of the last switch (s); the step there,
+  /// ReferenceJump: Δe_p (3, m, F_I), Δv_d (3, m/s, F_I), Δψ_d (rad)] (8, zero
+  /// at the start), a group declared after the output groups.
+  int switch_group() const { return switch_group_; }
 
  private:
   struct Inputs {
@@ -91,6 +98,15 @@ class PathFollowingController : public LeafSystem {
   void DeclareInputs();
   void DeclareOutputs(const plant::SlungLoadDescription& model);
   void Update(const Context& context, DiscreteValues* next) const;
+  // The reference, ψ_d and R_IP,d on segment `index` at time t, with the
+  // switch guard's blend applied; updates the switch group in `next`.
+  struct GuardedReference {
+    PathReference ref;
+    double psi_d = 0.0;
+    Eigen::Matrix3d R_d = Eigen::Matrix3d::Identity();
+  };
+  GuardedReference Reference(const Context& context, int old_index, int index,
+                             const math::SlungLoadMeasurement& m, DiscreteValues* next) const;
 
   int n_;
   Path path_;
@@ -98,6 +114,7 @@ class PathFollowingController : public LeafSystem {
   VirtualControlLaw law_;
   Inputs in_{};
   Outputs out_;
+  int switch_group_ = -1;
 };
 
 }  // namespace slung::control

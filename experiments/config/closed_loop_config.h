@@ -51,6 +51,15 @@ struct ControllerTable {
     a->Visit(schema::Choice("quad_yaw", &config.quad_yaw,
                             {{"payload", QuadYaw::kPayloadYaw}, {"zero", QuadYaw::kZero}}));
     a->Visit(schema::Field("include_arc_acceleration", &include_arc_acceleration));
+    // The remedy at a segment switch (docs/switch-robustness.md); "none" is
+    // the paper's controller.
+    using Guard = control::SwitchGuardConfig::Kind;
+    a->Visit(schema::Choice("switch_guard", &config.switch_guard.kind,
+                            {{"none", Guard::kNone}, {"blend", Guard::kBlend}}));
+    a->Visit(schema::Field("switch_blend_time_s", &config.switch_guard.blend_time_s, "s",
+                           schema::Between(0.0, std::numeric_limits<double>::infinity(),
+                                           "the blend time of switch_guard = \"blend\" must be > 0 "
+                                           "(e.g. 6)")));
   }
   /// The gains' Validate, and `weights = []`.
   void CheckRules(const ConfigReader& in) const;
