@@ -111,3 +111,12 @@ gtest_discover_tests(fault_test PROPERTIES LABELS integration)
 add_executable(config_schema_test config_schema_test.cc)
 target_link_libraries(config_schema_test PRIVATE slung_experiment_config GTest::gtest_main)
 gtest_discover_tests(config_schema_test)
+
+# controller.switch_guard in closed loop (Kane sec5 through the P3 switch, a few seconds).
+add_executable(switch_guard_cli_test switch_guard_cli_test.cc)
+target_include_directories(switch_guard_cli_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/framework)
+target_link_libraries(switch_guard_cli_test PRIVATE GTest::gtest_main)
+target_compile_definitions(switch_guard_cli_test PRIVATE SLUNG_EXECUTABLE="$<TARGET_FILE:slung>"
+                           SLUNG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(switch_guard_cli_test slung)
+gtest_discover_tests(switch_guard_cli_test)
