@@ -11,7 +11,7 @@ tilt limit's activity per quad, each cable's first slack instant, its least
 signed tension and largest tip radius, the peak tension and the run's status.
 The figure has one column per run: |e_p| and |e_v|, the thrust f_j with the
 tilt-saturated intervals, the cable tension (signed on Kane: < 0 means a real
-rope would be slack) and |r_j| against the cable length l_j, from
+rope would be slack) and |r_j|/l_j (1: the cable horizontal), from
 BEFORE s before the switch to AFTER s after it (default 1 and 4).
 """
 import argparse
@@ -121,10 +121,10 @@ def plot(ds, labels, out, before, after):
         n = d["thrust"].shape[1]
         for j in range(n):
             line, = ax.plot(tc[wc], d["thrust"][wc, j], label=f"f_{j + 1}")
-            for a, b in intervals(ta, d["tilt"][:, j]):
-                if b - ts >= -before and a - ts <= after:
-                    ax.axvspan(a - ts, b - ts, ymin=j / n, ymax=(j + 1) / n, color=line.get_color(),
-                               alpha=0.25, lw=0)
+            for a, b in intervals(ta, d["tilt"][:, j]):  # ta is already relative to the switch
+                if b >= -before and a <= after:
+                    ax.axvspan(max(a, -before), min(b, after), ymin=j / n, ymax=(j + 1) / n,
+                               color=line.get_color(), alpha=0.5, lw=0)
         ax.set_ylabel("thrust f_j (N)\nshaded: tilt limit")
         ax.legend(fontsize=7, ncol=2)
         ax = axes[2, c]
@@ -132,13 +132,15 @@ def plot(ds, labels, out, before, after):
             ax.plot(tp[wp], d["tension"][wp, j], label=f"cable {j + 1}")
         ax.axhline(0, color="k", lw=0.5)
         ax.set_yscale("symlog", linthresh=10)
+        ax.set_ylim(-300, 3000)
         ax.set_ylabel("signed tension (N)" if d["signed"] else "tension (N)")
         ax.legend(fontsize=7, ncol=2)
         ax = axes[3, c]
         for j in range(n):
-            ax.plot(tp[wp], d["tip"][wp, j], label=f"|r_{j + 1}|")
-        ax.axhline(min(d["l"]), color="k", ls="--", lw=0.8, label="l_j")
-        ax.set_ylabel("cable tip |r_j| (m)")
+            ax.plot(tp[wp], d["tip"][wp, j] / d["l"][j], label=f"|r_{j + 1}|/l_{j + 1}")
+        ax.axhline(1.0, color="k", ls="--", lw=0.8, label="horizontal")
+        ax.set_ylim(0, 1.05)
+        ax.set_ylabel("cable tip |r_j| / l_j")
         ax.set_xlabel("t - t_switch (s)")
         ax.legend(fontsize=7, ncol=2)
     fig.tight_layout()
