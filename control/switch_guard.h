@@ -17,7 +17,10 @@ struct SwitchGuardConfig {
              ///< removed and then restored over blend_time_s (RemoveJump).
   };
   Kind kind = Kind::kNone;
-  double blend_time_s = 6.0;  ///< T_b of kBlend, s (> 0).
+  /// T_b of kBlend, s (> 0). 1.5 s: at 0.5 s the six-quad fleet of
+  /// docs/switch-robustness.md still slackens a cable; longer blends raise the
+  /// peak error after the switch (1.9 m at 1 s, 2.3 m at 1.5 s, 5.1 m at 6 s).
+  double blend_time_s = 1.5;
 };
 
 /// The step of the reference at a switch: new minus old, at the switch sample.

@@ -59,7 +59,7 @@ struct ControllerTable {
     a->Visit(schema::Field("switch_blend_time_s", &config.switch_guard.blend_time_s, "s",
                            schema::Between(0.0, std::numeric_limits<double>::infinity(),
                                            "the blend time of switch_guard = \"blend\" must be > 0 "
-                                           "(e.g. 6)")));
+                                           "(e.g. 1.5)")));
   }
   /// The gains' Validate, and `weights = []`.
   void CheckRules(const ConfigReader& in) const;
