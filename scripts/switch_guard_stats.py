@@ -32,6 +32,8 @@ def read(path):
             if status is None:
                 return None
             status = status.decode() if isinstance(status, bytes) else str(status)
+            if status == "interrupted":  # not a result: the campaign was stopped during the run
+                return None
             summary = {k: float(f["summary"][k][()]) for k in METRICS if "summary" in f and k in f["summary"]}
             guard = f["config"][()].decode().split("switch_guard = ")[1].split("\n")[0].strip('"')
             return status, summary, guard
