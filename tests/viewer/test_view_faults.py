@@ -130,11 +130,16 @@ class ViewFaultTest(unittest.TestCase):
             _, err = proc.communicate(timeout=120)
             with self.subTest(trial=trial, signal=sig, code=proc.returncode):
                 if os.path.exists(out):
-                    self.assertEqual(proc.returncode, 0, err)
+                    # A handled signal after the rename is too late to stop it: exit 0. SIGKILL
+                    # can land between the rename and the exit: the page must still be whole.
+                    if sig != signal.SIGKILL:
+                        self.assertEqual(proc.returncode, 0, err)
+                        self.assertIn("slung: wrote", err)
                     self.assertEqual(page_data(out)["kind"], "run")
                     outcomes["page"] += 1
                 else:
                     self.assertNotEqual(proc.returncode, 0, err)
+                    self.assertNotIn("slung: wrote", err)
                     outcomes["none"] += 1
                 if sig != signal.SIGKILL:
                     self.assertFalse(os.path.exists(out + ".partial"))
