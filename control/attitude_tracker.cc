@@ -10,13 +10,11 @@
 
 namespace slung::control {
 
-using math::MatrixFromRowMajor;
 using math::MatrixToRowMajor;
 using math::RotationFromWxyz;
 using math::Vee;
 
 namespace {
-constexpr int kPerQuad = 15;  // R_d (9), ω_d (3), ω̇_d (3)
 
 void CheckConfig(const AttitudeTrackerConfig& config, int n) {
   auto positive = [](const char* field, double v) {
@@ -64,18 +62,10 @@ AttitudeTrackerBase::AttitudeTrackerBase(std::string name, plant::SlungLoadDescr
 AttitudeTracker::AttitudeTracker(std::string name, plant::SlungLoadDescription model,
                                  AttitudeTrackerConfig config)
     : AttitudeTrackerBase(std::move(name), std::move(model), std::move(config)) {
-  const int n = num_quads();
-  Eigen::VectorXd reference = Eigen::VectorXd::Zero(kPerQuad * n + 2);
-  for (int j = 0; j < n; ++j) {
-    MatrixToRowMajor(Eigen::Matrix3d::Identity(), &reference, kPerQuad * j);
-  }
-  reference(kPerQuad * n) = -1.0;
-  DeclareDiscreteState(reference);  // kReferenceGroup
+  reference_ = DeclareAbstractState(Reference{std::vector<Reference::Quad>(num_quads()), std::nullopt});
   DeclareOutputs();
-  DeclarePeriodicDiscreteUpdate(
-      this->config().period_s, this->config().offset_s,
-      [this](const Context& c, DiscreteValues* next) { Update(c, next); },
-      "attitude reference (Eq. 19) and tracker (Eq. 20)");
+  DeclarePeriodicDiscreteUpdate(this->config().period_s, this->config().offset_s, &AttitudeTracker::Update,
+                                "attitude reference (Eq. 19) and tracker (Eq. 20)");
 }
 
 void AttitudeTracker::DeclareOutputs() {
@@ -123,36 +113,35 @@ void AttitudeTracker::Update(const Context& context, DiscreteValues* next) const
   const int n = num_quads();
   const AttitudeLoopInputs::Values u = inputs().Eval(context);
 
-  Eigen::VectorXd& ref = (*next)[kReferenceGroup];
-  const double last_time = ref(kPerQuad * n);
-  const double count = ref(kPerQuad * n + 1);
+  Reference& ref = next->get_mutable(reference_);
   const bool no_sample_yet = u.sample_time < 0.0;
-  const bool new_sample = !no_sample_yet && (count == 0.0 || u.sample_time != last_time);
-  const double dt = u.sample_time - last_time;
+  const bool first_sample = !ref.last_sample_time_s.has_value();
+  const bool new_sample = !no_sample_yet && (first_sample || u.sample_time != *ref.last_sample_time_s);
+  const double dt = first_sample ? 0.0 : u.sample_time - *ref.last_sample_time_s;
 
   DiscreteValues& y = *next;
   for (int j = 0; j < n; ++j) {
     const AttitudeReference a =
         CalcAttitudeReference(u.f_v.segment<3>(3 * j), u.yaw(j), config().max_tilt_rad);
-    const int at = kPerQuad * j;
+    Reference::Quad& r = ref.quads[j];
     if (no_sample_yet) {
-      MatrixToRowMajor(a.R_Ij_d, &ref, at);
-      ref.segment<6>(at + 9).setZero();
+      r.R_Ij_d = a.R_Ij_d;
+      r.w_d_radps.setZero();
+      r.w_d_dot_radps2.setZero();
     } else if (new_sample) {
-      if (count == 0.0) {
-        ref.segment<6>(at + 9).setZero();
+      if (first_sample) {
+        r.w_d_radps.setZero();
+        r.w_d_dot_radps2.setZero();
       } else {
-        const Eigen::Vector3d w_prev = ref.segment<3>(at + 9);
-        const Eigen::Vector3d w_new = DifferenceDesiredRate(
-            MatrixFromRowMajor(ref, at), a.R_Ij_d, dt, config().max_desired_rate_radps);
-        ref.segment<3>(at + 9) = w_new;
-        ref.segment<3>(at + 12) = (w_new - w_prev) / dt;
+        const Eigen::Vector3d w_prev = r.w_d_radps;
+        r.w_d_radps = DifferenceDesiredRate(r.R_Ij_d, a.R_Ij_d, dt, config().max_desired_rate_radps);
+        r.w_d_dot_radps2 = (r.w_d_radps - w_prev) / dt;
       }
-      MatrixToRowMajor(a.R_Ij_d, &ref, at);
+      r.R_Ij_d = a.R_Ij_d;
     }
-    const Eigen::Matrix3d R_d = MatrixFromRowMajor(ref, at);
-    const Eigen::Vector3d w_d = ref.segment<3>(at + 9);
-    const Eigen::Vector3d w_d_dot = ref.segment<3>(at + 12);
+    const Eigen::Matrix3d& R_d = r.R_Ij_d;
+    const Eigen::Vector3d& w_d = r.w_d_radps;
+    const Eigen::Vector3d& w_d_dot = r.w_d_dot_radps2;
     Eigen::Vector3d e_r;
     const Eigen::Vector3d tau =
         CalcTorque(model().quads[j].inertia_B_kgm2, config().b_r, config().b_omega,
@@ -166,10 +155,7 @@ void AttitudeTracker::Update(const Context& context, DiscreteValues* next) const
     y[out_.tilt_saturated](j) = a.tilt_saturated ? 1.0 : 0.0;
     y[out_.thrust_saturated](j) = thrust_limited ? 1.0 : 0.0;
   }
-  if (new_sample) {
-    ref(kPerQuad * n) = u.sample_time;
-    ref(kPerQuad * n + 1) = count + 1.0;
-  }
+  if (new_sample) ref.last_sample_time_s = u.sample_time;
 }
 
 }  // namespace slung::control

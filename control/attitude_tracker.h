@@ -1,6 +1,7 @@
 #pragma once
 
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -41,6 +42,19 @@ class AttitudeTrackerBase : public LeafSystem {
  public:
   const AttitudeTrackerConfig& config() const { return config_; }
   int num_quads() const { return n_; }
+
+  /// What a tracker remembers of the last outer-loop sample (abstract state):
+  /// the desired attitude and its differenced rates per quadrotor, and the
+  /// sample's time (none before the first sample).
+  struct Reference {
+    struct Quad {
+      Eigen::Matrix3d R_Ij_d = Eigen::Matrix3d::Identity();  ///< desired attitude, F_j,d -> F_I
+      Eigen::Vector3d w_d_radps = Eigen::Vector3d::Zero();        ///< ω_d, desired frame
+      Eigen::Vector3d w_d_dot_radps2 = Eigen::Vector3d::Zero();   ///< ω̇_d, desired frame
+    };
+    std::vector<Quad> quads;
+    std::optional<double> last_sample_time_s;
+  };
 
  protected:
   /// `model` supplies J_j (and the masses for the default initial thrust).
@@ -103,8 +117,8 @@ class AttitudeTracker : public AttitudeTrackerBase {
                                     const Eigen::Matrix3d& R_d, const Eigen::Vector3d& w_d,
                                     const Eigen::Vector3d& w_d_dot, Eigen::Vector3d* e_r = nullptr);
 
-  /// Discrete state groups; each output port then exposes a group of its own.
-  static constexpr int kReferenceGroup = 0;  ///< per quad [R_d (9), ω_d, ω̇_d]; then [t_last, count].
+  /// The reference stored by the last update.
+  const Reference& reference(const Context& context) const { return context.get_abstract_state(reference_); }
 
  private:
   // The discrete state group behind each output port.
@@ -117,6 +131,7 @@ class AttitudeTracker : public AttitudeTrackerBase {
   void Update(const Context& context, DiscreteValues* next) const;
 
   Outputs out_;
+  AbstractStateIndex<Reference> reference_;
 };
 
 }  // namespace slung::control

@@ -6,13 +6,8 @@
 
 namespace slung::control {
 
-using math::MatrixFromRowMajor;
 using math::MatrixToRowMajor;
 using math::RotationFromWxyz;
-
-namespace {
-constexpr int kPerQuad = 15;  // previous sample: R_d (9), ω_d (3), ω̇_d (3)
-}  // namespace
 
 ContinuousAttitudeTracker::ContinuousAttitudeTracker(std::string name,
                                                      plant::SlungLoadDescription model,
@@ -47,47 +42,40 @@ ContinuousAttitudeTracker::ContinuousAttitudeTracker(std::string name,
   out("thrust_saturated", SignalInfo{{n}, "1", "", "1 when the thrust limit is active"},
       [](const Quad& q, Eigen::VectorXd* y, int j) { (*y)(j) = q.thrust_saturated ? 1.0 : 0.0; });
 
-  // [previous sample per quad; t_prev, count].
-  Eigen::VectorXd previous = Eigen::VectorXd::Zero(kPerQuad * n + 2);
-  for (int j = 0; j < n; ++j) MatrixToRowMajor(Eigen::Matrix3d::Identity(), &previous, kPerQuad * j);
-  previous(kPerQuad * n) = -1.0;
-  previous_ = DeclareDiscreteState(previous);
-  DeclarePeriodicDiscreteUpdate(
-      this->config().period_s, this->config().offset_s,
-      [this](const Context& c, DiscreteValues* next) { Update(c, next); },
-      "stores the outer-loop sample behind the attitude reference");
+  previous_ = DeclareAbstractState(Reference{std::vector<Reference::Quad>(n), std::nullopt});
+  DeclarePeriodicDiscreteUpdate(this->config().period_s, this->config().offset_s,
+                                &ContinuousAttitudeTracker::Update,
+                                "stores the outer-loop sample behind the attitude reference");
 }
 
 void ContinuousAttitudeTracker::Calc(const Context& context, std::vector<Quad>* quads) const {
   const int n = num_quads();
   const AttitudeLoopInputs::Values u = inputs().Eval(context);
-  const Eigen::VectorXd& prev = context.get_discrete_state(previous_);
-  const double t_prev = prev(kPerQuad * n);
-  const double count = prev(kPerQuad * n + 1);
+  const Reference& prev = context.get_abstract_state(previous_);
   // AttitudeTracker's cases: no sample yet / first sample (ω_d = ω̇_d = 0), the
   // stored sample itself, a new sample differenced against the stored one.
-  const bool no_rate = u.sample_time < 0.0 || count == 0.0;
-  const bool stored = !no_rate && u.sample_time == t_prev;
-  const double dt = u.sample_time - t_prev;
+  const bool no_rate = u.sample_time < 0.0 || !prev.last_sample_time_s.has_value();
+  const bool stored = !no_rate && u.sample_time == *prev.last_sample_time_s;
+  const double dt = no_rate ? 0.0 : u.sample_time - *prev.last_sample_time_s;
   quads->resize(n);
   for (int j = 0; j < n; ++j) {
     Quad& out = (*quads)[j];
     const AttitudeReference a =
         CalcAttitudeReference(u.f_v.segment<3>(3 * j), u.yaw(j), config().max_tilt_rad);
-    const int at = kPerQuad * j;
+    const Reference::Quad& p = prev.quads[j];
     if (no_rate) {
       out.R_d = a.R_Ij_d;
       out.w_d.setZero();
       out.w_d_dot.setZero();
     } else if (stored) {
-      out.R_d = MatrixFromRowMajor(prev, at);
-      out.w_d = prev.segment<3>(at + 9);
-      out.w_d_dot = prev.segment<3>(at + 12);
+      out.R_d = p.R_Ij_d;
+      out.w_d = p.w_d_radps;
+      out.w_d_dot = p.w_d_dot_radps2;
     } else {
-      const Eigen::Vector3d w_new = DifferenceDesiredRate(
-          MatrixFromRowMajor(prev, at), a.R_Ij_d, dt, config().max_desired_rate_radps);
+      const Eigen::Vector3d w_new =
+          DifferenceDesiredRate(p.R_Ij_d, a.R_Ij_d, dt, config().max_desired_rate_radps);
       out.R_d = a.R_Ij_d;
-      out.w_d_dot = (w_new - prev.segment<3>(at + 9)) / dt;
+      out.w_d_dot = (w_new - p.w_d_radps) / dt;
       out.w_d = w_new;
     }
     out.torque = AttitudeTracker::CalcTorque(model().quads[j].inertia_B_kgm2, config().b_r,
@@ -103,17 +91,13 @@ void ContinuousAttitudeTracker::Calc(const Context& context, std::vector<Quad>* 
 void ContinuousAttitudeTracker::Update(const Context& context, DiscreteValues* next) const {
   const int n = num_quads();
   const double sample_time = inputs().reference_sample_time->Eval(context)(0);
-  Eigen::VectorXd& prev = (*next)[previous_];
-  const double count = prev(kPerQuad * n + 1);
-  if (sample_time < 0.0 || (count > 0.0 && sample_time == prev(kPerQuad * n))) return;
+  Reference& prev = next->get_mutable(previous_);
+  if (sample_time < 0.0 || (prev.last_sample_time_s && sample_time == *prev.last_sample_time_s)) return;
   const std::vector<Quad>& quads = quads_.Eval(context);
   for (int j = 0; j < n; ++j) {
-    MatrixToRowMajor(quads[j].R_d, &prev, kPerQuad * j);
-    prev.segment<3>(kPerQuad * j + 9) = quads[j].w_d;
-    prev.segment<3>(kPerQuad * j + 12) = quads[j].w_d_dot;
+    prev.quads[j] = Reference::Quad{quads[j].R_d, quads[j].w_d, quads[j].w_d_dot};
   }
-  prev(kPerQuad * n) = sample_time;
-  prev(kPerQuad * n + 1) = count + 1.0;
+  prev.last_sample_time_s = sample_time;
 }
 
 }  // namespace slung::control

@@ -50,8 +50,8 @@ class ContinuousAttitudeTracker : public AttitudeTrackerBase {
   void Calc(const Context& context, std::vector<Quad>* quads) const;
   void Update(const Context& context, DiscreteValues* next) const;
 
-  DiscreteStateIndex previous_;           ///< [R_d, ω_d, ω̇_d per quad; t_prev, count]
-  CacheEntry<std::vector<Quad>> quads_;  ///< reference and law at the context's inputs
+  AbstractStateIndex<Reference> previous_;  ///< the stored outer-loop sample
+  CacheEntry<std::vector<Quad>> quads_;     ///< reference and law at the context's inputs
 };
 
 }  // namespace slung::control

@@ -28,19 +28,13 @@ PathFollowingController::PathFollowingController(std::string name,
       config_(std::move(config)),
       law_(model, ControlConfiguration(Anchors(model), config_.weights), config_.gains) {
   DeclareInputs();
-  DeclareDiscreteState(Eigen::VectorXd::Zero(6));  // kFilterGroup
-  DeclareDiscreteState(Eigen::VectorXd::Zero(1));  // kSegmentGroup
+  state_ = DeclareAbstractState(State{});
   DeclareOutputs(model);
-  if (config_.switch_guard.kind != SwitchGuardConfig::Kind::kNone) {
-    if (!(config_.switch_guard.blend_time_s > 0.0)) {
-      throw std::invalid_argument("PathFollowingController: switch_guard.blend_time_s must be > 0");
-    }
-    switch_group_ = DeclareDiscreteState(Eigen::VectorXd::Zero(8));
+  if (config_.switch_guard.kind != SwitchGuardConfig::Kind::kNone && !(config_.switch_guard.blend_time_s > 0.0)) {
+    throw std::invalid_argument("PathFollowingController: switch_guard.blend_time_s must be > 0");
   }
-  DeclarePeriodicDiscreteUpdate(
-      config_.period_s, config_.offset_s,
-      [this](const Context& c, DiscreteValues* next) { Update(c, next); },
-      "path-following virtual control (Eq. 14-15, 18)");
+  DeclarePeriodicDiscreteUpdate(config_.period_s, config_.offset_s, &PathFollowingController::Update,
+                                "path-following virtual control (Eq. 14-15, 18)");
 }
 
 void PathFollowingController::DeclareInputs() {
@@ -98,21 +92,21 @@ void PathFollowingController::Update(const Context& context, DiscreteValues* nex
   std::vector<Eigen::Vector3d> delta_perp;
   for (int j = 0; j < n; ++j) delta_perp.push_back(dperp.segment<3>(3 * j));
 
-  const Eigen::VectorXd& filters = context.get_discrete_state(kFilterGroup);
-  const Eigen::Vector3d F1 = filters.head<3>();
-  const Eigen::Vector3d F2 = filters.tail<3>();
-  const int old_index = static_cast<int>(std::lround(context.get_discrete_state(kSegmentGroup)(0)));
+  State& state = next->get_mutable(state_);
+  const Eigen::Vector3d F1 = state.F1_hat_mps;
+  const Eigen::Vector3d F2 = state.F2_hat_per_s;
+  const int old_index = state.segment_index;
   const int index = path_.Advance(old_index, t, m.p_IP_I_m);
-  const GuardedReference g = Reference(context, old_index, index, m, next);
+  const GuardedReference g = Reference(context, old_index, index, m, &state);
   const PathReference& ref = g.ref;
   const double psi_d = g.psi_d;
   const Eigen::Matrix3d& R_d = g.R_d;
 
   const VirtualControlResult r = law_.Calc(m, ref, R_d, F1, F2, delta_T, delta_R, delta_perp);
 
-  (*next)[kFilterGroup].head<3>() = F1 + config_.period_s * r.F1_dot;
-  (*next)[kFilterGroup].tail<3>() = F2 + config_.period_s * r.F2_dot;
-  (*next)[kSegmentGroup](0) = index;
+  state.F1_hat_mps = F1 + config_.period_s * r.F1_dot;
+  state.F2_hat_per_s = F2 + config_.period_s * r.F2_dot;
+  state.segment_index = index;
   DiscreteValues& y = *next;
   const double psi_j =
       config_.quad_yaw == PathFollowingControllerConfig::QuadYaw::kPayloadYaw ? psi_d : 0.0;
@@ -134,19 +128,15 @@ void PathFollowingController::Update(const Context& context, DiscreteValues* nex
 
 PathFollowingController::GuardedReference PathFollowingController::Reference(
     const Context& context, int old_index, int index, const SlungLoadMeasurement& m,
-    DiscreteValues* next) const {
+    State* next) const {
   GuardedReference g;
   g.ref = path_.Evaluate(index, m.p_IP_I_m, m.v_IP_I_mps);
   g.psi_d = path_.PayloadYaw(index);
   g.R_d = path_.PayloadAttitudeCommand(index);
-  if (switch_group_ < 0) return g;
+  if (config_.switch_guard.kind == SwitchGuardConfig::Kind::kNone) return g;
   const double t = context.get_time(), T_b = config_.switch_guard.blend_time_s;
-  const Eigen::VectorXd& st = context.get_discrete_state(switch_group_);
-  double t_switch = st(0);
-  ReferenceJump jump;
-  jump.e_p_m = st.segment<3>(1);
-  jump.v_d_mps = st.segment<3>(4);
-  jump.psi_d_rad = st(7);
+  double t_switch = next->last_switch_time_s;
+  ReferenceJump jump = next->jump;
   double s_rate = 0.0;
   if (index != old_index) {
     // The step is taken against the guarded reference of the segment just
@@ -158,8 +148,8 @@ PathFollowingController::GuardedReference PathFollowingController::Reference(
     jump = JumpBetween(old_ref, old_psi, g.ref, g.psi_d);
     t_switch = t;
   }
-  Eigen::VectorXd& out = (*next)[switch_group_];
-  out << t_switch, jump.e_p_m, jump.v_d_mps, jump.psi_d_rad;
+  next->last_switch_time_s = t_switch;
+  next->jump = jump;
   const double s = BlendWeight(t - t_switch, T_b, &s_rate);
   if (s >= 1.0) return g;
   g.ref = RemoveJump(g.ref, jump, s, s_rate, m.v_IP_I_mps);

@@ -73,13 +73,18 @@ class PathFollowingController : public LeafSystem {
   const PathFollowingControllerConfig& config() const { return config_; }
   int num_quads() const { return n_; }
 
-  /// Discrete state groups; each output port then exposes a group of its own.
-  static constexpr int kFilterGroup = 0;   ///< [F̂_1; F̂_2] (6).
-  static constexpr int kSegmentGroup = 1;  ///< [active segment index] (1).
-  /// With a switch guard only: [time of the last switch (s); the step there,
-  /// ReferenceJump: Δe_p (3, m, F_I), Δv_d (3, m/s, F_I), Δψ_d (rad)] (8, zero
-  /// at the start), a group declared after the output groups.
-  int switch_group() const { return switch_group_; }
+  /// The controller's memory between updates (abstract state).
+  struct State {
+    Eigen::Vector3d F1_hat_mps = Eigen::Vector3d::Zero();    ///< filter F̂_1 (Eq. 14), F_I
+    Eigen::Vector3d F2_hat_per_s = Eigen::Vector3d::Zero();  ///< filter F̂_2 (Eq. 14), F_P
+    int segment_index = 0;                                   ///< active path segment, 0-based
+    /// With a switch guard: the time of the last switch (0 at the start) and
+    /// the reference step there, which the blend removes.
+    double last_switch_time_s = 0.0;
+    ReferenceJump jump;
+  };
+  /// The state stored by the last update.
+  const State& state(const Context& context) const { return context.get_abstract_state(state_); }
 
  private:
   struct Inputs {
@@ -99,14 +104,14 @@ class PathFollowingController : public LeafSystem {
   void DeclareOutputs(const plant::SlungLoadDescription& model);
   void Update(const Context& context, DiscreteValues* next) const;
   // The reference, ψ_d and R_IP,d on segment `index` at time t, with the
-  // switch guard's blend applied; updates the switch group in `next`.
+  // switch guard's blend applied; updates the guard's memory in `next`.
   struct GuardedReference {
     PathReference ref;
     double psi_d = 0.0;
     Eigen::Matrix3d R_d = Eigen::Matrix3d::Identity();
   };
   GuardedReference Reference(const Context& context, int old_index, int index,
-                             const math::SlungLoadMeasurement& m, DiscreteValues* next) const;
+                             const math::SlungLoadMeasurement& m, State* next) const;
 
   int n_;
   Path path_;
@@ -114,7 +119,7 @@ class PathFollowingController : public LeafSystem {
   VirtualControlLaw law_;
   Inputs in_{};
   Outputs out_;
-  int switch_group_ = -1;
+  AbstractStateIndex<State> state_;
 };
 
 }  // namespace slung::control

@@ -71,9 +71,8 @@ Px4AttitudeController::Px4AttitudeController(std::string name, plant::SlungLoadD
                                 "; give a limit > 0 or +inf for none");
   }
   DeclarePorts(model);
-  DeclarePeriodicDiscreteUpdate(
-      c.period_s, 0.0, [this](const Context& ctx, DiscreteValues* next) { Update(ctx, next); },
-      "PX4-like attitude P and rate PID");
+  DeclarePeriodicDiscreteUpdate(c.period_s, 0.0, &Px4AttitudeController::Update,
+                                "PX4-like attitude P and rate PID");
 }
 
 void Px4AttitudeController::DeclarePorts(const plant::SlungLoadDescription& model) {
@@ -81,7 +80,7 @@ void Px4AttitudeController::DeclarePorts(const plant::SlungLoadDescription& mode
   namespace s = plant::signals;
   in_ = AttitudeLoopInputs(n, input_port_declarer());
 
-  DeclareDiscreteState(Eigen::VectorXd::Zero(6 * n + 1));  // kPidGroup
+  pid_ = DeclareAbstractState(RatePidState{std::vector<RatePidState::Quad>(n), false});
   Eigen::VectorXd hover(n);
   for (int j = 0; j < n; ++j) {
     hover(j) = (model.quads[j].mass_kg + model.payload_mass_kg / n) * model.gravity_mps2;
@@ -102,19 +101,20 @@ void Px4AttitudeController::DeclarePorts(const plant::SlungLoadDescription& mode
 
 void Px4AttitudeController::Update(const Context& context, DiscreteValues* next) const {
   const AttitudeLoopInputs::Values u = in_.Eval(context);
-  Eigen::VectorXd& pid = (*next)[kPidGroup];
+  RatePidState& pid = next->get_mutable(pid_);
   DiscreteValues& y = *next;
-  const bool first = pid(6 * n_) == 0.0;
+  const bool first = !pid.started;
   for (int j = 0; j < n_; ++j) {
     const AttitudeReference a =
         CalcAttitudeReference(u.f_v.segment<3>(3 * j), u.yaw(j), law_.config.max_tilt_rad);
     const Eigen::Vector3d omega = u.w.segment<3>(3 * j);
-    const Eigen::Vector3d omega_prev = first ? omega : Eigen::Vector3d(pid.segment<3>(6 * j + 3));
-    Eigen::Vector3d e, integral = pid.segment<3>(6 * j);
+    RatePidState::Quad& q = pid.quads[j];
+    const Eigen::Vector3d omega_prev = first ? omega : q.omega_prev_radps;
+    Eigen::Vector3d e, integral = q.integral_Nm;
     const Eigen::Vector3d w_sp = law_.RateSetpoint(RotationFromWxyz(u.q, 4 * j), a.R_Ij_d, &e);
     const Eigen::Vector3d tau = law_.RateTorque(w_sp, omega, omega_prev, &integral);
-    pid.segment<3>(6 * j) = integral;
-    pid.segment<3>(6 * j + 3) = omega;
+    q.integral_Nm = integral;
+    q.omega_prev_radps = omega;
     const bool limited = a.thrust_N > law_.config.max_thrust_N;
     y[out_.thrust](j) = limited ? law_.config.max_thrust_N : a.thrust_N;
     y[out_.torque].segment<3>(3 * j) = tau;
@@ -124,7 +124,7 @@ void Px4AttitudeController::Update(const Context& context, DiscreteValues* next)
     y[out_.tilt_saturated](j) = a.tilt_saturated ? 1.0 : 0.0;
     y[out_.thrust_saturated](j) = limited ? 1.0 : 0.0;
   }
-  pid(6 * n_) = 1.0;
+  pid.started = true;
 }
 
 }  // namespace slung::control

@@ -2,6 +2,7 @@
 
 #include <limits>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -68,8 +69,15 @@ class Px4AttitudeController : public LeafSystem {
 
   const Px4AttitudeLaw& law() const { return law_; }
 
-  /// Discrete state groups; each output port then exposes a group of its own.
-  static constexpr int kPidGroup = 0;  ///< per quad [I (3), ω_prev (3)]; then [count].
+  /// The rate PID's memory between updates (abstract state), per quadrotor.
+  struct RatePidState {
+    struct Quad {
+      Eigen::Vector3d integral_Nm = Eigen::Vector3d::Zero();       ///< I_j, F_j
+      Eigen::Vector3d omega_prev_radps = Eigen::Vector3d::Zero();  ///< ω_j at the last update, F_j
+    };
+    std::vector<Quad> quads;
+    bool started = false;  ///< false until the first update (no ω_prev for the D term yet)
+  };
 
  private:
   // The discrete state group behind each output port.
@@ -85,6 +93,7 @@ class Px4AttitudeController : public LeafSystem {
   Px4AttitudeLaw law_;
   AttitudeLoopInputs in_;
   Outputs out_;
+  AbstractStateIndex<RatePidState> pid_;
 };
 
 }  // namespace slung::control

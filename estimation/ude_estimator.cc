@@ -21,18 +21,15 @@ UdeEstimator::UdeEstimator(std::string name, plant::SlungLoadDescription model,
     in_.quad_specific_force = &DeclareInputPort("quad_specific_force", sig::QuadSpecificForce(n));
   }
 
-  DeclareDiscreteState(Eigen::VectorXd::Zero(law_.state_size()));  // kZGroup
-  DeclareDiscreteState(Eigen::VectorXd::Zero(1));                  // kInitializedGroup
+  z_ = DeclareAbstractState(State{});
   out_.delta_T_hat = DeclareStateOutputPort("delta_T_hat", sig::EffectiveForceDisturbance(),
                                             Eigen::VectorXd::Zero(3));
   out_.delta_R_hat = DeclareStateOutputPort("delta_R_hat", sig::EffectiveTorqueDisturbance(),
                                             Eigen::VectorXd::Zero(3));
   out_.delta_perp_hat = DeclareStateOutputPort(
       "delta_perp_hat", sig::PerpendicularQuadDisturbance(n), Eigen::VectorXd::Zero(3 * n));
-  DeclarePeriodicDiscreteUpdate(
-      config_.period_s, config_.offset_s,
-      [this](const Context& c, DiscreteValues* next) { Update(c, next); },
-      "UDE disturbance estimation (Eq. 16-17)");
+  DeclarePeriodicDiscreteUpdate(config_.period_s, config_.offset_s, &UdeEstimator::Update,
+                                "UDE disturbance estimation (Eq. 16-17)");
 }
 
 void UdeEstimator::Update(const Context& context, DiscreteValues* next) const {
@@ -51,15 +48,13 @@ void UdeEstimator::Update(const Context& context, DiscreteValues* next) const {
     for (int j = 0; j < n; ++j) a_s.push_back(a.segment<3>(3 * j));
   }
 
-  const bool initialized = context.get_discrete_state(kInitializedGroup)(0) != 0.0;
-  const Eigen::VectorXd z =
-      initialized ? Eigen::VectorXd(context.get_discrete_state(kZGroup)) : law_.Initialize(m);
+  State& state = next->get_mutable(z_);
+  const Eigen::VectorXd z = state ? *state : law_.Initialize(m);
   const UdeEstimates e = law_.Estimate(z, m);
   (*next)[out_.delta_T_hat] = e.delta_T_I_N;
   (*next)[out_.delta_R_hat] = e.delta_R_P_Nm;
   for (int j = 0; j < n; ++j) (*next)[out_.delta_perp_hat].segment<3>(3 * j) = e.delta_perp_I_N[j];
-  (*next)[kZGroup] = law_.Step(z, m, lift, R_Ij, a_s);
-  (*next)[kInitializedGroup](0) = 1.0;
+  state = law_.Step(z, m, lift, R_Ij, a_s);
 }
 
 }  // namespace slung::estimation

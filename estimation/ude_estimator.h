@@ -1,5 +1,6 @@
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "leaf_system.h"
@@ -50,9 +51,10 @@ class UdeEstimator : public LeafSystem {
   const UdeEstimatorLaw& law() const { return law_; }
   int num_quads() const { return n_; }
 
-  /// Discrete state groups; each output port then exposes a group of its own.
-  static constexpr int kZGroup = 0;            ///< [z_T, z_R, z_1 … z_N].
-  static constexpr int kInitializedGroup = 1;  ///< [0 before the first update, 1 after].
+  /// The estimator's memory (abstract state): the law's internal state
+  /// z = [z_T, z_R, z_1 … z_N] (UdeEstimatorLaw), none before the first update.
+  using State = std::optional<Eigen::VectorXd>;
+  const State& state(const Context& context) const { return context.get_abstract_state(z_); }
 
  private:
   struct Inputs {
@@ -73,6 +75,7 @@ class UdeEstimator : public LeafSystem {
   UdeEstimatorLaw law_;
   Inputs in_{};
   Outputs out_;
+  AbstractStateIndex<State> z_;
 };
 
 }  // namespace slung::estimation

@@ -34,7 +34,7 @@ Eigen::VectorXd& Context::get_mutable_discrete_state(int group) {
   return const_cast<Eigen::VectorXd&>(get_discrete_state(group));
 }
 
-void Context::SetDiscreteStateGroups(const std::vector<Eigen::VectorXd>& xd) {
+void Context::CheckGroups(const std::vector<Eigen::VectorXd>& xd) const {
   if (xd.size() != xd_.size()) {
     throw std::invalid_argument("system '" + system_->name() + "': expected " +
                                 std::to_string(xd_.size()) + " discrete state groups, got " +
@@ -48,8 +48,40 @@ void Context::SetDiscreteStateGroups(const std::vector<Eigen::VectorXd>& xd) {
                                   std::to_string(xd[i].size()));
     }
   }
+}
+
+void Context::SetDiscreteStateGroups(const std::vector<Eigen::VectorXd>& xd) {
+  CheckGroups(xd);
   xd_ = xd;
   NoteChanged();
+}
+
+void Context::SetDiscreteValues(DiscreteValues&& next) {
+  CheckGroups(next.groups());
+  std::vector<std::unique_ptr<AbstractValue>>& abstract = next.mutable_abstract();
+  if (abstract.size() != abstract_.size()) {
+    throw std::invalid_argument("system '" + system_->name() + "': expected " +
+                                std::to_string(abstract_.size()) + " abstract states, got " +
+                                std::to_string(abstract.size()));
+  }
+  for (size_t i = 0; i < abstract.size(); ++i) {
+    if (abstract[i]->type() != abstract_[i]->type()) {
+      throw std::invalid_argument("system '" + system_->name() + "': abstract state " + std::to_string(i) +
+                                  " holds a " + TypeName(abstract_[i]->type()) + ", got a " +
+                                  TypeName(abstract[i]->type()));
+    }
+  }
+  xd_ = std::move(next.mutable_groups());
+  abstract_ = std::move(abstract);
+  NoteChanged();
+}
+
+const AbstractValue& Context::abstract_value(int index) const {
+  if (index < 0 || index >= num_abstract_states()) {
+    throw std::out_of_range("system '" + system_->name() + "' has no abstract state " + std::to_string(index) +
+                            " (it declares " + std::to_string(abstract_.size()) + ")");
+  }
+  return *abstract_[static_cast<size_t>(index)];
 }
 
 Eigen::VectorXd& Context::get_mutable_numeric_parameters() {
@@ -101,9 +133,14 @@ void Context::ShareVersion(std::shared_ptr<std::uint64_t> version) {
 
 void Context::InitLeaf(int num_continuous, const std::vector<Eigen::VectorXd>& discrete,
                        const Eigen::VectorXd& parameters, int num_inputs, int num_outputs,
-                       int num_cache_entries) {
+                       int num_cache_entries,
+                       const std::vector<std::unique_ptr<AbstractValue>>* abstract) {
   x_ = Eigen::VectorXd::Zero(num_continuous);
   xd_ = discrete;
+  abstract_.clear();
+  if (abstract != nullptr) {
+    for (const auto& a : *abstract) abstract_.push_back(a->Clone());
+  }
   parameters_ = parameters;
   fixed_inputs_.assign(num_inputs, std::nullopt);
   cache_.assign(num_outputs, OutputCache{});

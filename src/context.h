@@ -8,14 +8,16 @@
 
 #include <Eigen/Core>
 
+#include "abstract_value.h"
 #include "cache_entry.h"
+#include "discrete_values.h"
 
 namespace slung {
 
 class System;
 
 /// Everything that changes during a simulation: time, continuous state,
-/// discrete state groups, numeric parameters, fixed input values, plus a cache
+/// discrete state (numeric groups and typed abstract states), numeric parameters, fixed input values, plus a cache
 /// of output values and the values of the system's cache entries. Systems are const; all
 /// mutable data lives here. A Diagram's Context owns one sub-Context per
 /// subsystem; a leaf Context owns its own state.
@@ -43,6 +45,24 @@ class Context {
   Eigen::VectorXd& get_mutable_discrete_state(int group);
   const std::vector<Eigen::VectorXd>& get_discrete_state_groups() const { return xd_; }
   void SetDiscreteStateGroups(const std::vector<Eigen::VectorXd>& xd);
+
+  int num_abstract_states() const { return static_cast<int>(abstract_.size()); }
+  /// Abstract state `index` of a leaf context, as the type it was declared with.
+  template <typename T>
+  const T& get_abstract_state(AbstractStateIndex<T> index) const {
+    return abstract_value(index).template get<T>();
+  }
+  template <typename T>
+  T& get_mutable_abstract_state(AbstractStateIndex<T> index) {
+    NoteChanged();
+    return const_cast<AbstractValue&>(abstract_value(index)).template get_mutable<T>();
+  }
+  /// A copy of the whole discrete state (groups and abstract states): what a
+  /// discrete update starts from.
+  DiscreteValues CopyDiscreteValues() const { return DiscreteValues(xd_, abstract_); }
+  /// Replaces the whole discrete state by `next` (same groups, sizes and
+  /// abstract types, else std::invalid_argument naming the difference).
+  void SetDiscreteValues(DiscreteValues&& next);
 
   const Eigen::VectorXd& get_numeric_parameters() const { return parameters_; }
   Eigen::VectorXd& get_mutable_numeric_parameters();
@@ -72,7 +92,8 @@ class Context {
   void AddSubcontext(std::unique_ptr<Context> child);
   void InitLeaf(int num_continuous, const std::vector<Eigen::VectorXd>& discrete,
                 const Eigen::VectorXd& parameters, int num_inputs, int num_outputs,
-                int num_cache_entries = 0);
+                int num_cache_entries = 0,
+                const std::vector<std::unique_ptr<AbstractValue>>* abstract = nullptr);
 
   /// Output cache entry for port `index` of this context's system.
   struct OutputCache {
@@ -83,11 +104,14 @@ class Context {
 
  private:
   void ShareVersion(std::shared_ptr<std::uint64_t> version);
+  const AbstractValue& abstract_value(int index) const;
+  void CheckGroups(const std::vector<Eigen::VectorXd>& xd) const;
 
   const System* system_;
   double time_s_ = 0.0;
   Eigen::VectorXd x_;
   std::vector<Eigen::VectorXd> xd_;
+  std::vector<std::unique_ptr<AbstractValue>> abstract_;
   Eigen::VectorXd parameters_;
   std::vector<std::optional<Eigen::VectorXd>> fixed_inputs_;
   std::vector<std::unique_ptr<Context>> children_;

@@ -6,12 +6,11 @@
 
 #include <Eigen/Core>
 
+#include "discrete_values.h"
+
 namespace slung {
 
 class Context;
-
-/// The discrete state groups of one leaf system.
-using DiscreteValues = std::vector<Eigen::VectorXd>;
 
 /// A periodic event of a leaf system, triggered at t = offset_s + k·period_s
 /// (k = 0, 1, ...). A discrete update computes the next discrete state from the

@@ -1,7 +1,5 @@
 #include "leaf_system.h"
 
-#include <cxxabi.h>
-
 #include <cmath>
 #include <cstdlib>
 #include <stdexcept>
@@ -13,7 +11,7 @@ namespace slung {
 std::unique_ptr<Context> LeafSystem::CreateDefaultContext() const {
   auto context = std::make_unique<Context>(this);
   context->InitLeaf(num_continuous_, default_xd_, default_parameters_, num_input_ports(),
-                    num_output_ports(), num_cache_entries());
+                    num_output_ports(), num_cache_entries(), &default_abstract_);
   context->get_mutable_continuous_state() = default_x_;
   SetDefaultState(context.get());
   return context;
@@ -95,16 +93,6 @@ DiscreteStateIndex LeafSystem::DeclareStateOutputPort(std::string name, SignalIn
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(info.size());
   return DeclareStateOutputPort(std::move(name), std::move(info), zero);
 }
-
-namespace {
-std::string TypeName(const std::type_info& type) {
-  int status = 0;
-  char* demangled = abi::__cxa_demangle(type.name(), nullptr, nullptr, &status);
-  std::string name = status == 0 && demangled != nullptr ? demangled : type.name();
-  std::free(demangled);
-  return name;
-}
-}  // namespace
 
 int LeafSystem::AddCacheDeclaration(CacheDeclaration declaration) {
   for (const auto& d : cache_declarations_) {

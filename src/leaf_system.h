@@ -7,6 +7,7 @@
 #include <typeinfo>
 #include <vector>
 
+#include "abstract_value.h"
 #include "cache_entry.h"
 #include "system.h"
 
@@ -18,8 +19,8 @@ namespace slung {
 using InputPortDeclarer = std::function<const InputPort&(std::string name, SignalInfo info)>;
 
 /// A System with its own state. Subclasses declare, in their constructor,
-/// input and output ports, continuous state, discrete state groups, numeric
-/// parameters, cache entries, periodic events and witness functions, keep the
+/// input and output ports, continuous state, discrete state groups, abstract
+/// (typed) states for internal memory, numeric parameters, cache entries, periodic events and witness functions, keep the
 /// returned port references, group indices and cache handles as members (so no
 /// list repeats the declaration order), and then override
 /// DoCalcTimeDerivatives (if they have continuous state) and, for constrained
@@ -82,6 +83,16 @@ class LeafSystem : public System {
   InputPortDeclarer input_port_declarer();
   const OutputPort& DeclareOutputPort(std::string name, SignalInfo info, CalcCallback calc,
                                       Feedthrough feedthrough = Feedthrough::kDependsOnInputs);
+  /// The same with a member function of the declaring system as the calc.
+  template <typename MySystem>
+  const OutputPort& DeclareOutputPort(std::string name, SignalInfo info,
+                                      void (MySystem::*calc)(const Context&, Eigen::VectorXd*) const,
+                                      Feedthrough feedthrough = Feedthrough::kDependsOnInputs) {
+    const auto* self = static_cast<const MySystem*>(this);
+    return DeclareOutputPort(
+        std::move(name), std::move(info),
+        CalcCallback([self, calc](const Context& c, Eigen::VectorXd* y) { (self->*calc)(c, y); }), feedthrough);
+  }
   /// An output port whose value is discrete state group `group` (state-only:
   /// no direct feedthrough). Throws std::invalid_argument when the group does
   /// not exist or its size differs from `info`'s.
@@ -120,11 +131,30 @@ class LeafSystem : public System {
   void DeclareContinuousState(const Eigen::VectorXd& default_value);
   /// Adds a discrete state group and returns its index.
   DiscreteStateIndex DeclareDiscreteState(const Eigen::VectorXd& default_value);
+  /// Adds an abstract state holding a T (a struct with named fields, say),
+  /// starting at `model_value` in every new context. Discrete updates change
+  /// it through DiscreteValues::get_mutable; it is read with
+  /// Context::get_abstract_state. Returns its typed index.
+  template <typename T>
+  AbstractStateIndex<T> DeclareAbstractState(T model_value) {
+    default_abstract_.push_back(std::make_unique<Value<T>>(std::move(model_value)));
+    return AbstractStateIndex<T>(static_cast<int>(default_abstract_.size()) - 1);
+  }
   /// Sets the default numeric parameter vector.
   void DeclareNumericParameters(const Eigen::VectorXd& default_value);
   void DeclarePeriodicDiscreteUpdate(double period_s, double offset_s,
                                      std::function<void(const Context&, DiscreteValues*)> update,
                                      std::string description = "");
+  /// The same with a member function of the declaring system as the update.
+  template <typename MySystem>
+  void DeclarePeriodicDiscreteUpdate(double period_s, double offset_s,
+                                     void (MySystem::*update)(const Context&, DiscreteValues*) const,
+                                     std::string description = "") {
+    const auto* self = static_cast<const MySystem*>(this);
+    DeclarePeriodicDiscreteUpdate(
+        period_s, offset_s, [self, update](const Context& c, DiscreteValues* next) { (self->*update)(c, next); },
+        std::move(description));
+  }
   void DeclarePeriodicPublish(double period_s, double offset_s,
                               std::function<void(const Context&)> publish,
                               std::string description = "");
@@ -165,6 +195,7 @@ class LeafSystem : public System {
   int num_continuous_ = 0;
   Eigen::VectorXd default_x_;
   std::vector<Eigen::VectorXd> default_xd_;
+  std::vector<std::unique_ptr<AbstractValue>> default_abstract_;
   Eigen::VectorXd default_parameters_;
   std::vector<PeriodicEvent> events_;
   std::vector<WitnessFunction> witnesses_;

@@ -162,7 +162,7 @@ void Simulator::ProcessEvents(double t) {
   for (auto& e : m.events) {
     if (e.next_time() > t + Slack(t)) continue;
     if (e.event->kind == PeriodicEvent::Kind::kDiscreteUpdate) {
-      DiscreteValues next = m.leaves[e.leaf].context->get_discrete_state_groups();
+      DiscreteValues next = m.leaves[e.leaf].context->CopyDiscreteValues();
       e.event->update(*m.leaves[e.leaf].context, &next);
       updates.emplace_back(e.leaf, std::move(next));
     } else {
@@ -170,7 +170,7 @@ void Simulator::ProcessEvents(double t) {
     }
   }
   for (auto& [leaf, values] : updates) {
-    m.leaves[leaf].context->SetDiscreteStateGroups(values);
+    m.leaves[leaf].context->SetDiscreteValues(std::move(values));
     ++stats_.discrete_updates;
     any_update = true;
   }

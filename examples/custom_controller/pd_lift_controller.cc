@@ -59,11 +59,9 @@ PdLiftController::PdLiftController(std::string name, slung::plant::SlungLoadDesc
   }
   measurement_ = slung::plant::SlungLoadMeasurementInputs(
       n_, slung::plant::SlungLoadMeasurementInputs::Position::kDeclare, input_port_declarer());
-  segment_ = DeclareDiscreteState(Eigen::VectorXd::Zero(1));
+  segment_ = DeclareAbstractState(0);
   DeclareOutputs();
-  DeclarePeriodicDiscreteUpdate(
-      period_s, 0.0, [this](const slung::Context& c, slung::DiscreteValues* next) { Update(c, next); },
-      "PD + Eq. (18) lift allocation");
+  DeclarePeriodicDiscreteUpdate(period_s, 0.0, &PdLiftController::Update, "PD + Eq. (18) lift allocation");
 }
 
 void PdLiftController::DeclareOutputs() {
@@ -96,13 +94,13 @@ void PdLiftController::DeclareOutputs() {
 void PdLiftController::Update(const slung::Context& context, slung::DiscreteValues* next) const {
   const slung::math::SlungLoadMeasurement m = measurement_.Eval(context);
   const double t = context.get_time();
-  const int old_index = static_cast<int>(std::lround(context.get_discrete_state(segment_)(0)));
+  const int old_index = context.get_abstract_state(segment_);
   const int index = path_.Advance(old_index, t, m.p_IP_I_m);
   const slung::control::PathReference ref = path_.Evaluate(index, m.p_IP_I_m, m.v_IP_I_mps);
   const PdLiftCommand c = CalcPdLift(configuration_, model_, gains_, m, ref, path_.PayloadAttitudeCommand(index));
 
   slung::DiscreteValues& y = *next;
-  y[segment_](0) = index;
+  next->get_mutable(segment_) = index;
   for (int j = 0; j < n_; ++j) {
     y[out_.virtual_force].segment<3>(3 * j) = c.f_v_I_N[j];
     y[out_.equilibrium_lift].segment<3>(3 * j) = c.lift.f_d_I_N[j];

@@ -92,7 +92,7 @@ class PdLiftController : public slung::LeafSystem {
   slung::control::Path path_;
   PdLiftGains gains_;
   slung::plant::SlungLoadMeasurementInputs measurement_;  // the input ports
-  slung::DiscreteStateIndex segment_;                     // active path segment
+  slung::AbstractStateIndex<int> segment_;                // active path segment (abstract state)
   Outputs out_;
 };
 

@@ -15,13 +15,14 @@ namespace slung::experiments {
 /// and again after the discrete updates at the same instant; the second call
 /// sees the same state (only inputs changed), so a monitor can keep its
 /// state-only values from the first. Comparison is bitwise: equal bits give
-/// bit-identical recomputations, so keeping them changes no result.
+/// bit-identical recomputations, so keeping them changes no result. A leaf
+/// with abstract state is never taken as unchanged (its values are opaque).
 class StateSnapshot {
  public:
   /// True when `context` holds the same values as at the last call; either
   /// way, remembers them for the next call.
   bool Unchanged(const Context& context) {
-    bool same = valid_ && SameBits(time_s_, context.get_time()) &&
+    bool same = valid_ && context.num_abstract_states() == 0 && SameBits(time_s_, context.get_time()) &&
                 SameBits(x_, context.get_continuous_state()) &&
                 SameBits(parameters_, context.get_numeric_parameters()) &&
                 xd_.size() == context.get_discrete_state_groups().size();

@@ -88,24 +88,24 @@ DisturbanceSource::DisturbanceSource(std::string name, DisturbanceProfile profil
         const Eigen::VectorXd& noise = EvalInput(c, 0);
         for (int j = 0; j < n; ++j) y->segment<3>(3 * j) = q[j] + noise.segment<3>(3 + 3 * j);
       });
-  // Discrete state [sinusoids on, gust on], switched by the witness handlers
-  // at the window edges (default: the windows' state at t = 0).
-  auto active = [](double on, double off) { return (0.0 >= on && 0.0 < off) ? 1.0 : 0.0; };
-  DeclareDiscreteState(Eigen::Vector2d(active(profile_.sinusoid_on_s, profile_.sinusoid_off_s),
-                                       active(profile_.gust_on_s, profile_.gust_off_s)));
-  const std::pair<int, std::pair<double, double>> windows[] = {
-      {0, {profile_.sinusoid_on_s, profile_.sinusoid_off_s}},
-      {1, {profile_.gust_on_s, profile_.gust_off_s}}};
-  for (const auto& [index, edges] : windows) {
+  // The windows' state, switched by the witness handlers at the window edges
+  // (default: their state at t = 0).
+  auto active = [](double on, double off) { return 0.0 >= on && 0.0 < off; };
+  windows_ = DeclareAbstractState(Windows{active(profile_.sinusoid_on_s, profile_.sinusoid_off_s),
+                                          active(profile_.gust_on_s, profile_.gust_off_s)});
+  const std::pair<bool Windows::*, std::pair<double, double>> windows[] = {
+      {&Windows::sinusoids_on, {profile_.sinusoid_on_s, profile_.sinusoid_off_s}},
+      {&Windows::gust_on, {profile_.gust_on_s, profile_.gust_off_s}}};
+  for (const auto& [field, edges] : windows) {
     if (!(edges.second > edges.first)) continue;  // empty window
     for (const double edge : {edges.first, edges.second}) {
       if (!(edge > 0.0)) continue;
-      const double value = edge == edges.first ? 1.0 : 0.0;
+      const bool open = edge == edges.first;
       DeclareWitnessFunction(WitnessFunction{
           "disturbance window edge at t = " + FormatNumber(edge) + " s",
           WitnessDirection::kNegativeThenNonNegative,
           [edge](const Context& c) { return c.get_time() - edge; },
-          [i = index, value](Context* c) { c->get_mutable_discrete_state(0)(i) = value; }});
+          [this, f = field, open](Context* c) { c->get_mutable_abstract_state(windows_).*f = open; }});
     }
   }
 }
@@ -115,12 +115,12 @@ void DisturbanceSource::CalcDeterministic(const Context& context, Eigen::Vector3
                                           std::vector<Eigen::Vector3d>* quad_force_I_N) const {
   const DisturbanceProfile& p = profile_;
   const double t = context.get_time();
-  const Eigen::VectorXd& window = context.get_discrete_state(0);
+  const Windows& window = context.get_abstract_state(windows_);
   const Eigen::Vector3d ones = Eigen::Vector3d::Ones();
   *payload_force_I_N = p.payload_force_I_N;
   *payload_torque_P_Nm = p.payload_torque_P_Nm;
   *quad_force_I_N = p.quad_force_I_N;
-  if (window(0) > 0.5) {
+  if (window.sinusoids_on) {
     *payload_force_I_N += p.payload_force_amplitude_N * std::sin(p.payload_force_frequency_radps * t) * ones;
     *payload_torque_P_Nm +=
         p.payload_torque_amplitude_Nm * std::sin(p.payload_torque_frequency_radps * t) * ones;
@@ -130,7 +130,7 @@ void DisturbanceSource::CalcDeterministic(const Context& context, Eigen::Vector3
           p.quad_force_amplitude_N * std::sin(p.quad_force_frequency_radps * t + phase) * ones;
     }
   }
-  if (window(1) > 0.5) *payload_force_I_N += p.gust_force_I_N;
+  if (window.gust_on) *payload_force_I_N += p.gust_force_I_N;
 }
 
 }  // namespace slung::plant

@@ -55,7 +55,7 @@ struct DisturbanceProfile {
 /// `quad_force` (N×3, N, F_I).
 /// The window edges are witness functions, so the integrator stops exactly at
 /// each discontinuity instead of stepping across it; their handlers switch the
-/// discrete state [sinusoids on, gust on] that w and g read (default: the
+/// abstract state (sinusoids on, gust on) that w and g read (default: the
 /// windows' state at t = 0).
 class DisturbanceSource final : public LeafSystem {
  public:
@@ -75,9 +75,15 @@ class DisturbanceSource final : public LeafSystem {
     Eigen::Vector3d payload_torque_P_Nm;
     std::vector<Eigen::Vector3d> quad_force_I_N;
   };
+  // Which windows are open, switched by the witness handlers at their edges.
+  struct Windows {
+    bool sinusoids_on = false;
+    bool gust_on = false;
+  };
   DisturbanceProfile profile_;
   int num_quads_;
   CacheEntry<Deterministic> deterministic_;
+  AbstractStateIndex<Windows> windows_;
 };
 
 }  // namespace slung::plant

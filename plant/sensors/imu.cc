@@ -57,8 +57,7 @@ Imu::Imu(std::string name, int num_quads, ImuConfig config)
     const Channel channel{&DeclareInputPort(port, info),
                           DeclareDiscreteState(Eigen::VectorXd::Zero(info.size()))};
     DeclareOutputPort(port, info, [this, channel](const Context& c, Eigen::VectorXd* y) {
-      *y = c.get_discrete_state(updated_)(0) > 0.0 ? c.get_discrete_state(channel.measured)
-                                                   : channel.truth->Eval(c);
+      *y = c.get_abstract_state(state_).sampled ? c.get_discrete_state(channel.measured) : channel.truth->Eval(c);
     });
     return channel;
   };
@@ -68,11 +67,8 @@ Imu::Imu(std::string name, int num_quads, ImuConfig config)
       "gyro_bias", SignalInfo{{n, 3}, "rad/s", s::kQuadFrame, "gyro bias b_g,j"});
   accel_.bias = DeclareStateOutputPort(
       "accel_bias", SignalInfo{{n, 3}, "m/s^2", s::kQuadFrame, "accelerometer bias b_a,j"});
-  bias_ = DeclareDiscreteState(Eigen::VectorXd::Zero(6 * n));
-  updated_ = DeclareDiscreteState(Eigen::VectorXd::Zero(1));
-  DeclarePeriodicDiscreteUpdate(
-      config.period_s, 0.0, [this](const Context& c, DiscreteValues* next) { Update(c, next); },
-      "IMU sample: noise and bias random walk");
+  state_ = DeclareAbstractState(State{Eigen::VectorXd::Zero(6 * n), false});
+  DeclarePeriodicDiscreteUpdate(config.period_s, 0.0, &Imu::Update, "IMU sample: noise and bias random walk");
 }
 
 void Imu::Update(const Context& context, DiscreteValues* next) const {
@@ -80,14 +76,15 @@ void Imu::Update(const Context& context, DiscreteValues* next) const {
   const auto k = static_cast<std::uint64_t>(std::llround(context.get_time() / law_.config().period_s));
   Eigen::VectorXd truth(2 * h);
   truth << gyro_.truth->Eval(context), accel_.truth->Eval(context);
-  const Eigen::VectorXd& b = context.get_discrete_state(bias_);
+  State& state = next->get_mutable(state_);
+  const Eigen::VectorXd b = state.bias;
   const Eigen::VectorXd y = law_.Measure(truth, b, k);
   (*next)[gyro_.measured] = y.head(h);
   (*next)[accel_.measured] = y.tail(h);
   (*next)[gyro_.bias] = b.head(h);
   (*next)[accel_.bias] = b.tail(h);
-  (*next)[updated_](0) = 1.0;
-  (*next)[bias_] = law_.StepBias(b, k);
+  state.sampled = true;
+  state.bias = law_.StepBias(b, k);
 }
 
 }  // namespace slung::plant::sensors

@@ -71,10 +71,16 @@ class Imu final : public LeafSystem {
   };
 
   void Update(const Context& context, DiscreteValues* next) const;
+  // The sensor's memory between updates.
+  struct State {
+    Eigen::VectorXd bias;  // the law's bias state [b_g (rad/s); b_a (m/s²)], F_j
+    bool sampled = false;  // false until the first update
+  };
+
   int n_;
   ImuLaw law_;
   Channel gyro_, accel_;
-  DiscreteStateIndex bias_, updated_;
+  AbstractStateIndex<State> state_;
 };
 
 }  // namespace slung::plant::sensors

@@ -1,5 +1,6 @@
 #include "motion_capture.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <utility>
@@ -102,18 +103,17 @@ MotionCapture::MotionCapture(std::string name, int num_quads, MotionCaptureConfi
     const Channel channel{&DeclareInputPort(port, info),
                           DeclareDiscreteState(Eigen::VectorXd::Zero(info.size()))};
     DeclareOutputPort(port, info, [this, channel](const Context& c, Eigen::VectorXd* y) {
-      *y = c.get_discrete_state(updated_)(0) > 0.0 ? c.get_discrete_state(channel.measured)
-                                                   : channel.truth->Eval(c);
+      *y = c.get_abstract_state(line_).sampled ? c.get_discrete_state(channel.measured) : channel.truth->Eval(c);
     });
     channels_.push_back(channel);
   }
   dropped_ = DeclareStateOutputPort(
       "dropped", SignalInfo{{1}, "1", "", "1 while the output holds an earlier sample (dropout)"});
-  line_ = DeclareDiscreteState(Eigen::VectorXd::Zero((config.latency_samples + 1) * law_.size()));
-  updated_ = DeclareDiscreteState(Eigen::VectorXd::Zero(1));
-  DeclarePeriodicDiscreteUpdate(
-      config.period_s, 0.0, [this](const Context& c, DiscreteValues* next) { Update(c, next); },
-      "motion-capture sample: noise, delay line, dropout");
+  line_ = DeclareAbstractState(DelayLine{
+      std::vector<Eigen::VectorXd>(static_cast<size_t>(config.latency_samples) + 1, Eigen::VectorXd::Zero(law_.size())),
+      false});
+  DeclarePeriodicDiscreteUpdate(config.period_s, 0.0, &MotionCapture::Update,
+                                "motion-capture sample: noise, delay line, dropout");
 }
 
 Eigen::VectorXd MotionCapture::Truth(const Context& context) const {
@@ -128,29 +128,27 @@ Eigen::VectorXd MotionCapture::Truth(const Context& context) const {
 }
 
 void MotionCapture::Update(const Context& context, DiscreteValues* next) const {
-  const int m = law_.size();
   const auto k = static_cast<std::uint64_t>(std::llround(context.get_time() / law_.config().period_s));
   const Eigen::VectorXd sample = law_.Measure(Truth(context), k);
-  Eigen::VectorXd& line = (*next)[line_];
-  const int slots = static_cast<int>(line.size()) / m;
-  const bool first = context.get_discrete_state(updated_)(0) == 0.0;
+  DelayLine& line = next->get_mutable(line_);
+  const bool first = !line.sampled;
   if (first) {
-    for (int s = 0; s < slots; ++s) line.segment(s * m, m) = sample;
+    for (Eigen::VectorXd& slot : line.samples) slot = sample;
   } else {
-    for (int s = 0; s + 1 < slots; ++s) line.segment(s * m, m) = line.segment((s + 1) * m, m);
-    line.segment((slots - 1) * m, m) = sample;
+    std::rotate(line.samples.begin(), line.samples.begin() + 1, line.samples.end());
+    line.samples.back() = sample;
   }
   const bool dropped = !first && law_.Dropped(k);
   if (!dropped) {
     int offset = 0;
     for (const Channel& channel : channels_) {
       Eigen::VectorXd& y = (*next)[channel.measured];
-      y = line.segment(offset, y.size());
+      y = line.samples.front().segment(offset, y.size());
       offset += static_cast<int>(y.size());
     }
   }
   (*next)[dropped_](0) = dropped ? 1.0 : 0.0;
-  (*next)[updated_](0) = 1.0;
+  line.sampled = true;
 }
 
 }  // namespace slung::plant::sensors

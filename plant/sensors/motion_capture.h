@@ -69,8 +69,9 @@ class MotionCaptureLaw {
 /// state group of its own; direct feedthrough only before the first update);
 /// `dropped` (1, 0/1, state-only): 1 when the output holds an earlier sample
 /// because sample k was lost.
-/// Discrete state: the delay line (L+1 measurements in the law's layout), one
-/// group per measured output, `dropped`, and a flag set at the first update.
+/// Discrete state: one group per measured output and `dropped`; abstract
+/// state: the delay line (the last L+1 measurements, oldest first) and whether
+/// the first update happened.
 class MotionCapture final : public LeafSystem {
  public:
   /// Throws std::invalid_argument naming the field for T ≤ 0, L < 0,
@@ -89,9 +90,16 @@ class MotionCapture final : public LeafSystem {
   void Update(const Context& context, DiscreteValues* next) const;
   Eigen::VectorXd Truth(const Context& context) const;
 
+  // The sensor's memory between updates.
+  struct DelayLine {
+    std::vector<Eigen::VectorXd> samples;  // L+1 measurements in the law's layout, oldest first
+    bool sampled = false;                  // false until the first update
+  };
+
   MotionCaptureLaw law_;
   std::vector<Channel> channels_;  // in the law's measurement order
-  DiscreteStateIndex line_, dropped_, updated_;
+  DiscreteStateIndex dropped_;
+  AbstractStateIndex<DelayLine> line_;
 };
 
 }  // namespace slung::plant::sensors

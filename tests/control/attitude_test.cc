@@ -97,9 +97,9 @@ void Rk4Step(RigidBody* s, const Eigen::Matrix3d& J, const Eigen::Vector3d& tau,
 
 // Runs the tracker's periodic update once at the context's time.
 void RunUpdate(const AttitudeTracker& tracker, Context* context) {
-  DiscreteValues next = context->get_discrete_state_groups();
+  DiscreteValues next = context->CopyDiscreteValues();
   tracker.periodic_events().at(0).update(*context, &next);
-  context->SetDiscreteStateGroups(next);
+  context->SetDiscreteValues(std::move(next));
 }
 
 // The tracker (2 ms, torque held) brings three rigid bodies from 150° away to the command (< 1e-6 rad).
@@ -182,13 +182,13 @@ TEST(AttitudeTracker, DesiredRateDifferencedAtOuterRate) {
         .FixValue(context.get(), Eigen::VectorXd::Constant(1, sample_time));
     RunUpdate(tracker, context.get());
     const Eigen::Vector3d w_d = tracker.GetOutputPort("desired_angular_velocity").Eval(*context).head<3>();
-    const Eigen::VectorXd& ref = context->get_discrete_state(AttitudeTracker::kReferenceGroup);
+    const AttitudeTracker::Reference& ref = tracker.reference(*context);
     if (sample <= 0 || k == 0) {
       EXPECT_LT(w_d.norm(), 1e-15) << "k = " << k;  // first sample and before: 0
     } else {
       EXPECT_LT((w_d - w_exact).norm(), 1e-10) << "k = " << k;
       if (sample >= 2) {
-        EXPECT_LT(ref.segment<3>(12).norm(), 1e-8) << "k = " << k;
+        EXPECT_LT(ref.quads[0].w_d_dot_radps2.norm(), 1e-8) << "k = " << k;
       }
     }
   }

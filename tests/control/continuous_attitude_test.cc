@@ -37,9 +37,9 @@ void Fix(const Tracker& tracker, Context* c, const Sample& s, const Eigen::Vecto
 
 template <typename Tracker>
 void RunUpdate(const Tracker& tracker, Context* context) {
-  DiscreteValues next = context->get_discrete_state_groups();
+  DiscreteValues next = context->CopyDiscreteValues();
   tracker.periodic_events().at(0).update(*context, &next);
-  context->SetDiscreteStateGroups(next);
+  context->SetDiscreteValues(std::move(next));
 }
 
 // At each outer sample the continuous block's reference (R_d, ω_d, ω̇_d) and
@@ -81,8 +81,7 @@ TEST(ContinuousAttitudeTracker, MatchesTheSampledTrackerAtEachOuterSample) {
   // Between samples: same reference, torque of the current state (Eq. 20).
   const Eigen::Matrix3d R_d = math::MatrixFromRowMajor(continuous.GetOutputPort("desired_attitude").Eval(*cc), 0);
   const Eigen::Vector3d w_d = continuous.GetOutputPort("desired_angular_velocity").Eval(*cc).head<3>();
-  const Eigen::VectorXd& ref = sc->get_discrete_state(AttitudeTracker::kReferenceGroup);
-  const Eigen::Vector3d w_d_dot = ref.segment<3>(12);
+  const Eigen::Vector3d w_d_dot = sampled.reference(*sc).quads[0].w_d_dot_radps2;
   q.head<4>() << 1.0, 0.0, 0.0, 0.0;
   w.head<3>() << 0.5, 0.0, -0.5;
   continuous.GetInputPort("quad_quaternion").FixValue(cc.get(), q);

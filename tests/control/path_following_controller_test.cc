@@ -33,9 +33,9 @@ void FixInputs(const PathFollowingController& c, Context* context, const SlungLo
 }
 
 void RunUpdate(const PathFollowingController& c, Context* context) {
-  DiscreteValues next = context->get_discrete_state_groups();
+  DiscreteValues next = context->CopyDiscreteValues();
   c.periodic_events().at(0).update(*context, &next);
-  context->SetDiscreteStateGroups(next);
+  context->SetDiscreteValues(std::move(next));
 }
 
 SlungLoadMeasurement Swinging() {
@@ -92,9 +92,9 @@ TEST(PathFollowingController, UpdateMatchesLawAndStepsFilters) {
   EXPECT_LT((c.GetOutputPort("position_error").Eval(*context) - Eigen::Vector3d(0, 0.5, 0.2)).norm(),
             1e-13);
   EXPECT_DOUBLE_EQ(c.GetOutputPort("sample_time").Eval(*context)(0), 0.37);
-  const Eigen::VectorXd F = context->get_discrete_state(PathFollowingController::kFilterGroup);
-  EXPECT_LT((F.head<3>() - 0.01 * r.F1_dot).norm(), 1e-15);
-  EXPECT_LT((F.tail<3>() - 0.01 * r.F2_dot).norm(), 1e-15);
+  const PathFollowingController::State& state = c.state(*context);
+  EXPECT_LT((state.F1_hat_mps - 0.01 * r.F1_dot).norm(), 1e-15);
+  EXPECT_LT((state.F2_hat_per_s - 0.01 * r.F2_dot).norm(), 1e-15);
   EXPECT_GT(r.F1_dot.norm(), 1e-3);  // the swinging cables drive the filter
 }
 
@@ -110,7 +110,8 @@ TEST(PathFollowingController, SegmentSwitchAndYawSchedule) {
   FixInputs(c, context.get(), m, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(),
             Eigen::VectorXd::Zero(9));
   RunUpdate(c, context.get());
-  const Eigen::VectorXd F_before = context->get_discrete_state(PathFollowingController::kFilterGroup);
+  Eigen::VectorXd F_before(6);
+  F_before << c.state(*context).F1_hat_mps, c.state(*context).F2_hat_per_s;
   m.p_IP_I_m = Eigen::Vector3d(85.2, 3.1, -10);
   FixInputs(c, context.get(), m, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(),
             Eigen::VectorXd::Zero(9));

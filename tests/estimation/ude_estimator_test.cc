@@ -88,9 +88,9 @@ void FixInputs(const UdeEstimator& e, Context* context, const plant::SlungLoadSt
 }
 
 void RunUpdate(const UdeEstimator& e, Context* context) {
-  DiscreteValues next = context->get_discrete_state_groups();
+  DiscreteValues next = context->CopyDiscreteValues();
   e.periodic_events().at(0).update(*context, &next);
-  context->SetDiscreteStateGroups(next);
+  context->SetDiscreteValues(std::move(next));
 }
 
 // Errors ‖Δ̂ − Δ‖ of the current outputs: [T, R, max over j of ⊥j].

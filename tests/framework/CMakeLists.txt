@@ -28,6 +28,10 @@ add_executable(hdf5_logger_test hdf5_logger_test.cc)
 target_link_libraries(hdf5_logger_test PRIVATE slung_hdf5 slung_primitives GTest::gmock GTest::gtest_main)
 gtest_discover_tests(hdf5_logger_test)
 
+add_executable(abstract_state_test abstract_state_test.cc)
+target_link_libraries(abstract_state_test PRIVATE slung_systems GTest::gtest_main GTest::gmock)
+gtest_discover_tests(abstract_state_test)
+
 add_executable(leaf_system_test leaf_system_test.cc)
 target_link_libraries(leaf_system_test PRIVATE slung_systems GTest::gtest_main GTest::gmock)
 gtest_discover_tests(leaf_system_test)

@@ -30,11 +30,11 @@ using ::testing::ThrowsMessage;
 // Runs every periodic discrete update of `system` at the context's time, the
 // way the Simulator does (each update sees the pre-update context).
 void ApplyDiscreteUpdates(const LeafSystem& system, Context* context) {
-  DiscreteValues next = context->get_discrete_state_groups();
+  DiscreteValues next = context->CopyDiscreteValues();
   for (const auto& e : system.periodic_events()) {
     if (e.kind == PeriodicEvent::Kind::kDiscreteUpdate) e.update(*context, &next);
   }
-  context->SetDiscreteStateGroups(next);
+  context->SetDiscreteValues(std::move(next));
 }
 
 void RunPublishes(const LeafSystem& system, const Context& context) {

@@ -123,9 +123,9 @@ struct MocapRig {
       block.get_input_port(i).FixValue(context.get(), truth.segment(offset, size));
       offset += size;
     }
-    DiscreteValues next = context->get_discrete_state_groups();
+    DiscreteValues next = context->CopyDiscreteValues();
     for (const auto& e : block.periodic_events()) e.update(*context, &next);
-    context->SetDiscreteStateGroups(next);
+    context->SetDiscreteValues(std::move(next));
   }
   double x() const { return block.GetOutputPort("payload_position").Eval(*context)(0); }
   bool dropped() const { return block.GetOutputPort("dropped").Eval(*context)(0) > 0.5; }
@@ -209,9 +209,9 @@ TEST(MotionCaptureTest, EveryPortIsItsSliceOfTheDeliveredMeasurement) {
       block.get_input_port(i).FixValue(context.get(), t.segment(at, size));
       at += size;
     }
-    DiscreteValues next = context->get_discrete_state_groups();
+    DiscreteValues next = context->CopyDiscreteValues();
     for (const auto& e : block.periodic_events()) e.update(*context, &next);
-    context->SetDiscreteStateGroups(next);
+    context->SetDiscreteValues(std::move(next));
     samples.push_back(law.Measure(t, k));
     const bool dropped = k > 0 && law.Dropped(k);
     if (!dropped) delivered = samples[std::max(0, k - c.latency_samples)];
@@ -297,9 +297,9 @@ TEST(ImuTest, BlockAddsTheBiasItReportsAndStepsIt) {
   EXPECT_EQ(imu.GetOutputPort("quad_angular_velocity").Eval(*context), w);  // before the first sample
   for (int k = 0; k < 5; ++k) {
     context->SetTime(k * c.period_s);
-    DiscreteValues next = context->get_discrete_state_groups();
+    DiscreteValues next = context->CopyDiscreteValues();
     for (const auto& e : imu.periodic_events()) e.update(*context, &next);
-    context->SetDiscreteStateGroups(next);
+    context->SetDiscreteValues(std::move(next));
     const Eigen::VectorXd bias_g = imu.GetOutputPort("gyro_bias").Eval(*context);
     EXPECT_TRUE(imu.GetOutputPort("quad_angular_velocity").Eval(*context).isApprox(w + bias_g, 1e-14));
     EXPECT_TRUE(imu.GetOutputPort("quad_specific_force").Eval(*context).isApprox(
@@ -323,9 +323,9 @@ TEST(ImuTest, PortsAreTheLawsReadingAndBias) {
     for (int i = 0; i < 2 * h; ++i) truth(i) = 0.1 * i - k;
     imu.GetInputPort("quad_angular_velocity").FixValue(context.get(), truth.head(h));
     imu.GetInputPort("quad_specific_force").FixValue(context.get(), truth.tail(h));
-    DiscreteValues next = context->get_discrete_state_groups();
+    DiscreteValues next = context->CopyDiscreteValues();
     for (const auto& e : imu.periodic_events()) e.update(*context, &next);
-    context->SetDiscreteStateGroups(next);
+    context->SetDiscreteValues(std::move(next));
     const Eigen::VectorXd y = imu.law().Measure(truth, b, k);
     EXPECT_EQ(imu.GetOutputPort("quad_angular_velocity").Eval(*context), y.head(h)) << k;
     EXPECT_EQ(imu.GetOutputPort("quad_specific_force").Eval(*context), y.tail(h)) << k;
