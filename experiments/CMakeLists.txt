@@ -65,7 +65,7 @@ add_subdirectory(viewer)
 add_executable(slung cli/main.cc)
 target_link_libraries(slung PRIVATE slung_experiments)
 
-if(benchmark_FOUND)
+if(benchmark_FOUND AND NOT SLUNG_SANITIZE)
   add_executable(slung_benchmark scenarios/plant_benchmark.cc)
   target_link_libraries(slung_benchmark PRIVATE slung_experiments benchmark::benchmark)
 endif()

@@ -3,6 +3,11 @@
 # `slung view` finds it (../share/slung/viewer.js next to bin/slung).
 # `npm ci` installs the locked npm packages into the build tree once per
 # change of the lockfile; the bundle is a build output, never committed.
+# The sanitized build runs no viewer test (they are `integration`), so it
+# skips the npm install and the bundle.
+if(SLUNG_SANITIZE)
+  return()
+endif()
 find_program(SLUNG_NPM npm)
 set(SLUNG_VIEWER_NODE_DIR ${CMAKE_BINARY_DIR}/viewer-web CACHE INTERNAL "")
 set(SLUNG_VIEWER_BUNDLE ${CMAKE_BINARY_DIR}/share/slung/viewer.js CACHE INTERNAL "")
