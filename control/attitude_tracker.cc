@@ -74,7 +74,7 @@ void AttitudeTracker::DeclareOutputs() {
   Eigen::VectorXd thrust(n), attitude = Eigen::VectorXd::Zero(9 * n);
   for (int j = 0; j < n; ++j) {
     thrust(j) = config().initial_thrust_N.empty()
-                    ? (model().quads[j].mass_kg + model().payload_mass_kg / n) * model().gravity_mps2
+                    ? model().HoverThrust(j)
                     : config().initial_thrust_N[j];
     MatrixToRowMajor(Eigen::Matrix3d::Identity(), &attitude, 9 * j);
   }

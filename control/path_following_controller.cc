@@ -11,14 +11,6 @@ namespace slung::control {
 
 using math::SlungLoadMeasurement;
 
-namespace {
-std::vector<Eigen::Vector3d> Anchors(const plant::SlungLoadDescription& model) {
-  std::vector<Eigen::Vector3d> t;
-  for (const auto& q : model.quads) t.push_back(q.anchor_P_m);
-  return t;
-}
-}  // namespace
-
 PathFollowingController::PathFollowingController(std::string name,
                                                  plant::SlungLoadDescription model, Path path,
                                                  PathFollowingControllerConfig config)
@@ -26,7 +18,7 @@ PathFollowingController::PathFollowingController(std::string name,
       n_(model.num_quads()),
       path_(std::move(path)),
       config_(std::move(config)),
-      law_(model, ControlConfiguration(Anchors(model), config_.weights), config_.gains) {
+      law_(model, ControlConfiguration(model.Anchors(), config_.weights), config_.gains) {
   DeclareInputs();
   state_ = DeclareAbstractState(State{});
   DeclareOutputs(model);

@@ -83,7 +83,7 @@ void Px4AttitudeController::DeclarePorts(const plant::SlungLoadDescription& mode
   pid_ = DeclareAbstractState(RatePidState{std::vector<RatePidState::Quad>(n), false});
   Eigen::VectorXd hover(n);
   for (int j = 0; j < n; ++j) {
-    hover(j) = (model.quads[j].mass_kg + model.payload_mass_kg / n) * model.gravity_mps2;
+    hover(j) = model.HoverThrust(j);
   }
   out_.thrust = DeclareStateOutputPort("thrust", s::Thrust(n), hover);
   out_.torque = DeclareStateOutputPort("torque", s::Torque(n));

@@ -40,6 +40,22 @@ struct SlungLoadDescription {
   double cable_damping_Ns_per_m = 20.0;      ///< kElastic only.
 
   int num_quads() const { return static_cast<int>(quads.size()); }
+  /// Quadrotor j's hover thrust (N) with an even share of the payload:
+  /// (m_j + m_p/N)·g, what every hover trim and initial thrust uses.
+  double HoverThrust(int j) const {
+    return (quads[static_cast<size_t>(j)].mass_kg + payload_mass_kg / num_quads()) * gravity_mps2;
+  }
+  /// The same for a share a_j of the payload's weight: (m_j + a_j·m_p)·g
+  /// (the controller's weights, which an uneven fleet needs).
+  double HoverThrust(int j, double payload_share) const {
+    return (quads[static_cast<size_t>(j)].mass_kg + payload_share * payload_mass_kg) * gravity_mps2;
+  }
+  /// The cable anchors t_j on the payload (m, F_P), in quadrotor order.
+  std::vector<Eigen::Vector3d> Anchors() const {
+    std::vector<Eigen::Vector3d> anchors;
+    for (const QuadrotorDescription& q : quads) anchors.push_back(q.anchor_P_m);
+    return anchors;
+  }
   /// Every problem found (empty when valid), each naming the field, the value and the fix.
   std::vector<std::string> Validate() const;
 };

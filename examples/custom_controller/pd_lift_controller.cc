@@ -8,16 +8,7 @@
 
 namespace custom {
 
-namespace {
 namespace sig = slung::plant::signals;
-
-std::vector<Eigen::Vector3d> Anchors(const slung::plant::SlungLoadDescription& model) {
-  std::vector<Eigen::Vector3d> t;
-  for (const auto& q : model.quads) t.push_back(q.anchor_P_m);
-  return t;
-}
-
-}  // namespace
 
 PdLiftCommand CalcPdLift(const slung::control::ControlConfiguration& configuration,
                          const slung::plant::SlungLoadDescription& model, const PdLiftGains& gains,
@@ -51,7 +42,7 @@ PdLiftController::PdLiftController(std::string name, slung::plant::SlungLoadDesc
     : slung::LeafSystem(std::move(name)),
       n_(model.num_quads()),
       model_(std::move(model)),
-      configuration_(Anchors(model_)),
+      configuration_(model_.Anchors()),
       path_(std::move(path)),
       gains_(gains) {
   if (!(period_s > 0.0) || !std::isfinite(period_s)) {

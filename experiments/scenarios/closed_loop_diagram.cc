@@ -18,7 +18,7 @@ void LogAll(const System& system, double period_s, Hdf5LoggerBuilder* logs) {
 // The hover share (m_j + m_p/N) g of each quad: the actuators' initial thrust.
 std::vector<double> HoverThrust(const plant::SlungLoadDescription& d) {
   std::vector<double> f;
-  for (const auto& q : d.quads) f.push_back((q.mass_kg + d.payload_mass_kg / d.num_quads()) * d.gravity_mps2);
+  for (int j = 0; j < d.num_quads(); ++j) f.push_back(d.HoverThrust(j));
   return f;
 }
 

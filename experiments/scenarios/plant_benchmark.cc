@@ -29,7 +29,7 @@ void RunRhs(benchmark::State& bench, const std::string& kind) {
   plant->SetState(context.get(), s);
   const auto& d = plant->description();
   Eigen::VectorXd thrust(n);
-  for (int j = 0; j < n; ++j) thrust(j) = (d.quads[j].mass_kg + d.payload_mass_kg / n) * d.gravity_mps2;
+  for (int j = 0; j < n; ++j) thrust(j) = d.HoverThrust(j);
   plant->GetInputPort("thrust").FixValue(context.get(), thrust);
   plant->GetInputPort("torque").FixValue(context.get(), Eigen::VectorXd::Zero(3 * n));
   plant->GetInputPort("disturbance_payload_force").FixValue(context.get(), Eigen::VectorXd::Zero(3));

@@ -39,7 +39,7 @@ Trajectory RunHoverPerturbed(const std::string& plant_kind, double t_final_s) {
   const auto& d = scenario.description;
   const int n = d.num_quads();
   Eigen::VectorXd thrust(n);
-  for (int j = 0; j < n; ++j) thrust(j) = (d.quads[j].mass_kg + d.payload_mass_kg / n) * d.gravity_mps2 * 1.001;
+  for (int j = 0; j < n; ++j) thrust(j) = d.HoverThrust(j) * 1.001;
   auto& f = builder.AddSystem<ConstantVectorSource>("thrust", thrust);
   auto& tau = builder.AddSystem<ConstantVectorSource>("torque", Eigen::VectorXd::Zero(3 * n));
   builder.Connect(f.get_output_port(0), parts.plant->GetInputPort("thrust"));
@@ -158,7 +158,7 @@ WorkRig MakeWorkRig(const std::string& plant_kind, bool cut_thrust) {
   const auto& d = scenario.description;
   const int n = d.num_quads();
   Eigen::VectorXd thrust(n);
-  for (int j = 0; j < n; ++j) thrust(j) = (d.quads[j].mass_kg + d.payload_mass_kg / n) * d.gravity_mps2;
+  for (int j = 0; j < n; ++j) thrust(j) = d.HoverThrust(j);
   auto& f = builder.AddSystem<ConstantVectorSource>("thrust", thrust);
   Eigen::VectorXd cut = Eigen::VectorXd::Zero(n);
   cut(0) = cut_thrust ? -thrust(0) : 0.0;

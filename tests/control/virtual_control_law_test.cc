@@ -13,12 +13,6 @@ using math::RotationZYX;
 using math::SlungLoadMeasurement;
 namespace {
 
-std::vector<Eigen::Vector3d> Anchors(const plant::SlungLoadDescription& d) {
-  std::vector<Eigen::Vector3d> t;
-  for (const auto& q : d.quads) t.push_back(q.anchor_P_m);
-  return t;
-}
-
 // Table 4's constant disturbances reduced with vertical cables (docs/equations.md §8).
 const Eigen::Vector3d kDeltaT(0.2, -0.1, 0.7);
 const Eigen::Vector3d kDeltaR(-0.67584, -0.02125, 0.2);
@@ -26,7 +20,7 @@ const Eigen::Vector3d kDeltaR(-0.67584, -0.02125, 0.2);
 // With zero disturbance the trimming lifts are vertical, cables vertical, and total lift = total weight.
 TEST(EquilibriumLift, ZeroDisturbanceIsVerticalAndCarriesTheWeight) {
   const plant::SlungLoadDescription d = plant::Table1Description();
-  const ControlConfiguration c(Anchors(d));
+  const ControlConfiguration c(d.Anchors());
   const EquilibriumLift lift = CalcEquilibriumLift(
       c, d, RotationZYX(0.4, 0.1, -0.2), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(),
       std::vector<Eigen::Vector3d>(3, Eigen::Vector3d::Zero()));
@@ -44,7 +38,7 @@ TEST(EquilibriumLift, ZeroDisturbanceIsVerticalAndCarriesTheWeight) {
 // f̂_d balances the payload: Σ f̂_d = −(m_p g + Δ̂_T), Σ t^× R_PI f̂_d = −Δ̂_R; ‖f̂_d‖ as in docs/equations.md §8.
 TEST(EquilibriumLift, BalancesPayloadForceAndMoment) {
   const plant::SlungLoadDescription d = plant::Table1Description();
-  const ControlConfiguration c(Anchors(d));
+  const ControlConfiguration c(d.Anchors());
   for (const Eigen::Matrix3d& R : {Eigen::Matrix3d(Eigen::Matrix3d::Identity()),
                                    RotationZYX(1.0, -0.2, 0.3)}) {
     const EquilibriumLift lift = CalcEquilibriumLift(
@@ -82,7 +76,7 @@ SlungLoadMeasurement EquilibriumMeasurement(const EquilibriumLift& lift) {
 // At the equilibrium every feedback term vanishes and f_v,j = f̂_t,j (Eq. 15 with Eq. 18).
 TEST(VirtualControlLaw, EquilibriumGivesTrimmingLift) {
   const plant::SlungLoadDescription d = plant::Table1Description();
-  const VirtualControlLaw law(d, ControlConfiguration(Anchors(d)), PathFollowingGains::Table2());
+  const VirtualControlLaw law(d, ControlConfiguration(d.Anchors()), PathFollowingGains::Table2());
   const std::vector<Eigen::Vector3d> perp = {{0.05, -0.02, 0.01}, {0, 0.1, 0}, {-0.1, 0, 0.02}};
   const EquilibriumLift lift =
       CalcEquilibriumLift(law.configuration(), d, Eigen::Matrix3d::Identity(), kDeltaT, kDeltaR, perp);
@@ -102,7 +96,7 @@ TEST(VirtualControlLaw, EquilibriumGivesTrimmingLift) {
 // A payload displaced +y from the line (at rest, level) gets a net −y restoring virtual force.
 TEST(VirtualControlLaw, LateralOffsetIsRestored) {
   const plant::SlungLoadDescription d = plant::Table1Description();
-  const VirtualControlLaw law(d, ControlConfiguration(Anchors(d)), PathFollowingGains::Table2());
+  const VirtualControlLaw law(d, ControlConfiguration(d.Anchors()), PathFollowingGains::Table2());
   SlungLoadMeasurement m;
   m.p_IP_I_m = Eigen::Vector3d(10, 4, -10);
   m.v_IP_I_mps = Eigen::Vector3d(3, 0, 0);

@@ -63,7 +63,7 @@ SlungLoadInput RandomInput(const SlungLoadDescription& d, std::mt19937* rng) {
   const int n = d.num_quads();
   SlungLoadInput in = SlungLoadInput::Zero(n);
   for (int j = 0; j < n; ++j) {
-    in.thrust_N[j] = (d.quads[j].mass_kg + d.payload_mass_kg / n) * d.gravity_mps2 *
+    in.thrust_N[j] = d.HoverThrust(j) *
                      (1.0 + 0.3 * u(*rng));
     in.torque_B_Nm[j] = Eigen::Vector3d(u(*rng), u(*rng), u(*rng)) * 0.5;
     in.quad_disturbance_force_I_N[j] = Eigen::Vector3d(u(*rng), u(*rng), u(*rng));

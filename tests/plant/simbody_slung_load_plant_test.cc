@@ -32,7 +32,7 @@ void FixInputs(const SlungLoadPlantBase& plant, Context* context, const SlungLoa
 SlungLoadInput HoverInput(const SlungLoadDescription& d) {
   SlungLoadInput in = SlungLoadInput::Zero(d.num_quads());
   for (int j = 0; j < d.num_quads(); ++j) {
-    in.thrust_N[j] = (d.quads[j].mass_kg + d.payload_mass_kg / d.num_quads()) * d.gravity_mps2;
+    in.thrust_N[j] = d.HoverThrust(j);
   }
   return in;
 }

@@ -60,7 +60,7 @@ int HoverPerturbedExperiment::Run(const toml::table& config, RunContext& context
   const SlungLoadParts parts = AddSlungLoadParts(scenario, &builder, &logs);
   Eigen::VectorXd thrust_N(n);
   for (int j = 0; j < n; ++j) {
-    thrust_N(j) = (d.quads[j].mass_kg + d.payload_mass_kg / n) * d.gravity_mps2 * factor;
+    thrust_N(j) = d.HoverThrust(j) * factor;
   }
   auto& thrust = builder.AddSystem<ConstantVectorSource>(
       "thrust", thrust_N, plant::signals::Thrust(n));
