@@ -44,6 +44,7 @@ add_library(slung_experiments
   campaign/campaign_layout.cc
   campaign/campaign_engines.cc
   campaign/campaign_summary.cc
+  campaign/campaign_plan.cc
   campaign/campaign_command.cc
   campaign/campaign_worker.cc
 )

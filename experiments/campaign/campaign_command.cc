@@ -12,12 +12,14 @@
 
 #include "campaign_engines.h"
 #include "campaign_layout.h"
+#include "campaign_plan.h"
 #include "campaign_sampler.h"
 #include "campaign_spec.h"
 #include "campaign_summary.h"
 #include "campaign_worker.h"
 #include "config_builder.h"
 #include "exit_codes.h"
+#include "message_text.h"
 #include "slung_main.h"
 
 namespace slung::experiments::campaign {
@@ -29,7 +31,7 @@ constexpr long long kMaxJobs = 10000;
 std::atomic<int> g_campaign_signal{0};
 extern "C" void HandleCampaignSignal(int signal) { g_campaign_signal.store(signal); }
 
-// SIGINT/SIGTERM set the stop signal and interrupt waitpid (no SA_RESTART).
+// SIGINT/SIGTERM/SIGHUP set the stop signal and interrupt waitpid (no SA_RESTART).
 class CampaignSignalScope {
  public:
   CampaignSignalScope() {
@@ -38,10 +40,12 @@ class CampaignSignalScope {
     sigemptyset(&action.sa_mask);
     sigaction(SIGINT, &action, &old_int_);
     sigaction(SIGTERM, &action, &old_term_);
+    sigaction(SIGHUP, &action, &old_hup_);
   }
   ~CampaignSignalScope() {
     sigaction(SIGINT, &old_int_, nullptr);
     sigaction(SIGTERM, &old_term_, nullptr);
+    sigaction(SIGHUP, &old_hup_, nullptr);
   }
   CampaignSignalScope(const CampaignSignalScope&) = delete;
   CampaignSignalScope& operator=(const CampaignSignalScope&) = delete;
@@ -49,6 +53,7 @@ class CampaignSignalScope {
  private:
   struct sigaction old_int_ {};
   struct sigaction old_term_ {};
+  struct sigaction old_hup_ {};
 };
 
 std::string Absolute(const std::string& path) {
@@ -66,7 +71,7 @@ int LoadSpec(const std::string& path, std::string* text, CampaignSpec* spec) {
   std::vector<std::string> problems;
   *spec = ParseCampaignSpec(*text, path, &problems);
   if (problems.empty()) return exit_code::kOk;
-  for (const auto& p : problems) std::cerr << "slung campaign: spec error: " << p << "\n";
+  for (const auto& p : problems) std::cerr << "slung campaign: spec error: " << EscapeControlBytes(p) << "\n";
   std::cerr << "slung campaign: " << problems.size() << " spec problem" << (problems.size() == 1 ? "" : "s")
             << " in " << path << "\n";
   return exit_code::kDataError;
@@ -83,6 +88,15 @@ std::string CheckJobs(const std::string& text) {
          std::to_string(kMaxJobs) + " (default: the number of cores)";
 }
 
+std::string CheckMaxRuns(const std::string& text) {
+  char* end = nullptr;
+  errno = 0;
+  const long long n = std::strtoll(text.c_str(), &end, 10);
+  if (end != text.c_str() && *end == '\0' && errno == 0 && n >= 1 && n <= kMaxMaxRuns) return "";
+  return "--max-runs " + text.substr(0, 40) + ": give the largest number of runs to plan, a whole number from 1 to " +
+         std::to_string(kMaxMaxRuns) + " (default: " + std::to_string(kDefaultMaxRuns) + ")";
+}
+
 std::string CheckTimeLimit(const std::string& text) {
   char* end = nullptr;
   const double minutes = std::strtod(text.c_str(), &end);
@@ -95,20 +109,23 @@ void PrintCounts(const StatusCounts& c, std::int64_t total) {
             << "\nmissing: " << c.missing << "\ntotal: " << total << "\n";
 }
 
-// Whether DIR holds anything but a lock file (a driver that died before
-// writing spec.toml leaves only that).
+// Whether DIR holds anything but a lock file and a spec.toml.tmp (what a
+// driver killed before it wrote spec.toml leaves).
 bool HoldsOtherFiles(const Layout& layout) {
   namespace fs = std::filesystem;
   std::error_code ec;
   for (fs::directory_iterator it(layout.dir, ec), end; !ec && it != end; it.increment(ec)) {
-    if (it->path().filename() != "lock") return true;
+    const std::string name = it->path().filename().string();
+    if (name != "lock" && name != "spec.toml.tmp") return true;
   }
   return false;
 }
 
 // Prepares DIR for `spec`: refuses another campaign's DIR (unless force) and
 // a DIR another driver holds (*lock), and writes spec.toml.
-int PrepareDirectory(const std::string& text, bool force, const Layout& layout, DirectoryLock* lock) {
+// With `check_only` (--dry-run) it only refuses, and creates nothing.
+int PrepareDirectory(const std::string& text, bool force, bool check_only, const Layout& layout,
+                     DirectoryLock* lock) {
   namespace fs = std::filesystem;
   std::error_code ec;
   std::string old;
@@ -124,6 +141,7 @@ int PrepareDirectory(const std::string& text, bool force, const Layout& layout, 
               << "' exists and is not a campaign directory (no spec.toml); pass --force or choose another --out\n";
     return exit_code::kCannotCreate;
   }
+  if (check_only) return exit_code::kOk;
   fs::create_directories(layout.dir, ec);
   std::string holder;
   const DirectoryLock::Result locked = ec ? DirectoryLock::Result::kError : lock->Acquire(layout, &holder);
@@ -141,48 +159,56 @@ int PrepareDirectory(const std::string& text, bool force, const Layout& layout, 
       fs::remove_all(layout.dir + "/" + name, ec);
     }
   }
+  // spec.toml first: a driver killed before it leaves only what HoldsOtherFiles ignores.
+  if (old != text) WriteFileAtomically(layout.Spec(), text);
   fs::create_directories(layout.Runs(), ec);
   if (ec) {
     std::cerr << "slung campaign: cannot create '" << layout.Runs() << "': " << ec.message() << "\n";
     return exit_code::kIoError;
   }
-  if (old != text) WriteFileAtomically(layout.Spec(), text);
   return exit_code::kOk;
 }
 
-// Writes each run's config (and .invalid) and returns the runs still to run;
-// with `clean`, removes their stale files.
-std::vector<std::int64_t> PlanRuns(const CampaignSpec& spec, const Layout& layout, bool retry_failed,
-                                   bool clean) {
-  std::vector<std::int64_t> pending;
-  const toml::table base = spec.BaseConfig();
-  for (std::int64_t run = 0; run < spec.total_runs(); ++run) {
-    std::vector<std::string> problems;
-    const std::string config = ToTomlText(RunConfig(spec, base, SampleRun(spec, run), &problems));
-    std::string existing;
-    if (!ReadFile(layout.Toml(run), &existing) || existing != config) {
-      WriteFileAtomically(layout.Toml(run), config);
+// Refuses (exit 74) a plan the file system of DIR has no room for.
+int CheckSpace(const CampaignSpec& spec, const Layout& layout, bool skip) {
+  if (skip) return exit_code::kOk;
+  std::vector<std::string> problems;
+  const std::string config = RunConfigText(spec, spec.BaseConfig(), 0, &problems);
+  const std::string problem = CheckFreeSpace(layout, EstimatePlan(spec, layout, config.size()), spec.total_runs());
+  if (problem.empty()) return exit_code::kOk;
+  std::cerr << "slung campaign: " << problem << "\n";
+  return exit_code::kIoError;
+}
+
+// --dry-run prints the commands (slurm: the script); --plan-only has written
+// the configs and writes the slurm script.
+int Preview(const Layout& layout, const Plan& plan, const EngineOptions& engine, bool plan_only) {
+  if (engine.engine == "slurm") {
+    if (!plan_only) {
+      std::cout << SlurmScript(layout, plan.pending.size(), engine);
+      return exit_code::kOk;
     }
-    if (!problems.empty()) {
-      std::string lines;
-      for (const auto& p : problems) lines += p + "\n";
-      if (!ReadFile(layout.Invalid(run), &existing) || existing != lines) {
-        WriteFileAtomically(layout.Invalid(run), lines);
-      }
-      continue;
-    }
-    const RunStatus status = ReadRunStatus(layout, run);
-    if (status.state == RunStatus::State::kOk) continue;
-    if (status.state == RunStatus::State::kFailed && !retry_failed) continue;
-    if (clean) {  // a stale file of a run to run again; a special file stays (the run refuses it)
-      std::error_code ec;
-      for (const std::string& p : {layout.H5(run), layout.H5(run) + ".partial"}) {
-        if (std::filesystem::is_regular_file(std::filesystem::symlink_status(p, ec))) std::filesystem::remove(p, ec);
-      }
-    }
-    pending.push_back(run);
+    EngineOptions no_submit = engine;
+    no_submit.dry_run = true;
+    return RunSlurm(layout, plan.pending, no_submit);
   }
-  return pending;
+  if (plan_only) {
+    std::cerr << "slung campaign: wrote the configs of " << layout.Runs() << "; nothing run (--plan-only)\n";
+    return exit_code::kOk;
+  }
+  for (std::int64_t run : plan.pending) {
+    for (const auto& a : RunCommand(layout, engine, run)) std::cout << a << " ";
+    std::cout << "\n";
+  }
+  std::cerr << "slung campaign: dry run: nothing written (" << plan.invalid << " invalid)\n";
+  return exit_code::kOk;
+}
+
+int Execute(const Layout& layout, const Plan& plan, const EngineOptions& engine, std::int64_t done) {
+  if (engine.engine == "slurm") return RunSlurm(layout, plan.pending, engine);
+  if (engine.engine == "parallel") return RunParallel(layout, plan.pending, engine);
+  if (engine.process_per_run) return RunLocal(layout, plan.pending, engine, done);
+  return RunLocalWorkers(layout, plan.pending, engine, done);
 }
 
 }  // namespace
@@ -195,7 +221,8 @@ struct CampaignCommand::Options {
   CLI::App* worker = nullptr;
   std::string spec_path, out, dir;
   int report_fd = -1;
-  bool force = false, retry_failed = false;
+  bool force = false, retry_failed = false, plan_only = false, no_space_check = false;
+  std::int64_t max_runs = kDefaultMaxRuns;
   EngineOptions engine;
 };
 
@@ -211,7 +238,13 @@ CampaignCommand::CampaignCommand(CLI::App* app) : options_(std::make_unique<Opti
       ->check(CLI::IsMember({"local", "parallel", "slurm"}));
   o.run->add_option("-j,--jobs", o.engine.jobs, "Concurrent runs (default: the number of cores; slurm: %MAX, 100)")
       ->check(CLI::Validator(CheckJobs, "INT in [1, 10000]"));
-  o.run->add_flag("--dry-run", o.engine.dry_run, "Write the configs (and the slurm script) but run nothing");
+  o.run->add_flag("--dry-run", o.engine.dry_run,
+                  "Plan and print what would run (the slurm script on stdout); write nothing");
+  o.run->add_flag("--plan-only", o.plan_only, "Write the run configs (and the slurm script) but run nothing");
+  o.run->add_option("--max-runs", o.max_runs, "Refuse a plan of more runs (runs x grid points; default 1000000)")
+      ->check(CLI::Validator(CheckMaxRuns, "INT in [1, 1e12]"));
+  o.run->add_flag("--no-space-check", o.no_space_check,
+                  "Skip the check that DIR's file system has room for the plan (statvfs)");
   o.run->add_option("--sshloginfile", o.engine.sshloginfile, "parallel: hosts sharing DIR and the build");
   o.run->add_option("--partition", o.engine.partition, "slurm: partition");
   o.run->add_option("--time-limit", o.engine.time_limit_min,
@@ -269,42 +302,37 @@ int CampaignCommand::RunUnguarded() const {
     return exit_code::kOk;
   }
   if (int code = LoadSpec(o.spec_path, &text, &spec); code != exit_code::kOk) return code;
+  if (const std::string problem = CheckRunCount(spec, o.max_runs); !problem.empty()) {
+    std::cerr << "slung campaign: " << problem << "\n";
+    return exit_code::kDataError;
+  }
   const Layout layout{Absolute(o.out)};
+  g_campaign_signal.store(0);
+  const CampaignSignalScope signals;  // planning too hears the stop signals
   DirectoryLock lock;
-  if (int code = PrepareDirectory(text, o.force, layout, &lock); code != exit_code::kOk) return code;
+  const bool dry_run = o.engine.dry_run;
+  if (int code = CheckSpace(spec, layout, o.no_space_check); code != exit_code::kOk) return code;
+  if (int code = PrepareDirectory(text, o.force, dry_run, layout, &lock); code != exit_code::kOk) return code;
   EngineOptions engine = o.engine;
   engine.experiment = spec.experiment;
   engine.slung = Absolute(std::filesystem::read_symlink("/proc/self/exe").string());
   engine.stop_signal = &g_campaign_signal;
-  g_campaign_signal.store(0);
-  int code = exit_code::kOk;
-  {
-    CampaignSignalScope signals;
-    const std::vector<std::int64_t> pending = PlanRuns(spec, layout, o.retry_failed, !engine.dry_run);
-    const std::int64_t done = spec.total_runs() - static_cast<std::int64_t>(pending.size());
-    std::cerr << "slung campaign: " << spec.total_runs() << " runs, " << done << " done, " << pending.size()
-              << " to run (engine " << engine.engine << ")\n";
-    if (engine.engine == "slurm") {
-      code = RunSlurm(layout, pending, engine);
-      if (engine.dry_run) return code;
-    } else if (engine.dry_run) {
-      for (std::int64_t run : pending) {
-        for (const auto& a : RunCommand(layout, engine, run)) std::cout << a << " ";
-        std::cout << "\n";
-      }
-      return exit_code::kOk;
-    } else if (engine.engine == "parallel") {
-      code = RunParallel(layout, pending, engine);
-    } else if (engine.process_per_run) {
-      code = RunLocal(layout, pending, engine, done);
-    } else {
-      code = RunLocalWorkers(layout, pending, engine, done);
-    }
+  const Plan plan = PlanRuns(spec, layout, o.retry_failed, !dry_run, !dry_run && !o.plan_only, &g_campaign_signal);
+  if (plan.stop_signal != 0) {
+    std::cerr << "slung campaign: interrupted while planning (signal " << plan.stop_signal
+              << "); every file written is whole: run the same command again to resume\n";
+    return 128 + plan.stop_signal;
   }
+  const std::int64_t done = spec.total_runs() - static_cast<std::int64_t>(plan.pending.size());
+  std::cerr << "slung campaign: " << spec.total_runs() << " runs, " << done << " done, " << plan.pending.size()
+            << " to run (engine " << engine.engine << ")\n";
+  if (dry_run || o.plan_only) return Preview(layout, plan, engine, o.plan_only);
+  const int code = Execute(layout, plan, engine, done);
   const StatusCounts counts = WriteCampaignSummary(spec, layout);
   PrintCounts(counts, spec.total_runs());
   std::cerr << "slung campaign: wrote " << layout.dir << "/summary.csv and summary.h5"
             << (code >= 128 ? "; interrupted: run the same command again to resume" : "") << "\n";
+  if (code == exit_code::kOk && g_campaign_signal.load() != 0) return 128 + g_campaign_signal.load();
   if (code == exit_code::kOk && counts.missing > 0) {
     // An engine or a worker failed: the campaign is not done, whatever the engine said.
     std::cerr << "slung campaign: incomplete: " << counts.missing << " of " << spec.total_runs()

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <set>
 #include <sstream>
 
@@ -240,12 +241,21 @@ void ParseVary(const toml::array& entries, const toml::table& base_config, Campa
     v.base_value.push_back(base_value);
     v.integer = base_value.is_integer();
     ParseDistribution(*entry, given[0], base_value, check, &v);
-    if (v.kind == Vary::Kind::kGrid) spec->grid_points *= static_cast<std::int64_t>(v.values.size());
+    if (v.kind == Vary::Kind::kGrid) {
+      spec->grid_points =
+          CampaignSpec::SaturatingProduct(spec->grid_points, static_cast<std::int64_t>(v.values.size()));
+    }
     spec->vary.push_back(std::move(v));
   }
 }
 
 }  // namespace
+
+std::int64_t CampaignSpec::SaturatingProduct(std::int64_t a, std::int64_t b) {
+  std::int64_t product = 0;
+  if (__builtin_mul_overflow(a, b, &product)) return std::numeric_limits<std::int64_t>::max();
+  return product;
+}
 
 toml::table CampaignSpec::BaseConfig() const {
   ConfigBuilder builder(model->DefaultConfig(), model->OptionalConfig());

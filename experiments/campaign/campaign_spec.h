@@ -49,7 +49,10 @@ struct CampaignSpec {
   std::int64_t grid_points = 1;
   const Experiment* model = nullptr;  ///< the registered experiment
 
-  std::int64_t total_runs() const { return runs * grid_points; }
+  /// runs × grid_points, saturating at INT64_MAX (a spec may ask for more
+  /// than an int64 holds; the driver refuses it by its run limit).
+  std::int64_t total_runs() const { return SaturatingProduct(runs, grid_points); }
+  static std::int64_t SaturatingProduct(std::int64_t a, std::int64_t b);
   /// The config every run starts from: the experiment's defaults, the
   /// campaign's [log] default (keeps /summary, /config and a decimated payload
   /// path), then [base].

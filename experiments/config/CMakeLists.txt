@@ -4,6 +4,7 @@
 # the CLI that use it.
 add_library(slung_experiment_config
   config_builder.cc
+  message_text.cc
   config_schema.cc
   toml_bounds.cc
   config_reader.cc

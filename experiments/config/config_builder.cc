@@ -1,4 +1,5 @@
 #include "config_builder.h"
+#include "message_text.h"
 
 #include <algorithm>
 #include <cmath>
@@ -371,6 +372,7 @@ void ConfigBuilder::SetInteger(const std::string& key_path, std::int64_t value,
 std::vector<std::string> ConfigBuilder::Errors() const {
   std::vector<std::string> errors = errors_;
   CollectNonFinite(config_, "", &errors);
+  for (std::string& e : errors) e = EscapeControlBytes(e);  // key names are echoed as given
   return errors;
 }
 

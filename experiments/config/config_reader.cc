@@ -1,4 +1,5 @@
 #include "config_reader.h"
+#include "message_text.h"
 
 #include <cmath>
 #include <cstdio>
@@ -64,7 +65,7 @@ std::string Excerpt(const std::string& text) {
 }  // namespace
 
 void ConfigReader::Problem(const std::string& key, const std::string& message) const {
-  problems_->push_back(Path(key) + ": " + message);
+  problems_->push_back(EscapeControlBytes(Path(key) + ": " + message));  // a key is echoed as given
 }
 
 void ConfigReader::CheckKnownKeys(const std::vector<std::string>& allowed) const {

@@ -88,6 +88,23 @@ target_link_libraries(campaign_fault_test PRIVATE slung_hdf5 GTest::gtest_main)
 target_compile_definitions(campaign_fault_test PRIVATE SLUNG_BINARY="$<TARGET_FILE:slung>")
 add_dependencies(campaign_fault_test slung)
 gtest_discover_tests(campaign_fault_test PROPERTIES LABELS integration)
+# The plan's bounds (runs, free space), --dry-run / --plan-only, signals while planning.
+add_executable(campaign_plan_test campaign_plan_test.cc)
+target_include_directories(campaign_plan_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/framework)
+target_link_libraries(campaign_plan_test PRIVATE slung_hdf5 GTest::gtest_main)
+target_compile_definitions(campaign_plan_test PRIVATE SLUNG_BINARY="$<TARGET_FILE:slung>")
+add_dependencies(campaign_plan_test slung)
+gtest_discover_tests(campaign_plan_test)
+# A full disk mid-campaign, then a resume; random stop signals, then a resume
+# (both against a clean campaign's summary).
+foreach(t campaign_disk_test campaign_sweep_test)
+  add_executable(${t} ${t}.cc)
+  target_include_directories(${t} PRIVATE ${PROJECT_SOURCE_DIR}/tests/framework)
+  target_link_libraries(${t} PRIVATE slung_hdf5 GTest::gtest_main)
+  target_compile_definitions(${t} PRIVATE SLUNG_BINARY="$<TARGET_FILE:slung>")
+  add_dependencies(${t} slung)
+  gtest_discover_tests(${t} PROPERTIES LABELS integration)
+endforeach()
 # The local engine's worker mode against one process per run.
 add_executable(campaign_worker_test campaign_worker_test.cc)
 target_include_directories(campaign_worker_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/framework)

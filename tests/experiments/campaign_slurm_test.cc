@@ -49,21 +49,30 @@ TEST(CampaignSlurmTest, SlurmEngineMatchesLocal) {
   EXPECT_EQ(Lines(dir.File("slurm/summary.csv")).size(), 21u);
 }
 
-// --dry-run writes only the script: one array over the pending runs.
-TEST(CampaignSlurmTest, DryRunWritesOnlyTheScript) {
+// --plan-only writes the configs and the script (one array over the pending
+// runs) and submits nothing; --dry-run prints the same script and writes nothing.
+TEST(CampaignSlurmTest, PlanOnlyWritesTheScriptDryRunPrintsIt) {
   TempDir dir("campaign_slurm_dry");
+  const std::string spec = WriteSpec(dir.File("spec.toml"), 5, 1.0), c = dir.File("c");
+  const std::vector<std::string> engine = {"--engine", "slurm", "--partition", "short", "--time-limit", "2.5"};
+  std::vector<std::string> args = {"run", spec, "--out", c, "--dry-run"};
+  args.insert(args.end(), engine.begin(), engine.end());
   int code = 0;
-  const std::string out = Campaign({"run", WriteSpec(dir.File("spec.toml"), 5, 1.0), "--out", dir.File("c"),
-                                    "--engine", "slurm", "--dry-run", "--partition", "short", "--time-limit", "2.5"},
-                                   &code);
+  const std::string printed = Campaign(args, &code);
+  ASSERT_EQ(code, 0) << printed;
+  EXPECT_FALSE(std::filesystem::exists(c));
+  args[4] = "--plan-only";
+  const std::string out = Campaign(args, &code);
   ASSERT_EQ(code, 0) << out;
   const std::string script = ReadText(dir.File("c/slurm/array.sbatch"));
+  EXPECT_NE(printed.find(script), std::string::npos) << printed << "\n---\n" << script;
   EXPECT_NE(script.find("#SBATCH --array=0-4%100\n"), std::string::npos) << script;
   EXPECT_NE(script.find("#SBATCH --partition=short\n"), std::string::npos) << script;
   EXPECT_NE(script.find("#SBATCH --time=2:30\n"), std::string::npos) << script;
   EXPECT_NE(script.find("#SBATCH --output=" + dir.File("c") + "/slurm/task-%a.log\n"), std::string::npos);
   EXPECT_EQ(Lines(dir.File("c/slurm/pending.txt")).size(), 5u);
-  EXPECT_FALSE(std::filesystem::exists(RunPath(dir.File("c"), 0, ".h5")));
+  EXPECT_TRUE(std::filesystem::exists(RunPath(c, 4, ".toml")));
+  EXPECT_FALSE(std::filesystem::exists(RunPath(c, 0, ".h5")));
   EXPECT_FALSE(std::filesystem::exists(dir.File("c/summary.csv")));
 }
 

@@ -51,6 +51,7 @@ TEST_P(BadSpecTest, RefusedWithExit65NamingTheKey) {
   EXPECT_EQ(code, 65) << out;
   EXPECT_NE(out.find(bad.fragment), std::string::npos) << out;
   EXPECT_FALSE(std::filesystem::exists(dir.File("c"))) << "nothing is written for a bad spec";
+  for (char c : out) EXPECT_TRUE(c == '\n' || static_cast<unsigned char>(c) >= 0x20) << "a raw control byte:\n" << out;
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -96,7 +97,24 @@ INSTANTIATE_TEST_SUITE_P(
                 "vary[1] (payload.mass_kg).uniform: = [ 1 ] is not [low, high]"},
         BadSpec{"UnknownVaryField", "[[vary]]\nkey = \"payload.mass_kg\"\nuniform = [1, 2]\nsigma = 1\n",
                 "vary[1] (payload.mass_kg).sigma: is not a [[vary]] field"},
-        BadSpec{"SyntaxError", "!experiment = \n", "TOML syntax error"}),
+        BadSpec{"SyntaxError", "!experiment = \n", "TOML syntax error"},
+        // Runs x grid points over the default limit: exit 65 naming the count, the limit and the flag.
+        BadSpec{"RunsOverLimit", "!experiment = \"sec5\"\nruns = 1000000000\n",
+                "the spec plans 1000000000 runs (runs = 1000000000 x 1 grid point), more than the limit of "
+                "1000000; lower `runs` or the grid, or raise the limit with --max-runs N"},
+        BadSpec{"RunsTimesGridOverflow",
+                "!experiment = \"sec5\"\nruns = 9223372036854775807\n[[vary]]\nkey = \"plant\"\n"
+                "grid = [\"kane\", \"simbody\"]\n",
+                "the spec plans 9223372036854775807 or more runs (runs = 9223372036854775807 x 2 grid points)"},
+        // Control bytes (TOML \u escapes) in names and values are echoed as \xNN.
+        BadSpec{"ControlBytesInUnknownKey", "\"\\u001b[31m\" = 1\n", "\\x1B[31m: is not a campaign key"},
+        BadSpec{"ControlBytesInExperiment", "!experiment = \"\\u001b]0;x\\u0007\"\nruns = 2\n",
+                "experiment: '\\x1B]0;x\\x07' is not an experiment"},
+        BadSpec{"ControlBytesInVaryKey", "[[vary]]\nkey = \"\\u001b[2J\"\nuniform = [1, 2]\n",
+                "vary[1] (\\x1B[2J).key: '\\x1B[2J' is not a key of experiment 'sec5'"},
+        BadSpec{"ControlBytesInVaryField", "[[vary]]\nkey = \"payload.mass_kg\"\nuniform = [1, 2]\n\"\\u009b\" = 1\n",
+                "vary[1] (payload.mass_kg).\\x9B: is not a [[vary]] field"},
+        BadSpec{"ControlBytesInBaseKey", "[base]\n\"\\u0008x\" = 1\n", "unknown key '\\x08x'"}),
     [](const ::testing::TestParamInfo<BadSpec>& info) { return std::string(info.param.name); });
 
 // SplitMix64's published first outputs for state 0 (Vigna's reference code).

@@ -123,6 +123,45 @@ inline bool WaitUntilNoPartial(const std::string& dir, int runs, int seconds = 3
   return false;
 }
 
+/// The fields of one CSV line (double quotes as summary.csv writes them).
+inline std::vector<std::string> CsvFields(const std::string& line) {
+  std::vector<std::string> fields(1);
+  bool quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (c == '"' && quoted && i + 1 < line.size() && line[i + 1] == '"') {
+      fields.back() += '"';
+      ++i;
+    } else if (c == '"') {
+      quoted = !quoted;
+    } else if (c == ',' && !quoted) {
+      fields.emplace_back();
+    } else {
+      fields.back() += c;
+    }
+  }
+  return fields;
+}
+
+/// DIR/summary.csv without its wall-time columns (the one measurement that
+/// differs between two campaigns of one spec), one string a row.
+inline std::vector<std::string> SummaryWithoutWallTime(const std::string& dir) {
+  const std::vector<std::string> lines = Lines(dir + "/summary.csv");
+  std::vector<std::string> rows;
+  if (lines.empty()) return rows;
+  const std::vector<std::string> header = CsvFields(lines[0]);
+  for (const std::string& line : lines) {
+    const std::vector<std::string> fields = CsvFields(line);
+    std::string row;
+    for (std::size_t i = 0; i < fields.size(); ++i) {
+      if (i < header.size() && header[i].find("wall_time") != std::string::npos) continue;
+      row += fields[i] + ",";
+    }
+    rows.push_back(row);
+  }
+  return rows;
+}
+
 /// Same datasets, bitwise, except IsNonReproducible ones; same status.
 inline void ExpectSameDatasets(const std::string& a, const std::string& b) {
   const Hdf5Reader ra(a), rb(b);

@@ -16,6 +16,8 @@
 #include <thread>
 #include <vector>
 
+#include "hdf5_test_util.h"
+
 namespace slung::testing {
 
 /// Forks `binary ARGS` with stdout and stderr to `log`. With `hold` ("T:PATH")
@@ -41,12 +43,14 @@ inline pid_t SpawnChild(const std::string& binary, const std::vector<std::string
   return pid;
 }
 
-/// Reaps `pid`: its exit code, or 128 + the signal that ended it.
+/// Reaps `pid`: its exit code, or 128 + the signal that ended it (an abort
+/// fails the test: ExpectNoAbort).
 inline int WaitChild(pid_t pid) {
   int status = 0;
   while (::waitpid(pid, &status, 0) < 0) {
     if (errno != EINTR) return -1;
   }
+  ExpectNoAbort(status, "child " + std::to_string(pid));
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
 

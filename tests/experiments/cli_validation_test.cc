@@ -185,6 +185,16 @@ const std::vector<Row>& Rows() {
        ":4: unknown key 'cable.stifness'"},
       {"UnknownKeyInQuadrotorTable", HoverFile(), ThreeQuads("thrust_scale = 2.0\n"), 65,
        "quadrotor[1].thrust_scale: unknown key; valid keys here: mass_kg, "},
+      // Control bytes from TOML \u escapes: shown as \xNN in key names and values (no raw byte: see the test).
+      {"ControlBytesInUnknownKey", HoverFile(), "\"\\u001b[31mred\" = 1\n", 65, "unknown key '\\x1B[31mred'"},
+      {"ControlBytesInNestedUnknownKey", HoverFile(), "[cable]\n\"\\u009b2J\" = 1\n", 65,
+       "unknown key 'cable.\\x9B2J'"},
+      {"ControlBytesInTableKey", HoverFile(), ThreeQuads("\"\\u0007bell\" = 2.0\n"), 65,
+       "quadrotor[1].\\x07bell: unknown key; valid keys here: mass_kg, "},
+      {"ControlBytesInChoiceValue", HoverFile(), "plant = \"\\u001b]0;title\\u0007\"\n", 65,
+       "plant: = \"\\x1B]0;title\\x07\" is not one of \"simbody\", \"kane\""},
+      {"ControlBytesInStringForNumber", HoverFile(), "seed = \"\\u001b[2J\"\n", 65,
+       "key 'seed' = \"\\u001B[2J\" is a string; expected an integer"},
       {"StringForNumberSet", Hover({"--set", "payload.mass_kg=heavy"}), "", 65,
        "heavy\" is a string; expected a float like the default payload.mass_kg = 1.3"},
       {"StringForNumberInFile", HoverFile(), "t_final_s = \"10\"\n", 65,
@@ -399,9 +409,11 @@ TEST_P(CliValidationTest, RejectsWithCodeAndMessage) {
   for (const auto& a : row.args) command += " " + Quote(expand(a));
   command += " >/dev/null 2>" + Quote(err);
   const int status = std::system(command.c_str());
+  slung::testing::ExpectNoAbort(status, command);
   ASSERT_TRUE(WIFEXITED(status)) << command << " did not exit normally (status " << status << ")";
   const std::string text = ReadAll(err);
   EXPECT_EQ(WEXITSTATUS(status), row.exit_code) << command << "\n" << text;
+  for (char c : text) EXPECT_TRUE(c == '\n' || static_cast<unsigned char>(c) >= 0x20) << "a raw control byte in\n" << text;
   EXPECT_NE(text.find(expand(row.stderr_fragment)), std::string::npos)
       << "expected '" << expand(row.stderr_fragment) << "' in the stderr of\n"
       << command << "\n" << text;

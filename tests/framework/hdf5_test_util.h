@@ -4,7 +4,12 @@
 #include <filesystem>
 #include <string>
 
+#include <sys/wait.h>
 #include <unistd.h>
+
+#include <csignal>
+
+#include <gtest/gtest.h>
 
 namespace slung::testing {
 
@@ -27,6 +32,16 @@ class TempDir {
   std::filesystem::path path_;
 };
 
+/// Fails the current test when `status` (of waitpid, system or pclose) is an
+/// abort: exit 134 (a shell's report of SIGABRT) or death by SIGABRT. No
+/// command may end in an uncaught exception or a failed assertion, whatever
+/// the test expects of it.
+inline void ExpectNoAbort(int status, const std::string& what) {
+  const bool aborted = (WIFEXITED(status) && WEXITSTATUS(status) == 134) ||
+                       (WIFSIGNALED(status) && WTERMSIG(status) == SIGABRT);
+  if (aborted) ADD_FAILURE() << "aborted (exit 134 / SIGABRT: an uncaught exception or assertion?): " << what;
+}
+
 /// Runs `command` through the shell and returns its stdout (stderr merged
 /// when `merge_stderr`); *exit_status gets the exit code.
 inline std::string RunCommand(const std::string& command, int* exit_status,
@@ -42,6 +57,7 @@ inline std::string RunCommand(const std::string& command, int* exit_status,
   size_t n;
   while ((n = std::fread(buffer, 1, sizeof(buffer), pipe)) > 0) out.append(buffer, n);
   const int status = ::pclose(pipe);
+  ExpectNoAbort(status, command + "\n" + out);
   *exit_status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return out;
 }
