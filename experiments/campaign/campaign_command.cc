@@ -20,6 +20,7 @@
 #include "config_builder.h"
 #include "exit_codes.h"
 #include "message_text.h"
+#include "toml_bounds.h"
 #include "slung_main.h"
 
 namespace slung::experiments::campaign {
@@ -62,10 +63,12 @@ std::string Absolute(const std::string& path) {
   return ec ? path : p.lexically_normal().string();
 }
 
-// Reads and validates a spec; prints the problems.
-int LoadSpec(const std::string& path, std::string* text, CampaignSpec* spec) {
-  if (!ReadFile(path, text)) {
-    std::cerr << "slung campaign: spec '" << path << "' does not exist or cannot be read\n";
+// Reads and validates a spec (`allow_fifo`: the spec given to `run` may be a
+// FIFO such as <(…); DIR/spec.toml may not); prints the problems.
+int LoadSpec(const std::string& path, std::string* text, CampaignSpec* spec, bool allow_fifo = false) {
+  if (!ReadFile(path, text, allow_fifo, kMaxConfigBytes + 1)) {
+    std::cerr << "slung campaign: spec '" << path << "' does not exist, cannot be read, or is not a regular file"
+              << (allow_fifo ? " or a FIFO" : "") << "\n";
     return exit_code::kNoInput;
   }
   std::vector<std::string> problems;
@@ -301,7 +304,7 @@ int CampaignCommand::RunUnguarded() const {
     std::cerr << "slung campaign: wrote " << layout.dir << "/summary.csv and summary.h5\n";
     return exit_code::kOk;
   }
-  if (int code = LoadSpec(o.spec_path, &text, &spec); code != exit_code::kOk) return code;
+  if (int code = LoadSpec(o.spec_path, &text, &spec, true); code != exit_code::kOk) return code;
   if (const std::string problem = CheckRunCount(spec, o.max_runs); !problem.empty()) {
     std::cerr << "slung campaign: " << problem << "\n";
     return exit_code::kDataError;

@@ -2,8 +2,10 @@
 
 #include <fcntl.h>
 #include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -25,13 +27,31 @@ std::string RunName(std::int64_t run) {
 
 std::string Layout::Stem(std::int64_t run) const { return Runs() + "/" + RunName(run); }
 
-bool ReadFile(const std::string& path, std::string* text) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return false;
-  std::ostringstream s;
-  s << in.rdbuf();
-  *text = s.str();
-  return true;
+bool ReadFile(const std::string& path, std::string* text, bool allow_fifo, std::size_t max_bytes) {
+  // O_NONBLOCK: opening a FIFO must not wait for a writer.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) return false;
+  struct stat st {};
+  const bool fifo = ::fstat(fd, &st) == 0 && S_ISFIFO(st.st_mode);
+  if (!(S_ISREG(st.st_mode) || (fifo && allow_fifo)) || (fifo && ::fcntl(fd, F_SETFL, O_RDONLY) != 0)) {
+    ::close(fd);
+    return false;
+  }
+  std::string out;
+  char buffer[65536];
+  bool ok = true;
+  while (out.size() < max_bytes) {
+    const ssize_t n = ::read(fd, buffer, sizeof(buffer));
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      ok = n == 0;
+      break;
+    }
+    out.append(buffer, std::min(static_cast<std::size_t>(n), max_bytes - out.size()));
+  }
+  ::close(fd);
+  if (ok) *text = std::move(out);
+  return ok;
 }
 
 void WriteFileAtomically(const std::string& path, const std::string& text) {

@@ -71,8 +71,11 @@ class CampaignIoError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// Reads a whole file; false when it cannot be read.
-bool ReadFile(const std::string& path, std::string* text);
+/// Reads a whole regular file (and a FIFO when `allow_fifo`), at most
+/// `max_bytes` of it; false when it cannot be read or is another kind of file
+/// (a directory, a device, a FIFO that might never be written: no read blocks).
+bool ReadFile(const std::string& path, std::string* text, bool allow_fifo = false,
+              std::size_t max_bytes = static_cast<std::size_t>(-1));
 /// Writes a whole file via a temporary and a rename; throws CampaignIoError
 /// (naming the file and the errno, the temporary removed) on failure.
 void WriteFileAtomically(const std::string& path, const std::string& text);

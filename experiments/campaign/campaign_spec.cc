@@ -8,6 +8,7 @@
 
 #include "config_builder.h"
 #include "experiment_registry.h"
+#include "toml_bounds.h"
 
 namespace slung::experiments::campaign {
 
@@ -277,6 +278,10 @@ CampaignSpec ParseCampaignSpec(const std::string& text, const std::string& sourc
       return spec;
     }
   }
+  if (const std::string bound = CheckTomlBounds(text); !bound.empty()) {
+    problems->push_back(source + ":" + bound);  // toml++ would overflow the stack
+    return spec;
+  }
   toml::table root;
   try {
     root = toml::parse(text, source);
@@ -340,6 +345,7 @@ CampaignSpec ParseCampaignSpec(const std::string& text, const std::string& sourc
 }
 
 std::string CampaignIdentity(const std::string& text) {
+  if (!CheckTomlBounds(text).empty()) return text;
   try {
     toml::table t = toml::parse(text);
     t.erase("runs");

@@ -97,6 +97,13 @@ add_dependencies(campaign_plan_test slung)
 gtest_discover_tests(campaign_plan_test)
 # A full disk mid-campaign, then a resume; random stop signals, then a resume
 # (both against a clean campaign's summary).
+# Hostile campaign directories and specs (quick: each row plans one run).
+add_executable(campaign_hostile_test campaign_hostile_test.cc)
+target_include_directories(campaign_hostile_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/framework)
+target_link_libraries(campaign_hostile_test PRIVATE slung_hdf5 GTest::gtest_main)
+target_compile_definitions(campaign_hostile_test PRIVATE SLUNG_BINARY="$<TARGET_FILE:slung>")
+add_dependencies(campaign_hostile_test slung)
+gtest_discover_tests(campaign_hostile_test)
 foreach(t campaign_disk_test campaign_sweep_test)
   add_executable(${t} ${t}.cc)
   target_include_directories(${t} PRIVATE ${PROJECT_SOURCE_DIR}/tests/framework)

@@ -1,7 +1,7 @@
 // A seeded fault-injection sweep of the campaign driver: 52 short Kane
 // campaigns (3 runs, -j 2), each sent SIGTERM, SIGINT, SIGHUP or SIGKILL (13
-// of each) at a random moment between its start and the end of a clean
-// campaign's wall time. Every outcome must be a complete campaign (exit 0,
+// of each) at a random moment within the first 0.8 of a clean campaign's wall
+// time. Every outcome must be a complete campaign (exit 0,
 // the clean summary), or a non-zero exit (never 134) after which one plain
 // resume exits 0 with the clean summary (wall times aside).
 //
@@ -51,7 +51,8 @@ TEST(CampaignSweepTest, RandomStopSignalsLeaveACompleteOrResumableCampaign) {
   ASSERT_EQ(expected.size(), 4u);
 
   std::mt19937 rng(kSeed);
-  std::uniform_int_distribution<long long> moment_us(0, clean_us.count());
+  // The clean time includes the shell around it: 0.8 of it lands most signals inside the driver.
+  std::uniform_int_distribution<long long> moment_us(0, clean_us.count() * 4 / 5);
   const int signals[] = {SIGTERM, SIGINT, SIGHUP, SIGKILL};
   std::map<std::string, int> outcomes;
   for (int t = 0; t < kTries; ++t) {

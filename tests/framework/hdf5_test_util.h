@@ -33,13 +33,13 @@ class TempDir {
 };
 
 /// Fails the current test when `status` (of waitpid, system or pclose) is an
-/// abort: exit 134 (a shell's report of SIGABRT) or death by SIGABRT. No
-/// command may end in an uncaught exception or a failed assertion, whatever
-/// the test expects of it.
+/// abort or a crash: exit 134 or 139 (a shell's report of SIGABRT, SIGSEGV) or
+/// death by either signal. No command may end in an uncaught exception, a
+/// failed assertion or a stack overflow, whatever the test expects of it.
 inline void ExpectNoAbort(int status, const std::string& what) {
-  const bool aborted = (WIFEXITED(status) && WEXITSTATUS(status) == 134) ||
-                       (WIFSIGNALED(status) && WTERMSIG(status) == SIGABRT);
-  if (aborted) ADD_FAILURE() << "aborted (exit 134 / SIGABRT: an uncaught exception or assertion?): " << what;
+  const bool aborted = (WIFEXITED(status) && (WEXITSTATUS(status) == 134 || WEXITSTATUS(status) == 139)) ||
+                       (WIFSIGNALED(status) && (WTERMSIG(status) == SIGABRT || WTERMSIG(status) == SIGSEGV));
+  if (aborted) ADD_FAILURE() << "aborted or crashed (exit 134/139, SIGABRT/SIGSEGV): " << what;
 }
 
 /// Runs `command` through the shell and returns its stdout (stderr merged
