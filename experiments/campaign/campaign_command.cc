@@ -241,9 +241,10 @@ CampaignCommand::CampaignCommand(CLI::App* app) : options_(std::make_unique<Opti
       ->check(CLI::IsMember({"local", "parallel", "slurm"}));
   o.run->add_option("-j,--jobs", o.engine.jobs, "Concurrent runs (default: the number of cores; slurm: %MAX, 100)")
       ->check(CLI::Validator(CheckJobs, "INT in [1, 10000]"));
-  o.run->add_flag("--dry-run", o.engine.dry_run,
-                  "Plan and print what would run (the slurm script on stdout); write nothing");
-  o.run->add_flag("--plan-only", o.plan_only, "Write the run configs (and the slurm script) but run nothing");
+  CLI::Option* dry = o.run->add_flag("--dry-run", o.engine.dry_run,
+                                     "Plan and print what would run (the slurm script on stdout); write nothing");
+  o.run->add_flag("--plan-only", o.plan_only, "Write the run configs (and the slurm script) but run nothing")
+      ->excludes(dry);
   o.run->add_option("--max-runs", o.max_runs, "Refuse a plan of more runs (runs x grid points; default 1000000)")
       ->check(CLI::Validator(CheckMaxRuns, "INT in [1, 1e12]"));
   o.run->add_flag("--no-space-check", o.no_space_check,
@@ -296,6 +297,10 @@ int CampaignCommand::RunUnguarded() const {
   if (!o.run->parsed()) {
     Layout layout{Absolute(o.dir)};
     if (int code = LoadSpec(layout.Spec(), &text, &spec); code != exit_code::kOk) return code;
+    if (const std::string problem = CheckRunCount(spec, kMaxMaxRuns); !problem.empty()) {
+      std::cerr << "slung campaign: " << layout.Spec() << ": " << problem << "\n";  // a spec edited by hand
+      return exit_code::kDataError;
+    }
     if (o.status->parsed()) {
       PrintCounts(CountStatuses(layout, spec.total_runs()), spec.total_runs());
       return exit_code::kOk;

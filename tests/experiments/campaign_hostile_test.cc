@@ -82,6 +82,11 @@ INSTANTIATE_TEST_SUITE_P(
             "status {C}", 66, "is not a regular file"},
         Row{"SpecInDirTooDeep", [](const std::string& d) { std::ofstream(d + "c/spec.toml") << Dotted(300000); },
             "status {C}", 65, "spec.toml:3:"},
+        Row{"SpecInDirHugeRuns",
+            [](const std::string& d) {
+              std::ofstream(d + "c/spec.toml") << "experiment = \"sec5\"\nruns = 9000000000000000000\n";
+            },
+            "status {C}", 65, "{C}/spec.toml: the spec plans 9000000000000000000 runs"},
         Row{"SpecArgumentTooDeep", [](const std::string& d) { std::ofstream(d + "deep.toml") << Dotted(300000); },
             "run {DIR}/deep.toml --out {DIR}/d", 65, "deep.toml:3:"},
         Row{"SpecArgumentTooLarge",

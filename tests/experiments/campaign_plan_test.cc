@@ -92,6 +92,9 @@ TEST(CampaignPlanTest, DryRunWritesNothingPlanOnlyWritesConfigs) {
   EXPECT_TRUE(Has(out, "dry run: nothing written (0 invalid)")) << out;
   EXPECT_TRUE(Has(out, " run sec5 --config " + RunPath(c, 4, ".toml") + " --out " + RunPath(c, 4, ".h5"))) << out;
   EXPECT_FALSE(fs::exists(c)) << out;
+  out = Campaign({"run", spec, "--out", c, "--plan-only", "--dry-run"}, &code);
+  EXPECT_EQ(code, 64) << out;
+  EXPECT_TRUE(Has(out, "excludes")) << out;
   out = Campaign({"run", spec, "--out", c, "--plan-only"}, &code);
   EXPECT_EQ(code, 0) << out;
   std::vector<std::string> names;
