@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "config_builder.h"
+#include "message_text.h"
 
 namespace slung::experiments::campaign {
 
@@ -159,6 +160,7 @@ toml::table RunConfig(const CampaignSpec& spec, const toml::table& base_config, 
   builder.MergeTable(sample.overrides, "[[vary]]");
   *problems = builder.Errors();
   if (problems->empty()) *problems = spec.model->Validate(builder.config());
+  for (std::string& p : *problems) p = EscapeControlBytes(p);  // .invalid and the summary echo values
   return builder.config();
 }
 

@@ -142,5 +142,31 @@ TEST(CampaignPlanTest, PlanningHearsStopSignals) {
   }
 }
 
+bool HasRawControlByte(const std::string& text) {
+  for (char c : text) {
+    if (c != '\n' && static_cast<unsigned char>(c) < 0x20) return true;
+  }
+  return false;
+}
+
+// A varied value with control bytes (TOML \u escapes) makes the run invalid;
+// its .invalid file and the summary show the bytes as \xNN.
+TEST(CampaignPlanTest, ControlBytesOfAVariedValueAreEscaped) {
+  TempDir dir("campaign_plan_control");
+  const std::string spec = WriteText(dir.File("spec.toml"),
+                                     "experiment = \"sec5\"\nruns = 1\n[[vary]]\nkey = \"plant\"\n"
+                                     "grid = [\"\\u001b[2J\\u009b\"]\n");
+  const std::string c = dir.File("c");
+  int code = 0;
+  const std::string out = Campaign({"run", spec, "--out", c}, &code);
+  EXPECT_EQ(code, 0) << out;
+  EXPECT_TRUE(Has(out, "invalid: 1\n")) << out;
+  const std::string invalid = ReadText(RunPath(c, 0, ".invalid")), summary = ReadText(c + "/summary.csv");
+  EXPECT_TRUE(Has(invalid, "plant: = \"\\x1B[2J\\x9B\" is not one of")) << invalid;
+  EXPECT_FALSE(HasRawControlByte(invalid)) << invalid;
+  EXPECT_FALSE(HasRawControlByte(summary)) << summary;
+  EXPECT_FALSE(HasRawControlByte(out)) << out;
+}
+
 }  // namespace
 }  // namespace slung::experiments::campaign
