@@ -88,22 +88,22 @@ target_link_libraries(campaign_fault_test PRIVATE slung_hdf5 GTest::gtest_main)
 target_compile_definitions(campaign_fault_test PRIVATE SLUNG_BINARY="$<TARGET_FILE:slung>")
 add_dependencies(campaign_fault_test slung)
 gtest_discover_tests(campaign_fault_test PROPERTIES LABELS integration)
-# The plan's bounds (runs, free space), --dry-run / --plan-only, signals while planning.
+# The plan's bounds (runs, free space), --dry-run / --plan-only, signals while planning (fault injection).
 add_executable(campaign_plan_test campaign_plan_test.cc)
 target_include_directories(campaign_plan_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/framework)
 target_link_libraries(campaign_plan_test PRIVATE slung_hdf5 GTest::gtest_main)
 target_compile_definitions(campaign_plan_test PRIVATE SLUNG_BINARY="$<TARGET_FILE:slung>")
 add_dependencies(campaign_plan_test slung)
-gtest_discover_tests(campaign_plan_test)
+gtest_discover_tests(campaign_plan_test PROPERTIES LABELS integration)
 # A full disk mid-campaign, then a resume; random stop signals, then a resume
 # (both against a clean campaign's summary).
-# Hostile campaign directories and specs (quick: each row plans one run).
+# Hostile campaign directories and specs (quick: each row plans one run; bash and timeout).
 add_executable(campaign_hostile_test campaign_hostile_test.cc)
 target_include_directories(campaign_hostile_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/framework)
 target_link_libraries(campaign_hostile_test PRIVATE slung_hdf5 GTest::gtest_main)
 target_compile_definitions(campaign_hostile_test PRIVATE SLUNG_BINARY="$<TARGET_FILE:slung>")
 add_dependencies(campaign_hostile_test slung)
-gtest_discover_tests(campaign_hostile_test)
+gtest_discover_tests(campaign_hostile_test PROPERTIES LABELS integration)
 foreach(t campaign_disk_test campaign_sweep_test)
   add_executable(${t} ${t}.cc)
   target_include_directories(${t} PRIVATE ${PROJECT_SOURCE_DIR}/tests/framework)
