@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <set>
 #include <sstream>
 
 #include "config_builder.h"
 #include "experiment_registry.h"
+#include "toml_bounds.h"
 
 namespace slung::experiments::campaign {
 
@@ -240,12 +242,21 @@ void ParseVary(const toml::array& entries, const toml::table& base_config, Campa
     v.base_value.push_back(base_value);
     v.integer = base_value.is_integer();
     ParseDistribution(*entry, given[0], base_value, check, &v);
-    if (v.kind == Vary::Kind::kGrid) spec->grid_points *= static_cast<std::int64_t>(v.values.size());
+    if (v.kind == Vary::Kind::kGrid) {
+      spec->grid_points =
+          CampaignSpec::SaturatingProduct(spec->grid_points, static_cast<std::int64_t>(v.values.size()));
+    }
     spec->vary.push_back(std::move(v));
   }
 }
 
 }  // namespace
+
+std::int64_t CampaignSpec::SaturatingProduct(std::int64_t a, std::int64_t b) {
+  std::int64_t product = 0;
+  if (__builtin_mul_overflow(a, b, &product)) return std::numeric_limits<std::int64_t>::max();
+  return product;
+}
 
 toml::table CampaignSpec::BaseConfig() const {
   ConfigBuilder builder(model->DefaultConfig(), model->OptionalConfig());
@@ -266,6 +277,10 @@ CampaignSpec ParseCampaignSpec(const std::string& text, const std::string& sourc
       problems->push_back(source + ": a byte is not ASCII; spec files are ASCII text");
       return spec;
     }
+  }
+  if (const std::string bound = CheckTomlBounds(text); !bound.empty()) {
+    problems->push_back(source + ":" + bound);  // toml++ would overflow the stack
+    return spec;
   }
   toml::table root;
   try {
@@ -330,6 +345,7 @@ CampaignSpec ParseCampaignSpec(const std::string& text, const std::string& sourc
 }
 
 std::string CampaignIdentity(const std::string& text) {
+  if (!CheckTomlBounds(text).empty()) return text;
   try {
     toml::table t = toml::parse(text);
     t.erase("runs");

@@ -4,7 +4,12 @@
 #include <filesystem>
 #include <string>
 
+#include <sys/wait.h>
 #include <unistd.h>
+
+#include <csignal>
+
+#include <gtest/gtest.h>
 
 namespace slung::testing {
 
@@ -27,6 +32,16 @@ class TempDir {
   std::filesystem::path path_;
 };
 
+/// Fails the current test when `status` (of waitpid, system or pclose) is an
+/// abort or a crash: exit 134 or 139 (a shell's report of SIGABRT, SIGSEGV) or
+/// death by either signal. No command may end in an uncaught exception, a
+/// failed assertion or a stack overflow, whatever the test expects of it.
+inline void ExpectNoAbort(int status, const std::string& what) {
+  const bool aborted = (WIFEXITED(status) && (WEXITSTATUS(status) == 134 || WEXITSTATUS(status) == 139)) ||
+                       (WIFSIGNALED(status) && (WTERMSIG(status) == SIGABRT || WTERMSIG(status) == SIGSEGV));
+  if (aborted) ADD_FAILURE() << "aborted or crashed (exit 134/139, SIGABRT/SIGSEGV): " << what;
+}
+
 /// Runs `command` through the shell and returns its stdout (stderr merged
 /// when `merge_stderr`); *exit_status gets the exit code.
 inline std::string RunCommand(const std::string& command, int* exit_status,
@@ -42,6 +57,7 @@ inline std::string RunCommand(const std::string& command, int* exit_status,
   size_t n;
   while ((n = std::fread(buffer, 1, sizeof(buffer), pipe)) > 0) out.append(buffer, n);
   const int status = ::pclose(pipe);
+  ExpectNoAbort(status, command + "\n" + out);
   *exit_status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return out;
 }
