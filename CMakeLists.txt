@@ -66,6 +66,7 @@ add_subdirectory(plant)
 add_subdirectory(control)
 add_subdirectory(estimation)
 add_subdirectory(experiments)
+add_subdirectory(bindings)
 add_subdirectory(tests)
 
 include(cmake/SlungInstall.cmake)

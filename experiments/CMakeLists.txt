@@ -15,6 +15,7 @@ add_library(slung_experiments
   cli/config_options.cc
   cli/experiment_registry.cc
   cli/run_context.cc
+  cli/run_command.cc
   cli/stop_signals.cc
   cli/test_hold.cc
   cli/plant_comparison.cc

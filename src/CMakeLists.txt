@@ -8,6 +8,7 @@ add_library(slung_systems
   diagram_builder.cc
   simulator.cc
   simulator_steps.cc
+  memory_record.cc
 )
 target_include_directories(slung_systems PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(slung_systems PUBLIC slung_math Eigen3::Eigen PRIVATE slung_sundials)

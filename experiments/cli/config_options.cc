@@ -29,10 +29,11 @@ void AddConfigOptions(CLI::App* command, ConfigOptions* options) {
 }
 
 // Runs the config pipeline; on failure prints the problems and returns the exit code.
-int BuildConfig(const ConfigOptions& options, const Experiment** experiment, toml::table* config) {
+int BuildConfig(const ConfigOptions& options, const Experiment** experiment, toml::table* config,
+                std::ostream& messages, std::vector<std::string>* problems_out) {
   *experiment = ExperimentRegistry::Global().Find(options.experiment);
   if (*experiment == nullptr) {
-    std::cerr << "slung: unknown experiment '" << options.experiment
+    messages << "slung: unknown experiment '" << options.experiment
               << "'; available: " << ExperimentRegistry::Global().Names() << "\n";
     return exit_code::kUsage;
   }
@@ -43,19 +44,20 @@ int BuildConfig(const ConfigOptions& options, const Experiment** experiment, tom
     if (!options.t_final.empty()) builder.Set("t_final_s=" + options.t_final, "--t-final");
     if (!options.seed.empty()) builder.Set("seed=" + options.seed, "--seed");
   } catch (const ConfigFileNotFound& e) {
-    std::cerr << "slung: " << e.what() << "\n";
+    messages << "slung: " << e.what() << "\n";
     return exit_code::kNoInput;
   } catch (const std::invalid_argument& e) {
-    std::cerr << "slung: " << e.what() << "\n";
+    messages << "slung: " << e.what() << "\n";
     return exit_code::kUsage;
   }
   std::vector<std::string> problems = builder.Errors();
   if (problems.empty()) problems = (*experiment)->Validate(builder.config());
   if (!problems.empty()) {
-    for (const auto& p : problems) std::cerr << "slung: config error: " << p << "\n";
-    std::cerr << "slung: " << problems.size() << " configuration problem"
-              << (problems.size() == 1 ? "" : "s") << "; see `slung config " << options.experiment
-              << "` for every key and its default\n";
+    if (problems_out != nullptr) *problems_out = problems;
+    for (const auto& p : problems) messages << "slung: config error: " << p << "\n";
+    messages << "slung: " << problems.size() << " configuration problem"
+             << (problems.size() == 1 ? "" : "s") << "; see `slung config " << options.experiment
+             << "` for every key and its default\n";
     return exit_code::kDataError;
   }
   *config = builder.config();

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <iostream>
 #include <string>
 #include <vector>
 
@@ -23,8 +24,11 @@ struct ConfigOptions {
 void AddConfigOptions(CLI::App* command, ConfigOptions* options);
 
 /// Runs the config pipeline (defaults, --config, --set, --t-final, --seed,
-/// validation); on failure prints the problems and returns the exit code
-/// (64 unknown experiment or malformed --set, 65 bad values, 66 missing --config).
-int BuildConfig(const ConfigOptions& options, const Experiment** experiment, toml::table* config);
+/// validation); on failure prints the problems on `messages` and returns the
+/// exit code (64 unknown experiment or malformed --set, 65 bad values, 66
+/// missing --config). With `problems`, the configuration problems (exit 65)
+/// are also stored there, one per entry.
+int BuildConfig(const ConfigOptions& options, const Experiment** experiment, toml::table* config,
+                std::ostream& messages = std::cerr, std::vector<std::string>* problems = nullptr);
 
 }  // namespace slung::experiments

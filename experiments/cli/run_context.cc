@@ -11,8 +11,11 @@
 
 namespace slung::experiments {
 
-RunContext::RunContext(std::shared_ptr<Hdf5File> file, Options options)
-    : file_(std::move(file)), options_(options), start_(std::chrono::steady_clock::now()) {}
+RunContext::RunContext(std::shared_ptr<RecordSink> file, Options options)
+    : file_(std::move(file)),
+      hdf5_(dynamic_cast<Hdf5File*>(file_.get())),
+      options_(options),
+      start_(std::chrono::steady_clock::now()) {}
 
 double RunContext::ElapsedWallTime() const {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
@@ -75,7 +78,7 @@ int RunContext::Simulate(Simulator* simulator, double t_final_s) {
 
 void RunContext::ApplyFlushIntervalFromEnvironment() {
   const char* env = std::getenv("SLUNG_FLUSH_INTERVAL_S");
-  if (env == nullptr || !file_) return;
+  if (env == nullptr || hdf5_ == nullptr) return;
   // For instruction counts (scripts/bench --callgrind): a wall-clock flush
   // under a 50x slower profiler would make the count depend on the machine.
   char* end = nullptr;
@@ -85,7 +88,7 @@ void RunContext::ApplyFlushIntervalFromEnvironment() {
                                 "' is not a positive number of seconds; unset it (default 1 s) "
                                 "or give e.g. 1e9 to flush only at the end");
   }
-  file_->set_flush_interval_s(seconds);
+  hdf5_->set_flush_interval_s(seconds);
 }
 
 void RunContext::InstallMonitor(Simulator* simulator, double t_final_s) {
@@ -93,7 +96,7 @@ void RunContext::InstallMonitor(Simulator* simulator, double t_final_s) {
     ReportProgress(context.get_time(), t_final_s);
     try {
       if (file_) file_->MaybeFlush();
-      hold_.MaybeHold(context.get_time(), file_ ? file_->path() : std::string(), options_.stop_flag,
+      hold_.MaybeHold(context.get_time(), hdf5_ ? hdf5_->path() : std::string(), options_.stop_flag,
                       options_.progress, [this] {
                         if (file_) file_->Flush();
                       });

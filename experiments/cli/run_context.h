@@ -9,13 +9,15 @@
 #include <vector>
 
 #include "hdf5_file.h"
+#include "record_sink.h"
 #include "simulator.h"
 #include "test_hold.h"
 
 namespace slung::experiments {
 
-/// What `slung run` gives an Experiment: the output file, the stop flag set
-/// by SIGINT/SIGTERM, progress reporting and timing.
+/// What `slung run` gives an Experiment: the output (an Hdf5File, or a
+/// MemoryRecord for an in-process run), the stop flag set by SIGINT/SIGTERM,
+/// progress reporting and timing.
 ///
 /// Simulate() is the usual way to run: it attaches the stop flag and a
 /// monitor that reports progress on `progress` (sim time, %, wall time; at
@@ -37,9 +39,9 @@ class RunContext {
     std::ostream* report = &std::cout;
   };
 
-  RunContext(std::shared_ptr<Hdf5File> file, Options options);
+  RunContext(std::shared_ptr<RecordSink> file, Options options);
 
-  const std::shared_ptr<Hdf5File>& file() const { return file_; }
+  const std::shared_ptr<RecordSink>& file() const { return file_; }
   const std::atomic<bool>* stop_flag() const { return options_.stop_flag; }
   bool stop_requested() const { return options_.stop_flag != nullptr && options_.stop_flag->load(); }
 
@@ -79,7 +81,8 @@ class RunContext {
   void InstallMonitor(Simulator* simulator, double t_final_s);
   int SetStatusFrom(const SimulatorStatus& result);
   void WriteTiming(const Simulator& simulator, const SimulatorStatus& result) const;
-  std::shared_ptr<Hdf5File> file_;
+  std::shared_ptr<RecordSink> file_;
+  Hdf5File* hdf5_ = nullptr;  ///< file_ when it is an Hdf5File (flush interval, path)
   Options options_;
   std::string status_ = "ok";
   std::vector<Simulator::Monitor> monitors_;

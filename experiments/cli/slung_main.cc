@@ -21,6 +21,7 @@
 #include "hdf5_file.h"
 #include "inspect_command.h"
 #include "plant_comparison.h"
+#include "run_command.h"
 #include "run_context.h"
 #include "view_command.h"
 #include "slung/version.h"
@@ -32,84 +33,16 @@ namespace slung::experiments {
 
 namespace {
 
-// Refuses an existing output (without --force), a target that is not a
-// regular file, or a missing directory, before anything runs.
-int CheckOutput(const std::string& out, bool force) {
-  std::error_code ec;
-  const std::string partial = Hdf5File::PartialPathFor(out);
-  for (const std::string& p : {out, partial}) {
-    if (const std::string kind = Hdf5File::NonRegularKind(p); !kind.empty()) {
-      std::cerr << "slung: output '" << p << "' is " << kind
-                << "; slung replaces only regular files: choose another --out\n";
-      return exit_code::kCannotCreate;
-    }
-    if (!force && std::filesystem::exists(p, ec)) {
-      std::cerr << "slung: output '" << p
-                << "' already exists; pass --force to overwrite it or choose another --out\n";
-      return exit_code::kCannotCreate;
-    }
-  }
-  const std::filesystem::path parent = std::filesystem::path(out).parent_path();
-  if (!parent.empty() && !std::filesystem::is_directory(parent, ec)) {
-    std::cerr << "slung: output directory '" << parent.string()
-              << "' does not exist; create it or choose another --out\n";
-    return exit_code::kIoError;
-  }
-  return exit_code::kOk;
-}
-
-// The run's header: how it was made (attributes) and its configuration.
-void WriteRunHeader(Hdf5File& file, const Experiment& experiment, const toml::table& config,
-                    const std::string& command_line) {
-  file.SetAttribute("command_line", command_line);
-  file.SetAttribute("experiment", experiment.name());
-  if (const auto seed = config["seed"].value<std::int64_t>()) file.SetAttribute("seed", *seed);
-  file.WriteText("/config", ToTomlText(config));
-}
-
-// Runs a validated configuration into `out`.
+// `slung run`'s options on a validated configuration; messages on stderr.
 int RunConfig(const Experiment* experiment, const toml::table& config, const std::string& out,
               bool force, bool timing, const std::string& command_line, double max_wall_s = 0.0) {
-  if (StopSignals::requested()) return StopSignals::ExitCode();  // stopped before any file
-  std::shared_ptr<Hdf5File> file;
-  try {
-    file = std::make_shared<Hdf5File>(out, force);
-    WriteRunHeader(*file, *experiment, config, command_line);
-    file->Flush();
-  } catch (const Hdf5FileBusy& e) {
-    std::cerr << "slung: " << e.what() << "\n";
-    return exit_code::kCannotCreate;
-  } catch (const std::exception& e) {
-    std::cerr << "slung: cannot write '" << out << "': " << e.what() << "\n";
-    if (file && !file->write_error().empty()) {
-      try {
-        file->Close("");  // keeps the skeleton readable with status "failed: I/O error: …"
-      } catch (const std::exception& c) {
-        std::cerr << "slung: " << c.what() << "\n";
-      }
-    }
-    return exit_code::kIoError;
-  }
-
-  RunContext::Options run_options;
-  run_options.stop_flag = StopSignals::flag();
-  run_options.stop_signal = StopSignals::signal();
-  run_options.timing = timing;
-  run_options.max_wall_s = max_wall_s;
-  RunContext context(file, run_options);
-  int code = context.RunGuarded([&] { return experiment->Run(config, context); });
-  try {
-    file->Close(context.status());
-  } catch (const std::exception& e) {
-    std::cerr << "slung: " << context.status() << "\n";
-    std::cerr << "slung: cannot finish '" << out << "': " << e.what() << "\n";
-    return code == exit_code::kOk || code == exit_code::kNumericalFailure ? exit_code::kIoError : code;
-  }
-  if (code != exit_code::kOk) {
-    std::cerr << "slung: " << context.status() << "\n";
-  }
-  std::cerr << "slung: wrote " << out << " (status: " << context.status() << ")\n";
-  return code;
+  RunRequest request;
+  request.command_line = command_line;
+  request.context.stop_flag = StopSignals::flag();
+  request.context.stop_signal = StopSignals::signal();
+  request.context.timing = timing;
+  request.context.max_wall_s = max_wall_s;
+  return RunToFile(*experiment, config, out, force, request).code;
 }
 
 int RunExperiment(const ConfigOptions& options, const std::string& out, bool force, bool timing,
@@ -118,7 +51,7 @@ int RunExperiment(const ConfigOptions& options, const std::string& out, bool for
   const Experiment* experiment = nullptr;
   toml::table config;
   if (int code = BuildConfig(options, &experiment, &config); code != exit_code::kOk) return code;
-  if (int code = CheckOutput(out, force); code != exit_code::kOk) return code;
+  if (int code = CheckOutput(out, force, std::cerr); code != exit_code::kOk) return code;
   return RunConfig(experiment, config, out, force, timing, command_line, max_wall_s);
 }
 
@@ -152,7 +85,7 @@ int Compare(const ConfigOptions& options, const std::string& out, bool force, bo
     }
   }
   if (auto* sim = config["simulator"].as_table()) sim->insert_or_assign("accuracy", accuracy);
-  if (int code = CheckOutput(out, force); code != exit_code::kOk) return code;
+  if (int code = CheckOutput(out, force, std::cerr); code != exit_code::kOk) return code;
   const std::string labels[2] = {"simbody", "kane"};
   std::string runs[2];
   for (int i = 0; i < 2; ++i) {

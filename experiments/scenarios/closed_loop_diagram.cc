@@ -172,7 +172,7 @@ void AddLogs(const ClosedLoopConfig& closed_loop, const Blocks& b, Hdf5LoggerBui
 
 ClosedLoopDiagram BuildClosedLoopDiagram(const ScenarioConfig& scenario,
                                          const ClosedLoopConfig& closed_loop,
-                                         std::shared_ptr<Hdf5File> file) {
+                                         std::shared_ptr<RecordSink> file) {
   DiagramBuilder builder;
   std::unique_ptr<Hdf5LoggerBuilder> logs;
   if (file) {

@@ -75,6 +75,6 @@ struct ClosedLoopDiagram {
 /// Builds the closed loop; logs into `file` (no logging when null).
 ClosedLoopDiagram BuildClosedLoopDiagram(const ScenarioConfig& scenario,
                                          const ClosedLoopConfig& closed_loop,
-                                         std::shared_ptr<Hdf5File> file);
+                                         std::shared_ptr<RecordSink> file);
 
 }  // namespace slung::experiments

@@ -157,7 +157,7 @@ std::vector<Metric> CommonClosedLoopMetrics(const std::map<std::string, Trace>& 
   return m;
 }
 
-void WriteSummary(const std::vector<Metric>& metrics, Hdf5File* file) {
+void WriteSummary(const std::vector<Metric>& metrics, RecordSink* file) {
   for (const Metric& metric : metrics) {
     file->WriteScalar("/summary/" + metric.name, metric.value, metric.units, metric.description);
   }

@@ -67,6 +67,6 @@ std::vector<Metric> CommonClosedLoopMetrics(const std::map<std::string, Trace>& 
 
 /// Writes every metric as the scalar dataset /summary/<name> (attributes
 /// `units`, `description`).
-void WriteSummary(const std::vector<Metric>& metrics, Hdf5File* file);
+void WriteSummary(const std::vector<Metric>& metrics, RecordSink* file);
 
 }  // namespace slung::experiments

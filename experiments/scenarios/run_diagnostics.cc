@@ -20,13 +20,13 @@ struct RunDiagnostics::Condition {
   bool active = false;
   double worst = 0.0;
   int onsets = 0;
-  Hdf5TimeSeries* t = nullptr;
-  Hdf5TimeSeries* value = nullptr;
-  Hdf5TimeSeries* flag = nullptr;
+  TimeSeriesSink* t = nullptr;
+  TimeSeriesSink* value = nullptr;
+  TimeSeriesSink* flag = nullptr;
 };
 
 RunDiagnostics::RunDiagnostics(const Diagram& diagram, const plant::SlungLoadPlantBase& plant,
-                               const System* tracker, std::shared_ptr<Hdf5File> file)
+                               const System* tracker, std::shared_ptr<RecordSink> file)
     : diagram_(diagram),
       plant_(plant),
       tracker_(tracker),

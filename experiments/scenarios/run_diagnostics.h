@@ -32,7 +32,7 @@ class RunDiagnostics {
  public:
   /// `tracker` may be null (no saturation check). `file` may be null (checks only).
   RunDiagnostics(const Diagram& diagram, const plant::SlungLoadPlantBase& plant,
-                 const System* tracker, std::shared_ptr<Hdf5File> file);
+                 const System* tracker, std::shared_ptr<RecordSink> file);
   ~RunDiagnostics();
 
   /// The Simulator monitor: updates every condition at the root context.
@@ -50,7 +50,7 @@ class RunDiagnostics {
   const Diagram& diagram_;
   const plant::SlungLoadPlantBase& plant_;
   const System* tracker_;
-  std::shared_ptr<Hdf5File> file_;
+  std::shared_ptr<RecordSink> file_;
   const OutputPort& cable_vector_port_;
   const OutputPort& cable_taut_port_;
   const OutputPort* tension_signed_port_;  ///< null when the plant has none.

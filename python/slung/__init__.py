@@ -18,7 +18,13 @@ raises slung.NotASlungFile (a ValueError) naming the path and the reason; a
 group, dataset or campaign run that does not exist raises KeyError.
 
 Pure Python on h5py and numpy; pandas is needed only for frame() and
-load_campaign().
+load_campaign(). Built with Slung (PYTHONPATH=build/python, or installed),
+the package also runs experiments in this process:
+
+    run = slung.run("sec5", set={"plant": "kane"}, t_final=5)   # in memory; out="x.h5" writes a file
+    slung.experiments(), slung.config("sec5", set={"plant": "kane"})
+    r = slung.rollout("sec5", [{"plant": "kane", "payload.mass_kg": m} for m in (1.2, 1.4)],
+                      keep=["plant/payload_position"])
 """
 from ._files import NotASlungFile, exit_on_bad_input
 from ._run import Metrics, Run, load
@@ -26,3 +32,15 @@ from ._campaign import load_campaign, run_path
 
 __all__ = ["load", "load_campaign", "run_path", "Run", "Metrics", "NotASlungFile",
            "exit_on_bad_input"]
+
+# run, rollout, config, experiments: the C++ core, when the package comes from
+# build/python or an install (python/ alone holds the loader only).
+try:
+    from . import _core  # noqa: F401
+except ImportError:
+    pass
+else:
+    from ._memory import MemoryRun
+    from ._native import ConfigError, Rollout, config, experiments, rollout, run
+
+    __all__ += ["run", "rollout", "config", "experiments", "ConfigError", "MemoryRun", "Rollout"]

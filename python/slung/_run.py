@@ -325,28 +325,39 @@ class Run:
         component (payload_position_x, quad_quaternion_1_w, cable_tension_1, …).
         df.attrs holds "units", "frame" and "description" dicts by column,
         plus "group" and "path"."""
-        import pandas as pd
-
         name = group.strip("/")
         t = self.time(name)
-        columns, units, frames, descriptions = {}, {}, {}, {}
-        for key in self.datasets(name):
-            dataset = self._dataset(f"{name}/{key}")
-            values = self[f"{name}/{key}"]
-            if isinstance(values, str) or values.ndim == 0 or values.shape[0] != t.shape[0]:
-                continue  # not a time series of this group's axis
-            with self._reading(f"the attributes of /{name}/{key}"):
-                attrs = [_text(dataset.attrs.get(a, "")) for a in ("units", "frame", "description")]
-            flat = values.reshape(values.shape[0], int(np.prod(values.shape[1:])))  # also 0 rows
-            for k, column in enumerate(_component_names(key, values.shape)):
-                columns[column] = flat[:, k]
-                units[column], frames[column], descriptions[column] = attrs
-        with self._reading(f"group /{name} as a table"):
-            df = pd.DataFrame(columns, index=pd.Index(t, name="t"))
-        df.attrs.update({"units": units, "frame": frames, "description": descriptions,
-                         "group": name, "path": self.path})
-        return df
 
+        def entries():
+            for key in self.datasets(name):
+                dataset = self._dataset(f"{name}/{key}")
+                values = self[f"{name}/{key}"]
+                with self._reading(f"the attributes of /{name}/{key}"):
+                    attrs = [_text(dataset.attrs.get(a, "")) for a in ("units", "frame", "description")]
+                yield key, values, attrs
+
+        items = list(entries())
+        with self._reading(f"group /{name} as a table"):
+            return build_frame(name, t, items, self.path)
+
+
+def build_frame(name, t, entries, path):
+    """A DataFrame indexed by t from (key, values, [units, frame, description])
+    entries; values that are not a time series of t are left out."""
+    import pandas as pd
+
+    columns, units, frames, descriptions = {}, {}, {}, {}
+    for key, values, attrs in entries:
+        if isinstance(values, str) or values.ndim == 0 or values.shape[0] != t.shape[0]:
+            continue  # not a time series of this group's axis
+        flat = values.reshape(values.shape[0], int(np.prod(values.shape[1:])))  # also 0 rows
+        for k, column in enumerate(_component_names(key, values.shape)):
+            columns[column] = flat[:, k]
+            units[column], frames[column], descriptions[column] = attrs
+    df = pd.DataFrame(columns, index=pd.Index(t, name="t"))
+    df.attrs.update({"units": units, "frame": frames, "description": descriptions,
+                     "group": name, "path": path})
+    return df
 
 def load(path):
     """Opens a Slung run file (also a .partial or a `slung compare` file).

@@ -9,6 +9,7 @@
 
 #include "hdf5_handle.h"
 #include "hdf5_time_series.h"
+#include "record_sink.h"
 #include "signal_info.h"
 
 namespace slung {
@@ -42,7 +43,7 @@ class Hdf5FileBusy : public std::runtime_error {
 /// Every HDF5 identifier is owned by an Hdf5Handle (RAII). The file uses the
 /// default (earliest) file format, so an unclosed file has no
 /// "file already open" consistency flag and stays readable.
-class Hdf5File {
+class Hdf5File final : public RecordSink {
  public:
   /// Creates `<path>.partial`. Unless `overwrite`, throws std::invalid_argument
   /// when `<path>` or `<path>.partial` exists (nothing on disk is touched).
@@ -52,7 +53,7 @@ class Hdf5File {
   /// std::invalid_argument when `<path>` or the `.partial` is not a regular file.
   explicit Hdf5File(std::string path, bool overwrite = false);
   /// Closes handles without renaming: an unclosed file stays `.partial`.
-  ~Hdf5File();
+  ~Hdf5File() override;
   Hdf5File(const Hdf5File&) = delete;
   Hdf5File& operator=(const Hdf5File&) = delete;
 
@@ -68,37 +69,37 @@ class Hdf5File {
   bool is_open() const { return static_cast<bool>(file_); }
 
   /// Root attributes (replaced if present).
-  void SetAttribute(const std::string& name, const std::string& value);
+  void SetAttribute(const std::string& name, const std::string& value) override;
   void SetAttribute(const std::string& name, const char* value) {
     SetAttribute(name, std::string(value));
   }
-  void SetAttribute(const std::string& name, std::int64_t value);
-  void SetAttribute(const std::string& name, double value);
+  void SetAttribute(const std::string& name, std::int64_t value) override;
+  void SetAttribute(const std::string& name, double value) override;
 
   /// Writes a scalar UTF-8 string dataset (e.g. "/config").
-  void WriteText(const std::string& dataset_path, const std::string& text);
+  void WriteText(const std::string& dataset_path, const std::string& text) override;
   /// Writes a scalar float64 dataset with `units` and `description` attributes
   /// (e.g. a /summary metric).
   void WriteScalar(const std::string& dataset_path, double value, const std::string& units,
-                   const std::string& description);
+                   const std::string& description) override;
   /// Writes a 1-D float64 dataset with `units` and `description` attributes.
   void WriteVector(const std::string& dataset_path, const std::vector<double>& values,
-                   const std::string& units, const std::string& description);
+                   const std::string& units, const std::string& description) override;
 
   /// Creates an extendible dataset of shape (n, *info.shape) at `dataset_path`
   /// whose `time` attribute is `time_path`. The returned reference stays valid
   /// for the file's lifetime.
   Hdf5TimeSeries& CreateTimeSeries(const std::string& dataset_path, const SignalInfo& info,
-                                   const std::string& time_path);
+                                   const std::string& time_path) override;
 
   /// Writes all buffered rows and flushes HDF5 to disk. A write failure
   /// throws Hdf5Error naming the file and the errno, and is remembered.
-  void Flush();
+  void Flush() override;
   /// The first write failure seen ("" when none): later failures of the
   /// same file are consequences of it.
-  const std::string& write_error() const { return write_error_; }
+  const std::string& write_error() const override { return write_error_; }
   /// Flush() when at least flush_interval_s of wall time passed since the last one.
-  void MaybeFlush();
+  void MaybeFlush() override;
   void set_flush_interval_s(double seconds) { flush_interval_s_ = seconds; }
   long num_flushes() const { return num_flushes_; }
 

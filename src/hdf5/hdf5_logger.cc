@@ -18,10 +18,10 @@ void CheckName(const std::string& name, const std::string& what) {
 
 }  // namespace
 
-Hdf5Logger::Hdf5Logger(std::shared_ptr<Hdf5File> file, std::vector<Hdf5LogGroup> groups,
+Hdf5Logger::Hdf5Logger(std::shared_ptr<RecordSink> file, std::vector<Hdf5LogGroup> groups,
                        std::string name)
     : LeafSystem(std::move(name)), file_(std::move(file)), groups_(std::move(groups)) {
-  if (!file_) throw std::invalid_argument("Hdf5Logger: file is null; pass an open Hdf5File");
+  if (!file_) throw std::invalid_argument("Hdf5Logger: file is null; pass an open Hdf5File or MemoryRecord");
   // Validate everything before creating datasets, so a rejected logger leaves the file unchanged.
   std::set<std::string> group_names;
   for (const Hdf5LogGroup& group : groups_) {

@@ -24,7 +24,8 @@ struct Hdf5LogGroup {
   std::vector<Hdf5LoggedSignal> signals;
 };
 
-/// Samples its inputs periodically into an Hdf5File.
+/// Samples its inputs periodically into a RecordSink: an Hdf5File, or a
+/// MemoryRecord for runs kept in memory.
 ///
 /// For each group g with period T_g, a periodic publish at t_k = k·T_g
 /// (k = 0, 1, ...) appends t_k to `/<g>/t` (shape (n,), units s) and the value
@@ -43,7 +44,7 @@ class Hdf5Logger final : public LeafSystem {
   /// Throws std::invalid_argument for an empty or duplicated group or signal
   /// name, a name containing '/', a signal named "t", or a period that is not
   /// finite and positive.
-  Hdf5Logger(std::shared_ptr<Hdf5File> file, std::vector<Hdf5LogGroup> groups,
+  Hdf5Logger(std::shared_ptr<RecordSink> file, std::vector<Hdf5LogGroup> groups,
              std::string name = "hdf5_logger");
 
   const std::vector<Hdf5LogGroup>& groups() const { return groups_; }
@@ -53,12 +54,12 @@ class Hdf5Logger final : public LeafSystem {
  private:
   void Publish(const Context& context, int group) const;
 
-  std::shared_ptr<Hdf5File> file_;
+  std::shared_ptr<RecordSink> file_;
   std::vector<Hdf5LogGroup> groups_;
   // Per group: the time series and, per signal, its series and input port index.
   struct GroupSeries {
-    Hdf5TimeSeries* time = nullptr;
-    std::vector<Hdf5TimeSeries*> signals;
+    TimeSeriesSink* time = nullptr;
+    std::vector<TimeSeriesSink*> signals;
     std::vector<int> input_ports;
   };
   std::vector<GroupSeries> series_;

@@ -6,8 +6,8 @@
 
 namespace slung {
 
-Hdf5LoggerBuilder::Hdf5LoggerBuilder(std::shared_ptr<Hdf5File> file) : file_(std::move(file)) {
-  if (!file_) throw std::invalid_argument("Hdf5LoggerBuilder: file is null; pass an open Hdf5File");
+Hdf5LoggerBuilder::Hdf5LoggerBuilder(std::shared_ptr<RecordSink> file) : file_(std::move(file)) {
+  if (!file_) throw std::invalid_argument("Hdf5LoggerBuilder: file is null; pass an open Hdf5File or MemoryRecord");
 }
 
 bool Hdf5LoggerBuilder::Selection::Keeps(const std::string& group, const std::string& signal) const {

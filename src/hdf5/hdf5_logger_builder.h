@@ -36,7 +36,7 @@ class Hdf5LoggerBuilder {
     double Period(double own_period_s) const;
   };
 
-  explicit Hdf5LoggerBuilder(std::shared_ptr<Hdf5File> file);
+  explicit Hdf5LoggerBuilder(std::shared_ptr<RecordSink> file);
 
   /// Applies `selection` to the Log() calls that follow.
   void set_selection(Selection selection) { selection_ = std::move(selection); }
@@ -58,7 +58,7 @@ class Hdf5LoggerBuilder {
     std::string group;
     std::string signal;
   };
-  std::shared_ptr<Hdf5File> file_;
+  std::shared_ptr<RecordSink> file_;
   Selection selection_;
   std::vector<Hdf5LogGroup> groups_;
   std::vector<Entry> entries_;

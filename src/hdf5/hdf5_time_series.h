@@ -8,6 +8,7 @@
 #include <hdf5.h>
 
 #include "hdf5_handle.h"
+#include "record_sink.h"
 #include "signal_info.h"
 
 namespace slung {
@@ -23,22 +24,22 @@ namespace slung {
 /// Flush() is called (Hdf5File flushes all series periodically), so an
 /// interrupted run loses at most the rows since the last flush.
 /// Created only by Hdf5File.
-class Hdf5TimeSeries {
+class Hdf5TimeSeries final : public TimeSeriesSink {
  public:
   Hdf5TimeSeries(hid_t file, std::string path, SignalInfo info, std::string time_path);
   Hdf5TimeSeries(const Hdf5TimeSeries&) = delete;
   Hdf5TimeSeries& operator=(const Hdf5TimeSeries&) = delete;
 
   const std::string& path() const { return path_; }
-  const SignalInfo& info() const { return info_; }
+  const SignalInfo& info() const override { return info_; }
   /// Rows appended so far (written or buffered).
-  std::int64_t rows() const { return written_rows_ + buffered_rows(); }
+  std::int64_t rows() const override { return written_rows_ + buffered_rows(); }
   int chunk_rows() const { return chunk_rows_; }
 
   /// Appends one row of info().size() values. Throws std::logic_error after
   /// the file was closed.
-  void Append(const double* row);
-  void Append(double value) { Append(&value); }
+  void Append(const double* row) override;
+  using TimeSeriesSink::Append;
 
   /// Writes buffered rows to the file (not an H5Fflush).
   void Flush();

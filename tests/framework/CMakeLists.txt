@@ -42,3 +42,8 @@ target_include_directories(serial_vector_ops_test PRIVATE
 target_link_libraries(serial_vector_ops_test PRIVATE
   ${SLUNG_SUNDIALS_nvecserial_ARCHIVE} m GTest::gtest_main)
 gtest_discover_tests(serial_vector_ops_test)
+
+# MemoryRecord, the in-memory RecordSink of in-process runs (the Python module).
+add_executable(memory_record_test memory_record_test.cc)
+target_link_libraries(memory_record_test PRIVATE slung_hdf5 slung_primitives GTest::gtest_main)
+gtest_discover_tests(memory_record_test)

@@ -23,4 +23,11 @@ if nm -D --defined-only "$prefix/lib/libslung_sundials.so" | grep -E ' (N_V|SUN|
 fi
 grep -q "#define SLUNG_VERSION_STRING \"$version\"" "$prefix/include/slung/version.h" || fail "version.h is not $version"
 [[ $("$prefix/bin/slung" --version) == "slung $version" ]] || fail "installed slung --version is not 'slung $version'"
+# The Python package (loader and C++ core) where Debian's python3 finds it under this prefix.
+site=$prefix/$(/usr/bin/python3 -c 'import sys; print(f"lib/python{sys.version_info[0]}.{sys.version_info[1]}/dist-packages")')
+ls "$site"/slung/_core*.so > /dev/null 2>&1 || fail "$site/slung/_core*.so is not installed"
+[[ -e $site/slung/_run.py ]] || fail "$site/slung/_run.py is not installed"
+status=$(cd / && PYTHONPATH=$site /usr/bin/python3 -c \
+  'import slung; print(slung.__file__, slung.run("sec5", set={"plant": "kane"}, t_final=0.5).status)')
+[[ $status == "$site/slung/__init__.py ok" ]] || fail "the installed slung package: '$status'"
 echo "PASS: installed into $prefix"

@@ -1,0 +1,56 @@
+"""slung.rollout: many in-memory runs on C++ threads, each equal to slung.run."""
+import numpy as np
+import pytest
+
+import slung
+
+KEEP = ["plant/t", "plant/payload_position", "plant/cable_tension", "summary/max_tension_N"]
+CONFIGS = [{"plant": "kane", "t_final_s": 3.0, "payload.mass_kg": m} for m in (1.2, 1.3, 1.45)]
+
+
+def test_each_run_equals_slung_run_bit_for_bit():
+    r = slung.rollout("sec5", CONFIGS, threads=2, keep=KEEP)
+    assert r.status == ["ok"] * 3 and len(r) == 3
+    for i, c in enumerate(CONFIGS):
+        single = slung.run("sec5", set=c)
+        for path in KEEP:
+            expected = single[path]
+            got = r[path][i]
+            assert got.shape == np.shape(expected), path
+            assert np.asarray(got).tobytes() == np.asarray(expected, dtype=float).tobytes(), path
+        assert r.rows["plant/payload_position"][i] == len(single.time("plant"))
+    # Heavier payloads pull harder on the cables.
+    assert r["summary/max_tension_N"][0] < r["summary/max_tension_N"][2]
+
+
+def test_shorter_and_failed_runs_are_nan_padded():
+    configs = [{"plant": "kane", "t_final_s": 2.0},
+               {"plant": "kane", "t_final_s": 1.0},
+               {"plant": "kane", "t_final_s": 2.0, "monitors.max_payload_speed_mps": 0.01}]
+    r = slung.rollout("sec5", configs, threads=2, keep=["plant/t", "plant/payload_position"])
+    assert r.status[:2] == ["ok", "ok"] and r.status[2].startswith("failed: DIVERGED: payload speed")
+    x = r["plant/payload_position"]
+    n = r.rows["plant/payload_position"]
+    assert x.shape == (3, n[0], 3) and n[1] < n[0] and n[2] < n[0]
+    for i in range(3):
+        assert np.all(np.isfinite(x[i, : n[i]])) and np.all(np.isnan(x[i, n[i]:]))
+    assert r["plant/t"][1, n[1] - 1] == pytest.approx(1.0)
+
+
+def test_pool_is_reused_and_thread_counts_agree():
+    one = slung.rollout("sec5", CONFIGS[:2], threads=1, keep=KEEP)
+    two = slung.rollout("sec5", CONFIGS[:2], threads=2, keep=KEEP)
+    again = slung.rollout("sec5", CONFIGS[:2], threads=2, keep=KEEP)
+    for path in KEEP:
+        assert one[path].tobytes() == two[path].tobytes() == again[path].tobytes()
+
+
+def test_errors_name_the_run_and_the_dataset():
+    with pytest.raises(slung.ConfigError, match="run 1 of the rollout") as e:
+        slung.rollout("sec5", [{"plant": "kane"}, {"payload.mass_kg": -1.0}])
+    assert e.value.problems
+    with pytest.raises(KeyError, match="plant/nothing.*plant/payload_position"):
+        slung.rollout("sec5", [{"plant": "kane", "t_final_s": 0.5}], keep=["plant/nothing"])
+    with pytest.raises(ValueError, match="threads"):
+        slung.rollout("sec5", [{"plant": "kane"}], threads=0)
+    assert len(slung.rollout("sec5", [], keep=KEEP)) == 0
