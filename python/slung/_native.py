@@ -178,7 +178,7 @@ def rollout(experiment, configs, threads=None, keep=("plant/t", "plant/payload_p
     raises ConfigError naming its run; Ctrl-C raises KeyboardInterrupt."""
     keep = [k.strip("/") for k in ([keep] if isinstance(keep, str) else keep)]
     assignments = [_assignments(c) for c in configs]
-    threads = threads or os.cpu_count() or 1
+    threads = (os.cpu_count() or 1) if threads is None else threads
     if isinstance(threads, bool) or not isinstance(threads, int) or threads < 1:
         raise ValueError(f"threads = {threads!r}: give a positive number of threads")
     command = _call("rollout", experiment)

@@ -18,8 +18,8 @@ def test_experiments_match_slung_list():
 
 @pytest.mark.parametrize("experiment, sets, cli_sets", [
     ("sec5", {}, []),
-    ("sec5", {"plant": "kane", "payload.mass_kg": 1.45, "controller.k_r1": [1.0, 2.0, 3.0]},
-     ["plant=kane", "payload.mass_kg=1.45", "controller.k_r1=[1.0, 2.0, 3.0]"]),
+    ("sec5", {"plant": "kane", "payload.mass_kg": 1.45, "controller.k_v_per_s": [0.3, 0.3, 0.25]},
+     ["plant=kane", "payload.mass_kg=1.45", "controller.k_v_per_s=[0.3, 0.3, 0.25]"]),
     ("sec6-position", {"t_final_s": 3, "seed": 7}, ["t_final_s=3", "seed=7"]),
     ("hover-perturbed", {"plant": "kane"}, ["plant=kane"]),
 ])

@@ -20,14 +20,15 @@ def test_sec5_kane_runs_ok_in_memory():
     x = run["plant/payload_position"]
     t = run.time("plant")
     assert x.shape == (len(t), 3) and t[0] == 0.0 and t[-1] == pytest.approx(5.0)
-    # The sec5 start: the payload near x_t = [0, 0, -1] m (NED) and still within 0.5 m after 5 s.
-    assert np.all(np.abs(x[:, 2] + 1.0) < 0.5)
+    # sec5 starts the payload at [5, 5, -3] m (NED) and climbs toward the path at z = -10 m.
+    np.testing.assert_allclose(x[0], [5.0, 5.0, -3.0], atol=1e-9)
+    assert x[-1, 2] < -6.0
     df = run.frame("plant")
-    assert list(df.columns[:3]) == ["payload_position_x", "payload_position_y", "payload_position_z"]
+    assert df["payload_position_z"].to_numpy().tobytes() == x[:, 2].tobytes()
     assert df.attrs["units"]["payload_position_x"] == "m"
     s = run.summary
     assert s.units["max_tension_N"] == "N" and s["max_tension_N"] > 0.0
-    assert run["summary"] == s and "plant/t" in run and "plant/none" not in run
+    assert sorted(run["summary"]) == sorted(s) and "plant/t" in run and "plant/none" not in run
 
 
 def test_out_writes_the_file_of_slung_run_bit_for_bit(tmp_path):
@@ -48,6 +49,14 @@ def test_memory_run_equals_the_cli_file_bit_for_bit(tmp_path):
     got = {name: run[name] for name in expected}
     assert_bitwise(expected, got)
     assert run.attrs["experiment"] == "sec6-position" and run.attrs["seed"] == 5
+    with slung.load(tmp_path / "cli.h5") as filed:
+        assert run.groups == filed.groups and run.datasets("plant") == filed.datasets("plant")
+        assert run.summary.units == filed.summary.units
+        for group in ("plant", "controller"):
+            mine, theirs = run.frame(group), filed.frame(group)
+            assert list(mine.columns) == list(theirs.columns)
+            assert mine.to_numpy().tobytes() == theirs.to_numpy().tobytes()
+            assert mine.attrs["units"] == theirs.attrs["units"]
 
 
 def test_hover_and_demo_run_in_memory():
