@@ -7,7 +7,8 @@ Each page gets a scratch directory that links the repository's top-level
 entries (scripts/, data/, python/, examples/, ...), links build/ to BUILD and
 starts with an empty out/, so a block's `out/...` files are the scratch's and
 the next block finds them. Blocks run with SLUNG_SKIP_BUILD=1 (scripts/build
-only checks the binary), PYTHONPATH=python and HOME inside the scratch.
+only checks the binary), PYTHONPATH=build/python:python (the package with its
+C++ core first, then the loader alone) and HOME inside the scratch.
 
 A block fails when it exits non-zero, prints a Python traceback, or does not
 leave behind what it says it writes: the paths after `--out`, `-o` and
@@ -79,7 +80,9 @@ def run_block(block, scratch, timeout_s):
         f.write(code)
     command = ["bash", "-e", "-o", "pipefail", script] if block.language == "sh" else ["/usr/bin/python3", script]
     env = dict(os.environ, SLUNG_SKIP_BUILD="1", HOME=os.path.join(scratch, "home"),
-               PYTHONPATH=os.path.join(scratch, "python"), MPLBACKEND="Agg")
+               PYTHONPATH=os.pathsep.join([os.path.join(scratch, "build", "python"),
+                                               os.path.join(scratch, "python")]),
+               MPLBACKEND="Agg")
     start = time.monotonic()
     try:
         done = subprocess.run(command, cwd=scratch, env=env, stdin=subprocess.DEVNULL,
