@@ -1,4 +1,10 @@
 """slung.rollout: many in-memory runs on C++ threads, each equal to slung.run."""
+import os
+import signal
+import subprocess
+import sys
+import time
+
 import numpy as np
 import pytest
 
@@ -54,3 +60,38 @@ def test_errors_name_the_run_and_the_dataset():
     with pytest.raises(ValueError, match="threads"):
         slung.rollout("sec5", [{"plant": "kane"}], threads=0)
     assert len(slung.rollout("sec5", [], keep=KEEP)) == 0
+
+
+ROLLOUT_CHILD = """
+import slung
+configs = [{"plant": "kane", "t_final_s": 100.0, "payload.mass_kg": m} for m in (1.2, 1.3, 1.4)]
+try:
+    slung.rollout("sec5", configs, threads=2)
+except KeyboardInterrupt:
+    print("KeyboardInterrupt", flush=True)
+    r = slung.rollout("sec5", [{"plant": "kane", "t_final_s": 0.5}], threads=2)
+    print("pool still works:", r.status, flush=True)
+"""
+
+
+def test_ctrl_c_stops_every_run_and_raises_keyboard_interrupt(tmp_path):
+    # One run holds at t = 1 s (SLUNG_TEST_HOLD), so the signal arrives while
+    # the rollout is under way; the others are 100 s runs, far from their end.
+    hold = tmp_path / "hold"
+    env = {**os.environ, "SLUNG_TEST_HOLD": f"1:{hold}"}
+    child = subprocess.Popen([sys.executable, "-c", ROLLOUT_CHILD], env=env, stdout=subprocess.PIPE,
+                             stderr=subprocess.PIPE, text=True)
+    deadline = time.monotonic() + 120
+    while not hold.exists():
+        assert child.poll() is None and time.monotonic() < deadline, child.communicate()
+        time.sleep(0.01)
+    child.send_signal(signal.SIGINT)
+    # Release the hold; a parallel run that reaches t = 1 s before the first
+    # hold has written hold.released holds as well, and is released the same way.
+    while child.poll() is None:
+        assert time.monotonic() < deadline, "the rollout did not stop"
+        if hold.exists():
+            hold.unlink()
+        time.sleep(0.01)
+    out, err = child.communicate(timeout=120)
+    assert "KeyboardInterrupt" in out and "pool still works: ['ok']" in out, (out, err)
