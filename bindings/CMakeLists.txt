@@ -43,10 +43,14 @@ add_dependencies(slung_python slung_python_files)
 # Installed where Debian's python3 looks: lib/python3.X/dist-packages is on
 # its path under both /usr and /usr/local. The module finds
 # libslung_sundials.so in the prefix's lib/ and HDF5 where it was linked.
-set(SLUNG_PYTHON_INSTALL_DIR lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/dist-packages
-    CACHE STRING "where the slung package is installed, relative to the prefix")
+set(SLUNG_PYTHON_INSTALL_DIR "" CACHE STRING
+    "where the slung package is installed, relative to the prefix (empty: lib/python3.X/dist-packages)")
+set(_site ${SLUNG_PYTHON_INSTALL_DIR})
+if(NOT _site)
+  set(_site lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/dist-packages)
+endif()
 set_target_properties(slung_python PROPERTIES
   INSTALL_RPATH "$ORIGIN/../../../../${CMAKE_INSTALL_LIBDIR}"
   INSTALL_RPATH_USE_LINK_PATH ON)
-install(TARGETS slung_python LIBRARY DESTINATION ${SLUNG_PYTHON_INSTALL_DIR}/slung)
-install(FILES ${_slung_py} DESTINATION ${SLUNG_PYTHON_INSTALL_DIR}/slung)
+install(TARGETS slung_python LIBRARY DESTINATION ${_site}/slung)
+install(FILES ${_slung_py} DESTINATION ${_site}/slung)
