@@ -3,6 +3,7 @@
 #   P/include/slung/version.h         SLUNG_VERSION_* macros
 #   P/lib/libslung_*.a, libslung_sundials.so, P/bin/slung
 #   P/lib/cmake/Slung/                SlungConfig.cmake, SlungConfigVersion.cmake, SlungTargets.cmake
+#   P/lib/python3.X/dist-packages/slung   the Python package with slung._core (bindings/CMakeLists.txt)
 # find_package(Slung 0.2) then gives Slung::math, Slung::systems, Slung::primitives,
 # Slung::hdf5, Slung::sundials, Slung::plant, Slung::control,
 # Slung::estimation, Slung::experiment_config and Slung::experiments (README: "Using Slung as a library").

@@ -29,6 +29,19 @@ def test_each_run_equals_slung_run_bit_for_bit():
     assert r["summary/max_tension_N"][0] < r["summary/max_tension_N"][2]
 
 
+def test_simbody_runs_in_threads_equal_slung_run():
+    # Simbody's plant in two threads at once: no shared state between runs.
+    configs = [{"t_final_s": 1.0, "payload.mass_kg": m} for m in (1.2, 1.4)]
+    keep = ["plant/payload_position", "plant/cable_tension"]
+    r = slung.rollout("sec5", configs, threads=2, keep=keep)
+    assert r.status == ["ok", "ok"]
+    for i, c in enumerate(configs):
+        single = slung.run("sec5", set=c)
+        assert single.config["plant"] == "simbody"
+        for path in keep:
+            assert r[path][i].tobytes() == single[path].tobytes(), path
+
+
 def test_shorter_and_failed_runs_are_nan_padded():
     configs = [{"plant": "kane", "t_final_s": 2.0},
                {"plant": "kane", "t_final_s": 1.0},
