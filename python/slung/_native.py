@@ -63,7 +63,8 @@ def _number(value, what):
 def _raise_for(result, what):
     """Raises the exception of a non-zero exit code other than 3 (failed runs return)."""
     code, messages = result["code"], result.get("messages", "").strip()
-    message = messages.replace("slung: ", "") or f"{what} ended with exit code {code}"
+    message = (messages.replace("slung: ", "") or result.get("status")
+               or f"{what} ended with exit code {code}")
     if code == 65:
         raise ConfigError(message, result.get("problems", []))
     if code == 64:
