@@ -19,14 +19,7 @@ namespace {
 constexpr int kPerQuad = 15;  // R_d (9), ω_d (3), ω̇_d (3)
 
 void CheckConfig(const AttitudeTrackerConfig& config, int n) {
-  auto positive = [](const char* field, double v) {
-    if (!std::isfinite(v) || v <= 0.0) {
-      throw std::invalid_argument(std::string("AttitudeTracker: ") + field + " = " +
-                                  FormatNumber(v) + "; it must be finite and > 0");
-    }
-  };
-  positive("b_r", config.b_r);
-  positive("b_omega", config.b_omega);
+  for (const std::string& p : schema::CheckFields(config)) throw std::invalid_argument("AttitudeTracker: " + p);
   if (!(config.max_tilt_rad > 0.0 && config.max_tilt_rad < 0.5 * M_PI)) {
     throw std::invalid_argument("AttitudeTracker: max_tilt_rad = " +
                                 FormatNumber(config.max_tilt_rad) +

@@ -9,6 +9,7 @@
 #include "attitude_loop_inputs.h"
 #include "attitude_reference.h"
 #include "leaf_system.h"
+#include "name_value.h"
 #include "slung_load_description.h"
 
 namespace slung::control {
@@ -31,6 +32,15 @@ struct AttitudeTrackerConfig {
   /// paper's raw differences. A step in R_d (e.g. the 90° yaw step at P3)
   /// otherwise gives ω_d = angle/T_s for one outer period (157 rad/s at 100 Hz).
   double max_desired_rate_radps = std::numeric_limits<double>::infinity();
+
+  /// The keys of `[attitude]` that are fields here (the tilt limit is given
+  /// there in degrees); the trackers' constructors run these checks too.
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit(schema::Field("period_s", &period_s, "s", schema::Period()));
+    a->Visit(schema::Field("b_r", &b_r, "N*m", schema::Positive()));
+    a->Visit(schema::Field("b_omega", &b_omega, "N*m*s/rad", schema::Positive()));
+  }
 };
 
 /// What the two AGAS trackers, AttitudeTracker and ContinuousAttitudeTracker,

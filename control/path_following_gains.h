@@ -5,6 +5,8 @@
 
 #include <Eigen/Core>
 
+#include "name_value.h"
+
 namespace slung::control {
 
 /// Gains of the virtual control force, Eq. (14)–(15). Defaults: Table 2.
@@ -31,6 +33,22 @@ struct PathFollowingGains {
 
   /// Every problem (empty when valid): each gain must be finite and > 0.
   std::vector<std::string> Validate() const;
+
+  /// The gains' keys in `[controller]`; Validate holds their checks.
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    using schema::Field;
+    a->Visit(Field("K0_Nspm", &K0_Nspm, "N*s/m"));
+    a->Visit(Field("k_L_per_s", &k_L_per_s, "1/s"));
+    a->Visit(Field("k_v_per_s", &k_v_per_s, "1/s"));
+    a->Visit(Field("k_p_per_s", &k_p_per_s, "1/s"));
+    a->Visit(Field("k_r1", &k_r1, "1/s"));
+    a->Visit(Field("k_Omega", &k_Omega, "N*m*s/rad"));
+    a->Visit(Field("k_r_per_s", &k_r_per_s, "1/s"));
+    a->Visit(Field("k_r2", &k_r2, "1/(m*s)"));
+    a->Visit(Field("lambda_1_per_s", &lambda_1_per_s, "1/s"));
+    a->Visit(Field("lambda_2_per_s", &lambda_2_per_s, "1/s"));
+  }
 };
 
 }  // namespace slung::control

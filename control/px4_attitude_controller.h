@@ -8,6 +8,7 @@
 #include "attitude_loop_inputs.h"
 #include "attitude_reference.h"
 #include "leaf_system.h"
+#include "name_value.h"
 #include "slung_load_description.h"
 
 namespace slung::control {
@@ -23,6 +24,21 @@ struct Px4AttitudeConfig {
   double rate_integral_limit_Nm = 0.3;  ///< |I_i| ≤ this (anti-windup).
   double max_tilt_rad = kDefaultMaxTiltDeg * M_PI / 180.0;  ///< tilt limit of Eq. (19).
   double max_thrust_N = std::numeric_limits<double>::infinity();
+
+  /// `[px4]`: the gains; the tilt and thrust limits are `[attitude]`'s.
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    using schema::Field;
+    using schema::NonNegative;
+    using schema::Positive;
+    a->Visit(Field("period_s", &period_s, "s", schema::Period()));
+    a->Visit(Field("attitude_p_per_s", &attitude_p_per_s, "1/s", Positive()));
+    a->Visit(Field("max_rate_radps", &max_rate_radps, "rad/s", Positive()));
+    a->Visit(Field("rate_p_Nms_per_rad", &rate_p_Nms_per_rad, "N*m*s/rad", Positive()));
+    a->Visit(Field("rate_i_Nm_per_rad", &rate_i_Nm_per_rad, "N*m/rad", NonNegative()));
+    a->Visit(Field("rate_d_Nms2_per_rad", &rate_d_Nms2_per_rad, "N*m*s^2/rad", NonNegative()));
+    a->Visit(Field("rate_integral_limit_Nm", &rate_integral_limit_Nm, "N*m", NonNegative()));
+  }
 };
 
 /// The PX4 cascade for one quadrotor (pure), at sample period T:

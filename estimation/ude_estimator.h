@@ -17,6 +17,14 @@ struct UdeEstimatorConfig {
   /// Use the accelerometer form of Eq. (16) (docs/equations.md §6) for Δ̂_j; adds the
   /// input `quad_specific_force`.
   bool use_imu = false;
+
+  /// `[estimator]`: the period, the gains and use_imu.
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit(schema::Field("period_s", &period_s, "s", schema::Period()));
+    schema::SerializeFields(a, &gains, 0);
+    a->Visit(schema::Field("use_imu", &use_imu));
+  }
 };
 
 /// The UDE disturbance estimator, Eq. (16)–(17) (see UdeEstimatorLaw for the

@@ -16,20 +16,14 @@ using math::SlungLoadMeasurement;
 UdeEstimatorLaw::UdeEstimatorLaw(plant::SlungLoadDescription model, UdeGains gains,
                                  double period_s, bool use_imu)
     : model_(std::move(model)), gains_(gains), period_s_(period_s), use_imu_(use_imu) {
-  auto positive = [](const char* field, double v) {
-    if (!std::isfinite(v) || v <= 0.0) {
-      throw std::invalid_argument(std::string("UdeEstimator: ") + field + " = " +
-                                  FormatNumber(v) + "; it must be finite and > 0");
-    }
-  };
-  positive("lambda_T", gains_.lambda_T_per_s);
-  positive("lambda_R", gains_.lambda_R_per_s);
-  positive("kappa", gains_.kappa_per_s);
-  positive("period_s", period_s_);
-  const std::vector<std::string> problems = model_.Validate();
-  if (!problems.empty()) {
+  std::vector<std::string> problems = schema::CheckFields(gains_);
+  const std::string period = schema::CheckProblem("period_s", period_s_, "s", schema::Positive());
+  if (!period.empty()) problems.push_back(period);
+  if (!problems.empty()) throw std::invalid_argument("UdeEstimator: " + problems.front());
+  const std::vector<std::string> model_problems = model_.Validate();
+  if (!model_problems.empty()) {
     std::string msg = "UdeEstimator: invalid model:";
-    for (const auto& p : problems) msg += "\n  - " + p;
+    for (const auto& p : model_problems) msg += "\n  - " + p;
     throw std::invalid_argument(msg);
   }
 }

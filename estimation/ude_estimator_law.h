@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 
+#include "name_value.h"
 #include "slung_load_description.h"
 #include "slung_load_measurement.h"
 
@@ -14,6 +15,13 @@ struct UdeGains {
   double lambda_T_per_s = 0.1;  ///< λ_T.
   double lambda_R_per_s = 0.2;  ///< λ_R.
   double kappa_per_s = 1.0;     ///< κ_j (same for every quad).
+
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit(schema::Field("lambda_T_per_s", &lambda_T_per_s, "1/s", schema::Positive()));
+    a->Visit(schema::Field("lambda_R_per_s", &lambda_R_per_s, "1/s", schema::Positive()));
+    a->Visit(schema::Field("kappa_per_s", &kappa_per_s, "1/s", schema::Positive()));
+  }
 };
 
 /// The estimates at one sample.

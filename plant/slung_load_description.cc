@@ -38,21 +38,12 @@ void CheckInertia(const std::string& field, const Eigen::Matrix3d& J,
 }  // namespace
 
 std::vector<std::string> SlungLoadDescription::Validate() const {
-  std::vector<std::string> problems;
-  auto positive = [&](const std::string& field, double v, const std::string& unit) {
-    if (!std::isfinite(v) || v <= 0.0) {
-      problems.push_back(field + " = " + FormatNumber(v) + " " + unit + "; it must be finite and > 0");
-    }
-  };
-  positive("payload.mass_kg", payload_mass_kg, "kg");
+  std::vector<std::string> problems = schema::CheckFields(*this);
   CheckInertia("payload.inertia_kgm2", payload_inertia_P_kgm2, &problems);
-  positive("gravity_mps2", gravity_mps2, "m/s^2");
   if (quads.empty()) problems.push_back("quadrotors: none given; give at least one [[quadrotor]]");
   for (int j = 0; j < num_quads(); ++j) {
     const std::string q = "quadrotor[" + std::to_string(j + 1) + "].";
-    positive(q + "mass_kg", quads[j].mass_kg, "kg");
     CheckInertia(q + "inertia_kgm2", quads[j].inertia_B_kgm2, &problems);
-    positive(q + "cable_length_m", quads[j].cable_length_m, "m");
     if (!quads[j].anchor_P_m.allFinite()) {
       problems.push_back(q + "anchor_m = " + FormatVector(quads[j].anchor_P_m) + " is not finite");
     }
@@ -61,10 +52,10 @@ std::vector<std::string> SlungLoadDescription::Validate() const {
     }
   }
   if (cable_model == CableModel::kElastic) {
-    positive("cable.stiffness_N_per_m", cable_stiffness_N_per_m, "N/m");
-    if (!std::isfinite(cable_damping_Ns_per_m) || cable_damping_Ns_per_m < 0.0) {
-      problems.push_back("cable.damping_Ns_per_m = " + FormatNumber(cable_damping_Ns_per_m) +
-                         " N*s/m; it must be finite and >= 0");
+    for (const std::string& p :
+         {schema::CheckProblem("cable.stiffness_N_per_m", cable_stiffness_N_per_m, "N/m", schema::Positive()),
+          schema::CheckProblem("cable.damping_Ns_per_m", cable_damping_Ns_per_m, "N*s/m", schema::NonNegative())}) {
+      if (!p.empty()) problems.push_back(p);
     }
   }
   return problems;

@@ -6,6 +6,8 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "name_value.h"
+
 namespace slung::plant {
 
 /// Cable model of the full (Simbody) plant.
@@ -25,6 +27,18 @@ struct QuadrotorDescription {
   double cable_length_m = 0.98;
   /// Cable attachment point d_j on the quadrotor, in F_j, m (0 = CM, as the reduced model assumes).
   Eigen::Vector3d attachment_B_m = Eigen::Vector3d::Zero();
+
+  /// A `[[quadrotor]]`'s description keys. The checks marked InValidate are
+  /// SlungLoadDescription::Validate's, with its messages.
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    using schema::Field;
+    a->Visit(Field("mass_kg", &mass_kg, "kg", schema::Positive().InValidate()));
+    a->Visit(Field("inertia_kgm2", &inertia_B_kgm2, "kg*m^2"));
+    a->Visit(Field("anchor_m", &anchor_P_m, "m"));
+    a->Visit(Field("attachment_m", &attachment_B_m, "m"));
+    a->Visit(Field("cable_length_m", &cable_length_m, "m", schema::Positive().InValidate()));
+  }
 };
 
 /// The physical system: a rigid payload, N quadrotors, N cables. NED inertial
@@ -40,8 +54,35 @@ struct SlungLoadDescription {
   double cable_damping_Ns_per_m = 20.0;      ///< kElastic only.
 
   int num_quads() const { return static_cast<int>(quads.size()); }
-  /// Every problem found (empty when valid), each naming the field, the value and the fix.
+  /// Every problem found (empty when valid), each naming the field, the value
+  /// and the fix: the field checks of Serialize, then the rules between fields.
   std::vector<std::string> Validate() const;
+
+  /// `gravity_mps2`, `[payload]` (mass, inertia) and `[cable]`: every key
+  /// but `[[quadrotor]]` (a scenario adds the initial state to both tables).
+  template <typename Archive>
+  void SerializePayloadAndCable(Archive* a) {
+    using schema::Field;
+    a->Visit(Field("gravity_mps2", &gravity_mps2, "m/s^2", schema::Positive()));
+    auto payload = schema::Group([this](auto* t) {
+      t->Visit(Field("mass_kg", &payload_mass_kg, "kg", schema::Positive().InValidate()));
+      t->Visit(Field("inertia_kgm2", &payload_inertia_P_kgm2, "kg*m^2"));
+    });
+    a->Visit(schema::Table("payload", &payload));
+    // The cable's stiffness and damping are checked by Validate for kElastic only.
+    auto cable = schema::Group([this](auto* t) {
+      t->Visit(schema::Choice("model", &cable_model,
+                              {{"inextensible", CableModel::kInextensible}, {"elastic", CableModel::kElastic}}));
+      t->Visit(Field("stiffness_N_per_m", &cable_stiffness_N_per_m, "N/m"));
+      t->Visit(Field("damping_Ns_per_m", &cable_damping_Ns_per_m, "N*s/m"));
+    });
+    a->Visit(schema::Table("cable", &cable));
+  }
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    SerializePayloadAndCable(a);
+    a->Visit(schema::ArrayOfTables("quadrotor", &quads));
+  }
 };
 
 /// Table 1 of the paper with J_j = diag(0.1, 0.1, 0.2).

@@ -1,4 +1,5 @@
-# slung_systems: the Drake-style systems framework and the Simulator.
+# slung_systems: the Drake-style systems framework, the Simulator and the
+# format-free field lists (name_value.h) every layer's config structs use.
 add_library(slung_systems
   signal_info.cc
   context.cc
@@ -8,6 +9,7 @@ add_library(slung_systems
   diagram_builder.cc
   simulator.cc
   simulator_steps.cc
+  name_value.cc
 )
 target_include_directories(slung_systems PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(slung_systems PUBLIC slung_math Eigen3::Eigen PRIVATE slung_sundials)

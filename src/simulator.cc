@@ -40,15 +40,7 @@ Simulator::Simulator(const System& system, std::unique_ptr<Context> context,
     throw std::invalid_argument("Simulator: the context belongs to system '" +
                                 context_->system().name() + "', not '" + system_.name() + "'");
   }
-  if (!(config_.accuracy > 0.0) || !std::isfinite(config_.accuracy)) {
-    throw std::invalid_argument("simulator.accuracy = " + FormatNumber(config_.accuracy) +
-                                "; it must be finite and > 0 (e.g. 1e-8)");
-  }
-  if (!(config_.max_step_size >= 0.0) || !std::isfinite(config_.max_step_size)) {
-    throw std::invalid_argument("simulator.max_step_size = " +
-                                FormatNumber(config_.max_step_size) +
-                                " s; it must be finite and >= 0 (0 = unlimited)");
-  }
+  for (const std::string& p : schema::CheckFields(config_, "simulator.")) throw std::invalid_argument(p);
   if (!config_.use_error_control && !(config_.max_step_size > 0.0)) {
     throw std::invalid_argument(
         "simulator.use_error_control = false needs simulator.max_step_size > 0 (the fixed step)");

@@ -2,6 +2,8 @@
 
 #include <string>
 
+#include "name_value.h"
+
 namespace slung {
 
 /// Integration options, with Drake's SimulatorConfig names.
@@ -20,6 +22,21 @@ struct SimulatorConfig {
   double target_realtime_rate = 0.0;
   /// Constraint tolerance for state projection (relative, in the system's own norm).
   double projection_tolerance = 1e-10;
+
+  /// `[simulator]`. The rules between the fields are the Simulator's.
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    using schema::Field;
+    a->Visit(schema::Choice<std::string>("integration_scheme", &integration_scheme,
+                                         {{"cvode_bdf", "cvode_bdf"},
+                                          {"cvode_adams", "cvode_adams"},
+                                          {"arkode_erk", "arkode_erk"}}));
+    a->Visit(Field("accuracy", &accuracy, "(relative)", schema::Positive()));
+    a->Visit(Field("max_step_size", &max_step_size, "s", schema::NonNegative()));
+    a->Visit(Field("use_error_control", &use_error_control));
+    a->Visit(Field("target_realtime_rate", &target_realtime_rate, "", schema::NonNegative()));
+    a->Visit(Field("projection_tolerance", &projection_tolerance, "(relative)", schema::Positive()));
+  }
 };
 
 }  // namespace slung

@@ -14,6 +14,19 @@
 
 namespace slung::control::stability {
 
+void Theorem1Inputs::SetGains(const PathFollowingGains& g, int axis) {
+  K0 = g.K0_Nspm(axis);
+  k_L = g.k_L_per_s;
+  k_v = g.k_v_per_s(axis);
+  k_p = g.k_p_per_s;
+  k_r1 = g.k_r1;
+  k_Omega = g.k_Omega;
+  k_r = g.k_r_per_s(axis);
+  k_r2 = g.k_r2;
+  lambda_1 = g.lambda_1_per_s;
+  lambda_2 = g.lambda_2_per_s;
+}
+
 using math::Skew;
 
 namespace {

@@ -5,6 +5,9 @@
 
 #include <Eigen/Core>
 
+#include "stability/analysis_constants.h"
+#include "path_following_gains.h"
+
 namespace slung::control::stability {
 
 /// Theorem 1 of the paper (Sec. IV) as numbers: the sufficient conditions for
@@ -57,8 +60,9 @@ namespace slung::control::stability {
 /// Norms of matrices are spectral norms.
 
 /// Plant parameters, gains and analysis constants, SI units, frames as in the
-/// paper (t_j in F_P, Δ_T in F_I, Δ_R in F_P).
-struct Theorem1Inputs {
+/// paper (t_j in F_P, Δ_T in F_I, Δ_R in F_P). The gains default to Table 2
+/// (PathFollowingGains, one axis of its per-axis gains).
+struct Theorem1Inputs : AnalysisConstants {
   // Plant (the controller's model of it).
   double payload_mass_kg = 1.30;                                  ///< m_p.
   Eigen::Matrix3d payload_inertia_kgm2 = 0.5 * Eigen::Matrix3d::Identity();  ///< J_p, F_P.
@@ -68,22 +72,12 @@ struct Theorem1Inputs {
   std::vector<double> quad_mass_kg;                               ///< m_j.
   std::vector<double> cable_length_m;                             ///< l_j.
   // Gains, Table 2 names.
-  double K0 = 6.0, k_L = 0.15, k_v = 0.24, k_p = 0.10, k_r1 = 0.2, k_Omega = 0.10;
-  double k_r = 0.055, k_r2 = 0.2, lambda_1 = 0.4, lambda_2 = 0.4;
-  double lambda_T = 0.1, lambda_R = 0.2, kappa = 1.0;
-  // Analysis-only constants.
-  double k_F1 = 2.0, k_F2 = 2.0;
-  double c_T = 1e3, c_R = 1e3, c_j = 1e3;
-  double delta_r = 1.2;            ///< δ_r > 1, 1.
-  double delta_v_per_s = 1.0;      ///< δ_v: ‖v_j‖/l ≤ δ_v, 1/s.
-  double delta_omega_radps = 0.5;  ///< δ_ω: ‖ω_p‖ ≤ δ_ω, rad/s.
-  double theta_d_rad = 5.0 * 3.14159265358979323846 / 180.0;  ///< θ_d: equilibrium cable angle bound, rad.
-  double epsilon = 0.5;            ///< ε: ‖b̂_j‖ ≤ ε m_p g, 1.
-  double epsilon_phi = 0.01;       ///< ε_φ: ‖ρ_j(0)‖ ≤ ε_φ ‖Φ_j(0)‖, 1.
-  Eigen::Vector3d delta_T_N = Eigen::Vector3d::Zero();   ///< Δ_T,0, F_I, N.
-  Eigen::Vector3d delta_R_Nm = Eigen::Vector3d::Zero();  ///< Δ_R,0, F_P, N·m.
-  double delta_T_bound_N = 0.0;    ///< ρ_T ≥ 0, N.
-  double delta_R_bound_Nm = 0.0;   ///< ρ_R ≥ 0, N·m.
+  double K0 = 0, k_L = 0, k_v = 0, k_p = 0, k_r1 = 0, k_Omega = 0, k_r = 0, k_r2 = 0, lambda_1 = 0, lambda_2 = 0;
+  double lambda_T = 0.1, lambda_R = 0.2, kappa = 1.0;  ///< estimation::UdeGains' defaults (Table 2).
+
+  Theorem1Inputs() { SetGains(PathFollowingGains::Table2(), 0); }
+  /// The outer-loop gains, axis `axis` (0, 1, 2) of the per-axis ones.
+  void SetGains(const PathFollowingGains& g, int axis);
 };
 
 /// One row of the checker's output: `value` compared with `required`.

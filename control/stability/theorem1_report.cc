@@ -56,14 +56,14 @@ double AddQuadRows(const Theorem1Inputs& in, const PerQuadContext& c, int j, The
   q.l_m = in.cable_length_m[j];
   q.sigma = CalcSigma(c.E, in.payload_inertia_kgm2);
   q.gamma = c.gamma;
-  q.G_r = CalcGr(dist.f_d_min_N, in.theta_d_rad, c.C_r, q.l_m, q.a);
+  q.G_r = CalcGr(dist.f_d_min_N, in.theta_d_rad(), c.C_r, q.l_m, q.a);
   q.E_delta_R_max = dist.E_delta_R_max;
   q.delta_R = c.delta_R;
   q.h_delta = CalcHDelta(in, q, c.beta, c.alpha_1, c.alpha_2, c.E, in.anchors_P_m[j]);
 
   r.conditions.push_back(MakeCondition(J("Remark 1 j = ", j, ": equilibrium cable angle (deg) <= theta_d"),
                                        dist.theta_eq_max_rad * kRadToDeg, Rel::kLessEqual,
-                                       in.theta_d_rad * kRadToDeg));
+                                       in.theta_d_rad() * kRadToDeg));
   r.conditions.push_back(MakeCondition(J("Eq. (58) j = ", j, ": max |b_j| (N) <= eps m_p g"), dist.b_max_N,
                                        Rel::kLessEqual, in.epsilon * mp * g));
   r.conditions.push_back(MakeCondition(J("Eq. (21) G_r,j > 0 j = ", j), q.G_r, Rel::kGreater, 0.0));
@@ -131,9 +131,9 @@ Theorem1Report EvaluateTheorem1(const Theorem1Inputs& in) {
 
   const double mp = in.payload_mass_kg, g = in.gravity_mps2;
   const double theta_max = ThetaMax(in.delta_r);
-  const double C_r = CalcCr(theta_max, in.theta_d_rad);
+  const double C_r = CalcCr(theta_max, in.theta_d_rad());
   const double gamma = CalcGamma(C_r);
-  r.conditions.push_back(MakeCondition("Remark 1 theta_d (deg) <= theta_max", in.theta_d_rad * kRadToDeg,
+  r.conditions.push_back(MakeCondition("Remark 1 theta_d (deg) <= theta_max", in.theta_d_rad() * kRadToDeg,
                                        Rel::kLessEqual, theta_max * kRadToDeg));
   r.quantities.push_back({"theta_max = arccos(1/delta_r) (Remark 1)", theta_max * kRadToDeg, "deg"});
   r.quantities.push_back({"C_r (Eq. 21)", C_r, ""});

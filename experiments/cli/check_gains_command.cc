@@ -51,39 +51,12 @@ st::Theorem1Inputs MakeInputs(const ScenarioConfig& s, const ClosedLoopConfig& c
   }
   in.weights = c.controller.weights;
   if (in.weights.empty()) in.weights.assign(n, n > 0 ? 1.0 / n : 0.0);
-  const auto& g = c.controller.gains;
-  in.K0 = g.K0_Nspm(axis);
-  in.k_L = g.k_L_per_s;
-  in.k_v = g.k_v_per_s(axis);
-  in.k_p = g.k_p_per_s;
-  in.k_r1 = g.k_r1;
-  in.k_Omega = g.k_Omega;
-  in.k_r = g.k_r_per_s(axis);
-  in.k_r2 = g.k_r2;
-  in.lambda_1 = g.lambda_1_per_s;
-  in.lambda_2 = g.lambda_2_per_s;
+  in.SetGains(c.controller.gains, axis);
   in.lambda_T = c.estimator.gains.lambda_T_per_s;
   in.lambda_R = c.estimator.gains.lambda_R_per_s;
   in.kappa = c.estimator.gains.kappa_per_s;
-  in.k_F1 = k.k_F1;
-  in.k_F2 = k.k_F2;
-  in.c_T = k.c_T;
-  in.c_R = k.c_R;
-  in.c_j = k.c_j;
-  in.delta_r = k.delta_r;
-  in.delta_v_per_s = k.delta_v_per_s;
-  in.delta_omega_radps = k.delta_omega_radps;
-  in.theta_d_rad = k.theta_d_deg * M_PI / 180.0;
-  in.epsilon = k.epsilon;
-  in.epsilon_phi = k.epsilon_phi;
-  if (k.disturbance_from_scenario) {
-    ScenarioDisturbance(s, &in.delta_T_N, &in.delta_R_Nm);
-  } else {
-    in.delta_T_N = k.delta_T_N;
-    in.delta_R_Nm = k.delta_R_Nm;
-  }
-  in.delta_T_bound_N = k.delta_T_bound_N;
-  in.delta_R_bound_Nm = k.delta_R_bound_Nm;
+  static_cast<st::AnalysisConstants&>(in) = k;
+  if (k.disturbance_from_scenario) ScenarioDisturbance(s, &in.delta_T_N, &in.delta_R_Nm);
   return in;
 }
 

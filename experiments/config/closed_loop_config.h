@@ -75,9 +75,7 @@ struct AttitudeTable {
   template <typename Archive>
   void Serialize(Archive* a) {
     using schema::Field;
-    a->Visit(Field("period_s", &tracker.period_s, "s", schema::Period()));
-    a->Visit(Field("b_r", &tracker.b_r, "N*m", schema::Positive()));
-    a->Visit(Field("b_omega", &tracker.b_omega, "N*m*s/rad", schema::Positive()));
+    schema::SerializeFields(a, &tracker, 0);
     a->Visit(Field("max_tilt_deg", &max_tilt_deg, "deg", schema::Positive()));
     a->Visit(schema::Optional("max_thrust_N", &max_thrust_N, "N",
                               schema::Between(0.0, std::numeric_limits<double>::infinity(),
@@ -173,33 +171,3 @@ ClosedLoopConfig ParseClosedLoop(const toml::table& table, const ScenarioConfig&
                                  std::vector<std::string>* problems);
 
 }  // namespace slung::experiments
-
-namespace slung::experiments::schema {
-
-/// The gains of `[controller]` (Table 2); PathFollowingGains::Validate
-/// holds the rules between them.
-template <typename Archive>
-void Serialize(Archive* a, control::PathFollowingGains* g) {
-  a->Visit(Field("K0_Nspm", &g->K0_Nspm, "N*s/m"));
-  a->Visit(Field("k_L_per_s", &g->k_L_per_s, "1/s"));
-  a->Visit(Field("k_v_per_s", &g->k_v_per_s, "1/s"));
-  a->Visit(Field("k_p_per_s", &g->k_p_per_s, "1/s"));
-  a->Visit(Field("k_r1", &g->k_r1, "1/s"));
-  a->Visit(Field("k_Omega", &g->k_Omega, "N*m*s/rad"));
-  a->Visit(Field("k_r_per_s", &g->k_r_per_s, "1/s"));
-  a->Visit(Field("k_r2", &g->k_r2, "1/(m*s)"));
-  a->Visit(Field("lambda_1_per_s", &g->lambda_1_per_s, "1/s"));
-  a->Visit(Field("lambda_2_per_s", &g->lambda_2_per_s, "1/s"));
-}
-
-/// `[estimator]`: the fields of estimation::UdeEstimatorConfig.
-template <typename Archive>
-void Serialize(Archive* a, estimation::UdeEstimatorConfig* c) {
-  a->Visit(Field("period_s", &c->period_s, "s", Period()));
-  a->Visit(Field("lambda_T_per_s", &c->gains.lambda_T_per_s, "1/s", Positive()));
-  a->Visit(Field("lambda_R_per_s", &c->gains.lambda_R_per_s, "1/s", Positive()));
-  a->Visit(Field("kappa_per_s", &c->gains.kappa_per_s, "1/s", Positive()));
-  a->Visit(Field("use_imu", &c->use_imu));
-}
-
-}  // namespace slung::experiments::schema

@@ -12,6 +12,14 @@ toml::array TomlArray(const Eigen::VectorXd& v) {
 
 namespace slung::experiments::schema {
 
+void Merge(toml::table* out, const char* key, toml::table sub) {
+  if (toml::table* existing = out->get_as<toml::table>(key)) {
+    for (auto&& [k, v] : sub) existing->insert_or_assign(k, std::move(v));
+    return;
+  }
+  out->insert_or_assign(key, std::move(sub));
+}
+
 void TableWriter::Put(const char* key, const std::vector<double>& v) {
   out_->insert_or_assign(key, TomlArray(Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()))));
 }
@@ -32,7 +40,8 @@ void TableReader::Read(const char* key, const std::string& units, const Check& c
                        double* v) const {
   const double x = in_.Number(key, *v);
   const std::string value = "= " + FormatNumber(x) + " ";
-  switch (check.kind) {
+  // A check of the struct's Validate() runs after the reader, with its messages.
+  switch (check.in_validate ? Check::Kind::kFinite : check.kind) {
     case Check::Kind::kPositive:
       if (x > 0.0) break;
       return in_.Problem(key, value + units + "; it must be > 0");
@@ -54,7 +63,7 @@ void TableReader::Read(const char* key, const std::string& units, const Check& c
 
 void TableReader::Read(const char* key, const std::string&, const Check& check, int* v) const {
   const std::int64_t x = in_.Integer(key, *v);
-  const bool in_range = check.kind != Check::Kind::kRange ||
+  const bool in_range = check.kind != Check::Kind::kRange || check.in_validate ||
                         (static_cast<double>(x) >= check.low && static_cast<double>(x) <= check.high);
   if (in_range && x >= std::numeric_limits<int>::min() && x <= std::numeric_limits<int>::max()) {
     *v = static_cast<int>(x);
@@ -66,7 +75,7 @@ void TableReader::Read(const char* key, const std::string&, const Check& check, 
 
 void TableReader::CheckElements(const char* key, const Check& check, const Eigen::VectorXd& x) const {
   const bool positive = check.kind == Check::Kind::kPositive;
-  if (!positive && check.kind != Check::Kind::kNonNegative) return;
+  if (check.in_validate || (!positive && check.kind != Check::Kind::kNonNegative)) return;
   for (Eigen::Index i = 0; i < x.size(); ++i) {
     if (positive ? x(i) > 0.0 : x(i) >= 0.0) continue;
     in_.Problem(std::string(key) + "[" + std::to_string(i + 1) + "]",

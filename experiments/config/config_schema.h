@@ -1,18 +1,11 @@
 #pragma once
 
-// A config struct lists each field once, in a `Serialize` member:
-//
-//   template <typename Archive>
-//   void Serialize(Archive* a) {
-//     a->Visit(Field("accuracy", &accuracy, "(relative)", Positive()));
-//     a->Visit(Choice("mode", &mode, {{"off", Mode::kOff}, {"force", Mode::kForce}}));
-//   }
-//
-// (as Drake's DRAKE_NVP name-value pairs). Small visitors then give what the
-// pipeline needs from that one list: the defaults table (DefaultsTable), the
-// prototypes of the optional keys (OptionalTable), the reader that collects
-// every problem (ReadConfig) and the dotted key list (ConfigKeys). Rules that
-// involve more than one field live in the struct's Validate(), or, for a
+// The TOML archive of the field lists of name_value.h: a struct's one
+// `Serialize` member (see name_value.h) gives what the configuration pipeline
+// needs: the defaults table (DefaultsTable), the prototypes of the optional
+// keys (OptionalTable) and the reader that collects every problem
+// (ReadConfig); name_value.h's ConfigKeys gives the dotted key list. Rules
+// that involve more than one field live in the struct's Validate(), or, for a
 // table read from a file, in its `CheckRules(const ConfigReader&)`, which the
 // reader calls after reading the table's fields.
 
@@ -26,6 +19,7 @@
 #include <Eigen/Core>
 
 #include "config_reader.h"
+#include "name_value.h"
 #include "toml_config.h"
 
 namespace slung::experiments {
@@ -35,121 +29,9 @@ toml::array TomlArray(const Eigen::VectorXd& v);
 
 namespace slung::experiments::schema {
 
-/// The check of one numeric field. Out-of-range values are reported with the
-/// key, the value, the units and the fix, and the field keeps its default.
-/// On a vector, kPositive and kNonNegative check each element.
-struct Check {
-  enum class Kind { kFinite, kPositive, kNonNegative, kPeriod, kInterval, kRange };
-  Kind kind = Kind::kFinite;
-  double low = -std::numeric_limits<double>::infinity();  ///< kInterval: value > low; kRange: >=
-  double high = std::numeric_limits<double>::infinity();  ///< kInterval: value < high; kRange: <=
-  std::string fix;  ///< kInterval: the message after "= v units; "; kRange: after "[low, high] "
-};
-inline Check Finite() { return {}; }
-inline Check Positive() { return {Check::Kind::kPositive}; }
-inline Check NonNegative() { return {Check::Kind::kNonNegative}; }
-/// A sampling period: >= 1e-6 s.
-inline Check Period() { return {Check::Kind::kPeriod}; }
-/// low < value < high, else "= value units; fix".
-inline Check Between(double low, double high, std::string fix) {
-  return {Check::Kind::kInterval, low, high, std::move(fix)};
-}
-/// An integer in [low, high], else "= value must be in [low, high] fix".
-inline Check InRange(double low, double high, std::string fix) {
-  return {Check::Kind::kRange, low, high, std::move(fix)};
-}
-
-/// A named field: its TOML key, a pointer to its value, its units (printed in
-/// messages; "" when dimensionless) and its check.
-template <typename T>
-struct NameValue {
-  const char* key;
-  T* value;
-  const char* units;
-  Check check;
-};
-template <typename T>
-NameValue<T> Field(const char* key, T* value, const char* units = "", Check check = {}) {
-  return {key, value, units, std::move(check)};
-}
-
-/// A key without a default: absent means absent (no sentinel value). The
-/// defaults table omits it while unset; a value that fails its check leaves
-/// it unset and names the fix.
-template <typename T>
-struct OptionalValue {
-  const char* key;
-  std::optional<T>* value;
-  const char* units;
-  Check check;
-};
-template <typename T>
-OptionalValue<T> Optional(const char* key, std::optional<T>* value, const char* units = "",
-                          Check check = {}) {
-  return {key, value, units, std::move(check)};
-}
-
-/// A field stored as an enum and written as one of a few strings.
-template <typename E>
-struct NamedChoice {
-  const char* key;
-  E* value;
-  std::vector<std::pair<std::string, E>> names;
-};
-template <typename E>
-NamedChoice<E> Choice(const char* key, E* value, std::vector<std::pair<std::string, E>> names) {
-  return {key, value, std::move(names)};
-}
-
-/// A sub-table `[key]` whose fields are `value`'s own Serialize.
-template <typename T>
-struct NamedTable {
-  const char* key;
-  T* value;
-};
-template <typename T>
-NamedTable<T> Table(const char* key, T* value) {
-  return {key, value};
-}
-
-/// An array of tables `[[key]]`, each element a `T`. A file replaces the
-/// array whole, so a missing key of an element takes T{}'s value, and the
-/// element's unknown keys are refused by the reader (from T's field list).
-template <typename T>
-struct NamedTableArray {
-  const char* key;
-  std::vector<T>* value;
-};
-template <typename T>
-NamedTableArray<T> ArrayOfTables(const char* key, std::vector<T>* value) {
-  return {key, value};
-}
-
-/// Fields given by a callable `f(archive)`: a table made of fields of other
-/// structs (e.g. `enabled` plus a sensor's config) without a struct of its own.
-template <typename F>
-struct FieldGroup {
-  F fields;
-  template <typename Archive>
-  void Serialize(Archive* a) {
-    fields(a);
-  }
-};
-template <typename F>
-FieldGroup<F> Group(F fields) {
-  return {std::move(fields)};
-}
-
-/// Calls `value->Serialize(a)`, or the free `Serialize(a, value)` (found by
-/// argument-dependent lookup in this namespace) for structs of other layers.
-template <typename Archive, typename T>
-auto SerializeFields(Archive* a, T* value, int) -> decltype(value->Serialize(a), void()) {
-  value->Serialize(a);
-}
-template <typename Archive, typename T>
-void SerializeFields(Archive* a, T* value, long) {
-  Serialize(a, value);
-}
+// The field lists' pieces (Field, Check, Optional, Table, KeyLister, ...):
+// experiments code names them schema::Field as the library structs do.
+using namespace slung::schema;  // NOLINT(build/namespaces)
 
 /// Calls `value.CheckRules(in)` when T has it.
 template <typename T>
@@ -157,48 +39,8 @@ auto RunCheckRules(const T& v, const ConfigReader& in, int) -> decltype(v.CheckR
 template <typename T>
 void RunCheckRules(const T&, const ConfigReader&, long) {}
 
-/// Lists the dotted path of every field ("simulator.accuracy"), optional keys
-/// included; an array of tables is one key ("quadrotor"), replaced whole.
-class KeyLister {
- public:
-  KeyLister(std::string prefix, std::vector<std::string>* keys)
-      : prefix_(std::move(prefix)), keys_(keys) {}
-  template <typename T>
-  void Visit(const NameValue<T>& f) {
-    keys_->push_back(prefix_ + f.key);
-  }
-  template <typename T>
-  void Visit(const OptionalValue<T>& f) {
-    keys_->push_back(prefix_ + f.key);
-  }
-  template <typename E>
-  void Visit(const NamedChoice<E>& c) {
-    keys_->push_back(prefix_ + c.key);
-  }
-  template <typename T>
-  void Visit(const NamedTable<T>& t) {
-    KeyLister sub(prefix_ + t.key + ".", keys_);
-    SerializeFields(&sub, t.value, 0);
-  }
-  template <typename T>
-  void Visit(const NamedTableArray<T>& t) {
-    keys_->push_back(prefix_ + t.key);
-  }
-
- private:
-  std::string prefix_;
-  std::vector<std::string>* keys_;
-};
-
-/// The dotted key paths of `Config`, each prefixed by `prefix`.
-template <typename Config>
-std::vector<std::string> ConfigKeys(const std::string& prefix = "") {
-  std::vector<std::string> keys;
-  KeyLister l(prefix, &keys);
-  Config config{};
-  SerializeFields(&l, &config, 0);
-  return keys;
-}
+/// Puts `sub` at `key` of `out`, adding its entries to a table already there.
+void Merge(toml::table* out, const char* key, toml::table sub);
 
 /// Writes every field's current value into a TOML table (unset optional keys
 /// are left out).
@@ -219,9 +61,10 @@ class TableWriter {
       if (value == *c.value) out_->insert_or_assign(c.key, name);
     }
   }
+  // A second visit of the same table adds its fields.
   template <typename T>
   void Visit(const NamedTable<T>& t) {
-    out_->insert_or_assign(t.key, Write(t.value));
+    Merge(out_, t.key, Write(t.value));
   }
   template <typename T>
   void Visit(const NamedTableArray<T>& t) {
@@ -360,7 +203,7 @@ class OptionalWriter {
     toml::table sub;
     OptionalWriter w(&sub);
     SerializeFields(&w, t.value, 0);
-    if (!sub.empty()) out_->insert_or_assign(t.key, std::move(sub));
+    if (!sub.empty()) Merge(out_, t.key, std::move(sub));
   }
 
  private:

@@ -62,8 +62,6 @@ PlantTables::PlantTables() {
 
 plant::SlungLoadDescription PlantTables::Description() const {
   plant::SlungLoadDescription d = description;
-  d.payload_mass_kg = payload.mass_kg;
-  d.payload_inertia_P_kgm2 = payload.inertia_kgm2;
   d.quads.clear();
   for (const QuadrotorTable& q : quadrotor) d.quads.push_back(q.description);
   return d;

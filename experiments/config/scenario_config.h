@@ -43,11 +43,10 @@ struct NoiseConfig {
   }
 };
 
-/// `[payload]`: mass, inertia and initial state. The initial pose is
-/// docs/equations.md §11's: x_p(0) = [5, 5, -3] m (NED, 3 m up), rolled by 10 deg.
+/// The initial state of `[payload]` (its mass and inertia are the
+/// description's). docs/equations.md §11's pose: x_p(0) = [5, 5, -3] m (NED,
+/// 3 m up), rolled by 10 deg.
 struct PayloadTable {
-  double mass_kg = plant::SlungLoadDescription{}.payload_mass_kg;
-  Eigen::Matrix3d inertia_kgm2 = plant::SlungLoadDescription{}.payload_inertia_P_kgm2;  ///< F_P
   Eigen::Vector3d initial_position_m{5.0, 5.0, -3.0};                        ///< F_I
   Eigen::Vector3d initial_euler_deg{10.0, 0.0, 0.0};                         ///< ZYX roll, pitch, yaw
   Eigen::Vector3d initial_velocity_mps = Eigen::Vector3d::Zero();            ///< F_I
@@ -56,8 +55,6 @@ struct PayloadTable {
   template <typename Archive>
   void Serialize(Archive* a) {
     using schema::Field;
-    a->Visit(Field("mass_kg", &mass_kg, "kg"));
-    a->Visit(Field("inertia_kgm2", &inertia_kgm2, "kg*m^2"));
     a->Visit(Field("initial_position_m", &initial_position_m, "m"));
     a->Visit(Field("initial_euler_deg", &initial_euler_deg, "deg"));
     a->Visit(Field("initial_velocity_mps", &initial_velocity_mps, "m/s"));
@@ -77,12 +74,7 @@ struct QuadrotorTable {
   template <typename Archive>
   void Serialize(Archive* a) {
     using schema::Field;
-    plant::QuadrotorDescription& q = description;
-    a->Visit(Field("mass_kg", &q.mass_kg, "kg"));
-    a->Visit(Field("inertia_kgm2", &q.inertia_B_kgm2, "kg*m^2"));
-    a->Visit(Field("anchor_m", &q.anchor_P_m, "m"));
-    a->Visit(Field("attachment_m", &q.attachment_B_m, "m"));
-    a->Visit(Field("cable_length_m", &q.cable_length_m, "m"));
+    schema::SerializeFields(a, &description, 0);
     a->Visit(Field("initial_cable_tip_m", &initial_cable_tip_m, "m"));
     a->Visit(Field("initial_cable_tip_velocity_mps", &initial_cable_tip_velocity_mps, "m/s"));
     a->Visit(Field("initial_euler_deg", &initial_euler_deg, "deg"));
@@ -95,27 +87,20 @@ struct QuadrotorTable {
 /// `gravity_mps2`, `[payload]`, `[cable]` and `[[quadrotor]]`: the plant and
 /// its initial state. Defaults: Table 1 with three quadrotors.
 struct PlantTables {
-  plant::SlungLoadDescription description = plant::Table1Description();  ///< gravity, [cable]
-  PayloadTable payload;
+  /// gravity, [payload] mass and inertia, [cable]; its quads come from `quadrotor`.
+  plant::SlungLoadDescription description = plant::Table1Description();
+  PayloadTable payload;  ///< the rest of [payload]: the initial state.
   std::vector<QuadrotorTable> quadrotor;
 
   PlantTables();
   template <typename Archive>
   void Serialize(Archive* a) {
-    plant::SlungLoadDescription& d = description;
-    a->Visit(schema::Field("gravity_mps2", &d.gravity_mps2, "m/s^2", schema::Positive()));
+    // Both visit [payload]: the archives merge a table's fields.
+    description.SerializePayloadAndCable(a);
     a->Visit(schema::Table("payload", &payload));
-    auto cable = schema::Group([&d](auto* t) {
-      t->Visit(schema::Choice("model", &d.cable_model,
-                              {{"inextensible", plant::CableModel::kInextensible},
-                               {"elastic", plant::CableModel::kElastic}}));
-      t->Visit(schema::Field("stiffness_N_per_m", &d.cable_stiffness_N_per_m, "N/m"));
-      t->Visit(schema::Field("damping_Ns_per_m", &d.cable_damping_Ns_per_m, "N*s/m"));
-    });
-    a->Visit(schema::Table("cable", &cable));
     a->Visit(schema::ArrayOfTables("quadrotor", &quadrotor));
   }
-  /// The description with the payload and quadrotor tables applied.
+  /// The description with the quadrotor tables applied.
   plant::SlungLoadDescription Description() const;
   plant::SlungLoadState InitialState() const;
 };
@@ -197,51 +182,3 @@ toml::table DefaultScenarioTable(bool with_disturbances);
 ScenarioConfig ParseScenario(const toml::table& table, std::vector<std::string>* problems);
 
 }  // namespace slung::experiments
-
-namespace slung::experiments::schema {
-
-/// `[simulator]`: the fields of slung::SimulatorConfig. The rules between
-/// them are ValidateSimulator's.
-template <typename Archive>
-void Serialize(Archive* a, SimulatorConfig* c) {
-  a->Visit(Choice<std::string>("integration_scheme", &c->integration_scheme,
-                               {{"cvode_bdf", "cvode_bdf"},
-                                {"cvode_adams", "cvode_adams"},
-                                {"arkode_erk", "arkode_erk"}}));
-  a->Visit(Field("accuracy", &c->accuracy, "(relative)", Positive()));
-  a->Visit(Field("max_step_size", &c->max_step_size, "s", NonNegative()));
-  a->Visit(Field("use_error_control", &c->use_error_control));
-  a->Visit(Field("target_realtime_rate", &c->target_realtime_rate, "", NonNegative()));
-  a->Visit(Field("projection_tolerance", &c->projection_tolerance, "(relative)", Positive()));
-}
-
-/// `[log]`: `keep` (entries "*", "group" or "group/signal") and `period_s`
-/// (0: each group at its own period; > 0: decimated to it). /config, /diag
-/// and /summary are always written.
-template <typename Archive>
-void Serialize(Archive* a, Hdf5LoggerBuilder::Selection* s) {
-  a->Visit(Field("keep", &s->keep));
-  a->Visit(Field("period_s", &s->period_s, "s", NonNegative()));
-}
-
-/// `[disturbance]`: the fields of plant::DisturbanceProfile; `quad_force_N`
-/// holds one 3-vector per [[quadrotor]].
-template <typename Archive>
-void Serialize(Archive* a, plant::DisturbanceProfile* p) {
-  a->Visit(Field("quad_force_N", &p->quad_force_I_N, "N"));
-  a->Visit(Field("payload_force_N", &p->payload_force_I_N, "N"));
-  a->Visit(Field("payload_torque_Nm", &p->payload_torque_P_Nm, "N*m"));
-  a->Visit(Field("sinusoid_on_s", &p->sinusoid_on_s, "s", NonNegative()));
-  a->Visit(Field("sinusoid_off_s", &p->sinusoid_off_s, "s", NonNegative()));
-  a->Visit(Field("payload_force_amplitude_N", &p->payload_force_amplitude_N, "N"));
-  a->Visit(Field("payload_force_frequency_radps", &p->payload_force_frequency_radps, "rad/s"));
-  a->Visit(Field("payload_torque_amplitude_Nm", &p->payload_torque_amplitude_Nm, "N*m"));
-  a->Visit(Field("payload_torque_frequency_radps", &p->payload_torque_frequency_radps, "rad/s"));
-  a->Visit(Field("quad_force_amplitude_N", &p->quad_force_amplitude_N, "N"));
-  a->Visit(Field("quad_force_frequency_radps", &p->quad_force_frequency_radps, "rad/s"));
-  a->Visit(Field("gust_force_N", &p->gust_force_I_N, "N"));
-  a->Visit(Field("gust_on_s", &p->gust_on_s, "s", NonNegative()));
-  a->Visit(Field("gust_off_s", &p->gust_off_s, "s", NonNegative()));
-}
-
-}  // namespace slung::experiments::schema

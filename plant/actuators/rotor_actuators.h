@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 
 #include "leaf_system.h"
+#include "name_value.h"
 
 namespace slung::plant::actuators {
 
@@ -17,6 +18,20 @@ struct RotorActuatorsConfig {
   double max_torque_z_Nm = 0.5;   ///< |τ_z| ≤ τ_z,max (yaw: rotor drag only).
   double time_constant_s = 0.02;  ///< τ_m of the motor lag; 0 = no lag.
   double thrust_loss_per_s = 0.0; ///< ℓ: thrust falls as (1 − ℓ t) (battery sag); 0 = off.
+
+  /// `[actuators]`.
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    using schema::Field;
+    using schema::NonNegative;
+    using schema::Positive;
+    a->Visit(Field("min_thrust_N", &min_thrust_N, "N", NonNegative()));
+    a->Visit(Field("max_thrust_N", &max_thrust_N, "N", Positive()));
+    a->Visit(Field("max_torque_xy_Nm", &max_torque_xy_Nm, "N*m", Positive()));
+    a->Visit(Field("max_torque_z_Nm", &max_torque_z_Nm, "N*m", Positive()));
+    a->Visit(Field("time_constant_s", &time_constant_s, "s (0 = no lag)", NonNegative()));
+    a->Visit(Field("thrust_loss_per_s", &thrust_loss_per_s, "1/s (0 = off)", NonNegative()));
+  }
 };
 
 /// The rotor law (pure), for quadrotor j with command (f_c, τ_c) at time t:

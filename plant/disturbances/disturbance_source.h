@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 
 #include "leaf_system.h"
+#include "name_value.h"
 
 namespace slung::plant {
 
@@ -39,6 +40,27 @@ struct DisturbanceProfile {
   /// The rules between fields (each window's off time not before its on
   /// time), as "key: = value ...; fix" messages; empty when valid.
   std::vector<std::string> Validate() const;
+
+  /// `[disturbance]`: `quad_force_N` holds one 3-vector per quadrotor.
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    using schema::Field;
+    using schema::NonNegative;
+    a->Visit(Field("quad_force_N", &quad_force_I_N, "N"));
+    a->Visit(Field("payload_force_N", &payload_force_I_N, "N"));
+    a->Visit(Field("payload_torque_Nm", &payload_torque_P_Nm, "N*m"));
+    a->Visit(Field("sinusoid_on_s", &sinusoid_on_s, "s", NonNegative()));
+    a->Visit(Field("sinusoid_off_s", &sinusoid_off_s, "s", NonNegative()));
+    a->Visit(Field("payload_force_amplitude_N", &payload_force_amplitude_N, "N"));
+    a->Visit(Field("payload_force_frequency_radps", &payload_force_frequency_radps, "rad/s"));
+    a->Visit(Field("payload_torque_amplitude_Nm", &payload_torque_amplitude_Nm, "N*m"));
+    a->Visit(Field("payload_torque_frequency_radps", &payload_torque_frequency_radps, "rad/s"));
+    a->Visit(Field("quad_force_amplitude_N", &quad_force_amplitude_N, "N"));
+    a->Visit(Field("quad_force_frequency_radps", &quad_force_frequency_radps, "rad/s"));
+    a->Visit(Field("gust_force_N", &gust_force_I_N, "N"));
+    a->Visit(Field("gust_on_s", &gust_on_s, "s", NonNegative()));
+    a->Visit(Field("gust_off_s", &gust_off_s, "s", NonNegative()));
+  }
 };
 
 /// Sums the deterministic Table 4 disturbances and a noise input.

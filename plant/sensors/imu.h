@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 
 #include "leaf_system.h"
+#include "name_value.h"
 
 namespace slung::plant::sensors {
 
@@ -17,6 +18,20 @@ struct ImuConfig {
   double accel_std_mps2 = 0.05;       ///< σ_a, white noise per sample.
   double accel_bias_walk_mps2_per_sqrt_s = 1e-3;  ///< σ_ba.
   std::uint64_t seed = 0;
+
+  /// `[imu]` (the seed is the scenario's). 0 disables a noise term.
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    using schema::Field;
+    using schema::NonNegative;
+    a->Visit(Field("period_s", &period_s, "s", schema::Period()));
+    a->Visit(Field("gyro_std_radps", &gyro_std_radps, "rad/s", NonNegative()));
+    a->Visit(Field("gyro_bias_walk_radps_per_sqrt_s", &gyro_bias_walk_radps_per_sqrt_s, "rad/s/sqrt(s)",
+                   NonNegative()));
+    a->Visit(Field("accel_std_mps2", &accel_std_mps2, "m/s^2", NonNegative()));
+    a->Visit(Field("accel_bias_walk_mps2_per_sqrt_s", &accel_bias_walk_mps2_per_sqrt_s, "m/s^2/sqrt(s)",
+                   NonNegative()));
+  }
 };
 
 /// The IMU law (pure), per axis of each gyro and accelerometer, sample k:

@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 
 #include "leaf_system.h"
+#include "name_value.h"
 
 namespace slung::plant::sensors {
 
@@ -20,6 +21,21 @@ struct MotionCaptureConfig {
   double rate_std_radps = 0.02;      ///< σ_ω on ω_p.
   double dropout_probability = 0.01; ///< chance that a sample is lost (output held).
   std::uint64_t seed = 0;
+
+  /// `[mocap]` (the seed is the scenario's). 0 disables a noise term.
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    using schema::Field;
+    using schema::NonNegative;
+    a->Visit(Field("period_s", &period_s, "s", schema::Period()));
+    a->Visit(Field("latency_samples", &latency_samples, "",
+                   schema::InRange(0, 1000, "(whole samples of period_s)")));
+    a->Visit(Field("position_std_m", &position_std_m, "m", NonNegative()));
+    a->Visit(Field("attitude_std_rad", &attitude_std_rad, "rad", NonNegative()));
+    a->Visit(Field("velocity_std_mps", &velocity_std_mps, "m/s", NonNegative()));
+    a->Visit(Field("rate_std_radps", &rate_std_radps, "rad/s", NonNegative()));
+    a->Visit(Field("dropout_probability", &dropout_probability, "1", NonNegative()));
+  }
 };
 
 /// The measurement law of one motion-capture sample k (pure). With z_c[k] =

@@ -7,6 +7,7 @@
 #include "diagram_builder.h"
 #include "hdf5_file.h"
 #include "hdf5_logger.h"
+#include "name_value.h"
 
 namespace slung {
 
@@ -31,6 +32,13 @@ class Hdf5LoggerBuilder {
     /// multiple of its own period that is >= period_s (decimation on the
     /// group's own sample grid).
     double period_s = 0.0;
+
+    /// `[log]` (/config, /diag and /summary are always written).
+    template <typename Archive>
+    void Serialize(Archive* a) {
+      a->Visit(schema::Field("keep", &keep));
+      a->Visit(schema::Field("period_s", &period_s, "s", schema::NonNegative()));
+    }
 
     bool Keeps(const std::string& group, const std::string& signal) const;
     double Period(double own_period_s) const;

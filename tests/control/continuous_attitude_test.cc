@@ -100,7 +100,7 @@ TEST(ContinuousAttitudeTracker, RefusesWhatTheSampledTrackerRefuses) {
     ContinuousAttitudeTracker("continuous", plant::Table1Description(), config);
     FAIL() << "expected std::invalid_argument";
   } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "AttitudeTracker: b_r = -1; it must be finite and > 0");
+    EXPECT_STREQ(e.what(), "AttitudeTracker: b_r = -1 N*m; it must be finite and > 0");
   }
 }
 

@@ -48,7 +48,7 @@ Theorem1Inputs HandCase() {
   in.delta_r = 1.05;
   in.delta_v_per_s = 1.0;
   in.delta_omega_radps = 0.05;
-  in.theta_d_rad = 2.0 * M_PI / 180.0;
+  in.theta_d_deg = 2.0;
   in.epsilon = 0.5;
   in.epsilon_phi = 0.01;
   in.delta_T_bound_N = 0.1;
@@ -70,10 +70,10 @@ Expected Closed(const Theorem1Inputs& in) {
   e.theta_eq = std::asin(e.rho / w);
   e.delta_R = e.E_dR / (w - e.rho);
   e.theta_max = std::acos(1.0 / in.delta_r);
-  e.C_r = std::tan((e.theta_max + in.theta_d_rad) / 2);
+  e.C_r = std::tan((e.theta_max + in.theta_d_rad()) / 2);
   e.gamma = std::sqrt(1 + e.C_r * e.C_r);
   e.sigma = 2.0 * std::sqrt(kJ) / kR;
-  e.G_r = e.f_d_min * (std::cos(in.theta_d_rad) - e.C_r * std::sin(in.theta_d_rad)) / (kL * a);
+  e.G_r = e.f_d_min * (std::cos(in.theta_d_rad()) - e.C_r * std::sin(in.theta_d_rad())) / (kL * a);
   e.Xi_1 = in.lambda_1 + in.k_r1 * in.k_F1;
   e.Xi_2 = in.lambda_2 + in.k_r2 * in.k_F2;
   e.beta = (1 + e.rho / w) / ((1 - in.epsilon) * w);
@@ -158,13 +158,13 @@ TEST(Theorem1Test, HandCaseMatricesMatchClosedForm) {
   q.m_kg = kMj;
   q.l_m = kL;
   q.sigma = e.sigma;
-  q.gamma = CalcGamma(CalcCr(ThetaMax(in.delta_r), in.theta_d_rad));
+  q.gamma = CalcGamma(CalcCr(ThetaMax(in.delta_r), in.theta_d_rad()));
   EXPECT_NEAR(q.gamma, e.gamma, 1e-12);
   const DisturbanceBounds d = CalcDisturbanceBounds(in, E0, q.a);
   EXPECT_NEAR(d.f_d_min_N, e.f_d_min, 1e-12);
   EXPECT_NEAR(d.theta_eq_max_rad, e.theta_eq, 1e-12);
   EXPECT_NEAR(d.delta_R_j, e.delta_R, 1e-12);
-  q.G_r = CalcGr(d.f_d_min_N, in.theta_d_rad, CalcCr(ThetaMax(in.delta_r), in.theta_d_rad), kL, q.a);
+  q.G_r = CalcGr(d.f_d_min_N, in.theta_d_rad(), CalcCr(ThetaMax(in.delta_r), in.theta_d_rad()), kL, q.a);
   EXPECT_NEAR(q.G_r, e.G_r, 1e-9);
   q.E_delta_R_max = d.E_delta_R_max;
   q.delta_R = d.delta_R_j;

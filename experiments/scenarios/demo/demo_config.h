@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "config_schema.h"
+#include "simulator_config.h"
 
 namespace slung::experiments {
 
@@ -47,22 +48,6 @@ struct DemoConfig {
       a->Visit(Field("target_angle_rad", &target_angle_rad, "rad"));
     }
   };
-  struct Simulator {
-    std::string integration_scheme = "cvode_bdf";
-    double accuracy = 1e-8;
-    double max_step_size = 0.01;
-
-    template <typename Archive>
-    void Serialize(Archive* a) {
-      a->Visit(schema::Choice<std::string>("integration_scheme", &integration_scheme,
-                                           {{"cvode_bdf", "cvode_bdf"},
-                                            {"cvode_adams", "cvode_adams"},
-                                            {"arkode_erk", "arkode_erk"}}));
-      a->Visit(schema::Field("accuracy", &accuracy, "",
-                             schema::Between(0.0, 1.0, "it must be in (0, 1); e.g. 1e-8")));
-      a->Visit(schema::Field("max_step_size", &max_step_size, "s", schema::NonNegative()));
-    }
-  };
   struct Logging {
     double period_s = 0.01;
 
@@ -76,7 +61,9 @@ struct DemoConfig {
   std::int64_t seed = 1;
   Pendulum pendulum;
   Controller controller;
-  Simulator simulator;
+  /// `[simulator]`: the scheme, accuracy and max step; the other fields keep
+  /// SimulatorConfig's defaults.
+  SimulatorConfig simulator;
   Logging logging;
 
   template <typename Archive>
@@ -85,7 +72,16 @@ struct DemoConfig {
     a->Visit(schema::Field("seed", &seed));
     a->Visit(schema::Table("pendulum", &pendulum));
     a->Visit(schema::Table("controller", &controller));
-    a->Visit(schema::Table("simulator", &simulator));
+    auto sim = schema::Group([this](auto* t) {
+      SimulatorConfig& s = simulator;
+      t->Visit(schema::Choice<std::string>(
+          "integration_scheme", &s.integration_scheme,
+          {{"cvode_bdf", "cvode_bdf"}, {"cvode_adams", "cvode_adams"}, {"arkode_erk", "arkode_erk"}}));
+      t->Visit(schema::Field("accuracy", &s.accuracy, "",
+                             schema::Between(0.0, 1.0, "it must be in (0, 1); e.g. 1e-8")));
+      t->Visit(schema::Field("max_step_size", &s.max_step_size, "s", schema::NonNegative()));
+    });
+    a->Visit(schema::Table("simulator", &sim));
     a->Visit(schema::Table("logging", &logging));
   }
 

@@ -65,11 +65,7 @@ int DemoExperiment::Run(const toml::table& config, RunContext& context) const {
   logs.AddTo(&builder);
   auto diagram = builder.Build("demo");
 
-  SimulatorConfig simulator_config;
-  simulator_config.integration_scheme = c.simulator.integration_scheme;
-  simulator_config.accuracy = c.simulator.accuracy;
-  simulator_config.max_step_size = c.simulator.max_step_size;
-  Simulator simulator(*diagram, simulator_config);
+  Simulator simulator(*diagram, c.simulator);
 
   std::mt19937_64 rng(static_cast<std::uint64_t>(c.seed));
   std::normal_distribution<double> noise(0.0, 1.0);

@@ -70,8 +70,9 @@ toml::table Sec6Experiment::DefaultConfig() const {
   payload.initial_position_m = first_I_m;
   payload.initial_euler_deg = Eigen::Vector3d(0.0, 0.0, first_yaw_deg);
   if (IsUncertain(scenario_)) {
-    loop.controller_model.payload_mass_kg = payload.mass_kg;
-    payload.mass_kg += kUnmodelledObject_kg;
+    double& mass_kg = scenario.plant_tables.description.payload_mass_kg;
+    loop.controller_model.payload_mass_kg = mass_kg;
+    mass_kg += kUnmodelledObject_kg;
   }
 
   loop.controller.config.period_s = 0.02;
