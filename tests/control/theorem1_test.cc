@@ -245,7 +245,7 @@ TEST(Theorem1Test, EachConditionFails) {
       {"delta_r = 1.0005: theta_max = 1.8 deg < theta_d", [](Theorem1Inputs* in) { in->delta_r = 1.0005; },
        {"Remark 1 theta_d (deg) <= theta_max"}},
       {"theta_d = 0.6 deg below the equilibrium angle 0.68 deg",
-       [](Theorem1Inputs* in) { in->theta_d_rad = 0.6 * M_PI / 180; },
+       [](Theorem1Inputs* in) { in->theta_d_deg = 0.6; },
        PerJ("Remark 1 j = ", ": equilibrium cable angle (deg) <= theta_d")},
       {"epsilon = 0.01", [](Theorem1Inputs* in) { in->epsilon = 0.01; },
        PerJ("Eq. (58) j = ", ": max |b_j| (N) <= eps m_p g")},
@@ -257,7 +257,7 @@ TEST(Theorem1Test, EachConditionFails) {
        Union({hk, block, {eps_phi}})},
       // G_r,j ≤ 0 is a diagonal entry of H_K,j.
       {"theta_d = 60 deg: cos theta_d < C_r sin theta_d",
-       [](Theorem1Inputs* in) { in->theta_d_rad = M_PI / 3; in->delta_r = 3.0; },
+       [](Theorem1Inputs* in) { in->theta_d_deg = 60.0; in->delta_r = 3.0; },
        Union({PerJ("Eq. (21) G_r,j > 0 j = "), hk, block, {eps_phi}})},
       // No k_F was found where Eq. (26) fails and H_K,j ≻ 0 (a scan over
       // k_F1, k_F2 ∈ [0.01, 100], k_L, θ_d): H_K,j's ‖r̃_j‖ row contains it.

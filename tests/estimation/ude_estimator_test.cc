@@ -1,6 +1,7 @@
 #include "ude_estimator.h"
 
 #include <cmath>
+#include <stdexcept>
 
 #include <gtest/gtest.h>
 
@@ -266,6 +267,18 @@ TEST(UdeEstimator, ConvergesOnSwingingKaneTrajectory) {
     for (int i = 0; i < substeps; ++i) Rk4(kane, plant_context.get(), Ts / substeps);
   }
   EXPECT_GT(max_swing, 0.05);  // the cables really swing
+}
+
+// The law checks its gains through UdeGains' field list (key, value, units, fix).
+TEST(UdeEstimator, RefusesAGainThatFailsItsFieldCheck) {
+  UdeGains gains;
+  gains.lambda_R_per_s = 0.0;
+  try {
+    UdeEstimatorLaw law(plant::Table1Description(), gains, 0.01, false);
+    FAIL() << "a zero lambda_R was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "UdeEstimator: lambda_R_per_s = 0 1/s; it must be finite and > 0");
+  }
 }
 
 }  // namespace

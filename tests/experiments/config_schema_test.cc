@@ -221,5 +221,28 @@ TEST(ConfigSchemaTest, LabDefaultsComeFromTheBlocksConfigs) {
   EXPECT_EQ(LeafKeyPaths(t).size(), schema::ConfigKeys<LabConfig>().size());
 }
 
+// [payload] is visited twice (the description's mass and inertia, the
+// scenario's initial state): the archives merge the two into one table.
+TEST(ConfigSchemaTest, PayloadTableMergesTheDescriptionAndTheInitialState) {
+  const toml::table t = DefaultScenarioTable(false);
+  const toml::table* payload = t["payload"].as_table();
+  ASSERT_NE(payload, nullptr);
+  EXPECT_EQ((*payload)["mass_kg"].value<double>(), plant::SlungLoadDescription{}.payload_mass_kg);
+  EXPECT_TRUE(payload->contains("inertia_kgm2"));
+  EXPECT_TRUE(payload->contains("initial_position_m"));
+  EXPECT_EQ(payload->size(), 6u);
+}
+
+// A check marked InValidate is not the reader's: the description's Validate
+// reports it once, with its own message.
+TEST(ConfigSchemaTest, ACheckLeftToValidateIsReportedOnceByValidate) {
+  toml::table t = DefaultScenarioTable(false);
+  t["payload"].as_table()->insert_or_assign("mass_kg", 0.0);
+  std::vector<std::string> problems;
+  ParseScenario(t, &problems);
+  ASSERT_EQ(problems.size(), 1u) << Joined(problems);
+  EXPECT_NE(problems[0].find("payload.mass_kg = 0 kg; it must be finite and > 0"), std::string::npos) << problems[0];
+}
+
 }  // namespace
 }  // namespace slung::experiments

@@ -42,3 +42,8 @@ target_include_directories(serial_vector_ops_test PRIVATE
 target_link_libraries(serial_vector_ops_test PRIVATE
   ${SLUNG_SUNDIALS_nvecserial_ARCHIVE} m GTest::gtest_main)
 gtest_discover_tests(serial_vector_ops_test)
+
+# name_value.h needs only the systems layer (no file format).
+add_executable(name_value_test name_value_test.cc)
+target_link_libraries(name_value_test PRIVATE slung_systems GTest::gtest_main)
+gtest_discover_tests(name_value_test)

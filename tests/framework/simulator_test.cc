@@ -373,5 +373,18 @@ TEST(DiagramBuilderTest, LoopBrokenByZeroOrderHold) {
   EXPECT_EQ(message, "");
 }
 
+// The constructor checks SimulatorConfig through its field list.
+TEST(SimulatorTest, RefusesAnOptionThatFailsItsFieldCheck) {
+  BouncingBall ball(1.0, 0.9, 5);
+  SimulatorConfig config;
+  config.accuracy = std::nan("");
+  try {
+    Simulator simulator(ball, config);
+    FAIL() << "accuracy = nan was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "simulator.accuracy = nan (relative); it must be finite and > 0");
+  }
+}
+
 }  // namespace
 }  // namespace slung
