@@ -1,9 +1,11 @@
 #pragma once
 
+#include <limits>
 #include <string>
 #include <vector>
 
 #include "leaf_system.h"
+#include "name_value.h"
 #include "path.h"
 #include "path_following_gains.h"
 #include "slung_load_description.h"
@@ -27,6 +29,25 @@ struct PathFollowingControllerConfig {
   QuadYaw quad_yaw = QuadYaw::kZero;
   /// The remedy applied at a segment switch; kNone is the paper's controller.
   SwitchGuardConfig switch_guard;
+
+  /// The keys of `[controller]` that are fields here (`weights` is optional
+  /// there, so the experiments' table lists it).
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit(schema::Field("period_s", &period_s, "s", schema::Period()));
+    schema::SerializeFields(a, &gains, 0);
+    // "zero" by default: docs/equations.md §11's psi_j = psi_d, with the
+    // paper's raw numerical derivatives, commands (pi/2)/T_s = 157 rad/s at
+    // Sec. V's 90 deg yaw step and the run diverges (docs/sec5.md, "Findings").
+    a->Visit(schema::Choice("quad_yaw", &quad_yaw, {{"payload", QuadYaw::kPayloadYaw}, {"zero", QuadYaw::kZero}}));
+    // The remedy at a segment switch (docs/switch-robustness.md); "none" is
+    // the paper's controller.
+    using Guard = SwitchGuardConfig::Kind;
+    a->Visit(schema::Choice("switch_guard", &switch_guard.kind, {{"none", Guard::kNone}, {"blend", Guard::kBlend}}));
+    a->Visit(schema::Field("switch_blend_time_s", &switch_guard.blend_time_s, "s",
+                           schema::Between(0.0, std::numeric_limits<double>::infinity(),
+                                           "the blend time of switch_guard = \"blend\" must be > 0 (e.g. 1.5)")));
+  }
 };
 
 /// Outer loop: the path-following virtual control force, Eq. (14)–(15), with

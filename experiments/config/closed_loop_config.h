@@ -41,25 +41,9 @@ struct ControllerTable {
 
   template <typename Archive>
   void Serialize(Archive* a) {
-    using QuadYaw = control::PathFollowingControllerConfig::QuadYaw;
-    a->Visit(schema::Field("period_s", &config.period_s, "s", schema::Period()));
-    schema::SerializeFields(a, &config.gains, 0);
+    schema::SerializeFields(a, &config, 0);
     a->Visit(schema::Optional("weights", &weights));
-    // "zero" by default: docs/equations.md §11's psi_j = psi_d, with the
-    // paper's raw numerical derivatives, commands (pi/2)/T_s = 157 rad/s at
-    // Sec. V's 90 deg yaw step and the run diverges (docs/sec5.md, "Findings").
-    a->Visit(schema::Choice("quad_yaw", &config.quad_yaw,
-                            {{"payload", QuadYaw::kPayloadYaw}, {"zero", QuadYaw::kZero}}));
     a->Visit(schema::Field("include_arc_acceleration", &include_arc_acceleration));
-    // The remedy at a segment switch (docs/switch-robustness.md); "none" is
-    // the paper's controller.
-    using Guard = control::SwitchGuardConfig::Kind;
-    a->Visit(schema::Choice("switch_guard", &config.switch_guard.kind,
-                            {{"none", Guard::kNone}, {"blend", Guard::kBlend}}));
-    a->Visit(schema::Field("switch_blend_time_s", &config.switch_guard.blend_time_s, "s",
-                           schema::Between(0.0, std::numeric_limits<double>::infinity(),
-                                           "the blend time of switch_guard = \"blend\" must be > 0 "
-                                           "(e.g. 1.5)")));
   }
   /// The gains' Validate, and `weights = []`.
   void CheckRules(const ConfigReader& in) const;
