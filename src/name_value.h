@@ -33,9 +33,9 @@
 
 namespace slung::schema {
 
-/// The check of one numeric field. Out-of-range values are reported with the
-/// key, the value, the units and the fix, and the field keeps its default.
-/// On a vector, kPositive and kNonNegative check each element.
+/// The check of one numeric field. A value that fails it is reported with the
+/// key, the value, the units and the fix (a reading archive then keeps the
+/// field's default). On a vector, kPositive and kNonNegative check each element.
 struct Check {
   enum class Kind { kFinite, kPositive, kNonNegative, kPeriod, kInterval, kRange };
   Kind kind = Kind::kFinite;
@@ -65,7 +65,7 @@ inline Check InRange(double low, double high, std::string fix) {
   return {Check::Kind::kRange, low, high, std::move(fix)};
 }
 
-/// A named field: its TOML key, a pointer to its value, its units (printed in
+/// A named field: its key, a pointer to its value, its units (printed in
 /// messages; "" when dimensionless) and its check.
 template <typename T>
 struct NameValue {
