@@ -41,25 +41,9 @@ struct ControllerTable {
 
   template <typename Archive>
   void Serialize(Archive* a) {
-    using QuadYaw = control::PathFollowingControllerConfig::QuadYaw;
-    a->Visit(schema::Field("period_s", &config.period_s, "s", schema::Period()));
-    schema::SerializeFields(a, &config.gains, 0);
+    schema::SerializeFields(a, &config, 0);
     a->Visit(schema::Optional("weights", &weights));
-    // "zero" by default: docs/equations.md §11's psi_j = psi_d, with the
-    // paper's raw numerical derivatives, commands (pi/2)/T_s = 157 rad/s at
-    // Sec. V's 90 deg yaw step and the run diverges (docs/sec5.md, "Findings").
-    a->Visit(schema::Choice("quad_yaw", &config.quad_yaw,
-                            {{"payload", QuadYaw::kPayloadYaw}, {"zero", QuadYaw::kZero}}));
     a->Visit(schema::Field("include_arc_acceleration", &include_arc_acceleration));
-    // The remedy at a segment switch (docs/switch-robustness.md); "none" is
-    // the paper's controller.
-    using Guard = control::SwitchGuardConfig::Kind;
-    a->Visit(schema::Choice("switch_guard", &config.switch_guard.kind,
-                            {{"none", Guard::kNone}, {"blend", Guard::kBlend}}));
-    a->Visit(schema::Field("switch_blend_time_s", &config.switch_guard.blend_time_s, "s",
-                           schema::Between(0.0, std::numeric_limits<double>::infinity(),
-                                           "the blend time of switch_guard = \"blend\" must be > 0 "
-                                           "(e.g. 1.5)")));
   }
   /// The gains' Validate, and `weights = []`.
   void CheckRules(const ConfigReader& in) const;
@@ -75,9 +59,7 @@ struct AttitudeTable {
   template <typename Archive>
   void Serialize(Archive* a) {
     using schema::Field;
-    a->Visit(Field("period_s", &tracker.period_s, "s", schema::Period()));
-    a->Visit(Field("b_r", &tracker.b_r, "N*m", schema::Positive()));
-    a->Visit(Field("b_omega", &tracker.b_omega, "N*m*s/rad", schema::Positive()));
+    schema::SerializeFields(a, &tracker, 0);
     a->Visit(Field("max_tilt_deg", &max_tilt_deg, "deg", schema::Positive()));
     a->Visit(schema::Optional("max_thrust_N", &max_thrust_N, "N",
                               schema::Between(0.0, std::numeric_limits<double>::infinity(),
@@ -173,33 +155,3 @@ ClosedLoopConfig ParseClosedLoop(const toml::table& table, const ScenarioConfig&
                                  std::vector<std::string>* problems);
 
 }  // namespace slung::experiments
-
-namespace slung::experiments::schema {
-
-/// The gains of `[controller]` (Table 2); PathFollowingGains::Validate
-/// holds the rules between them.
-template <typename Archive>
-void Serialize(Archive* a, control::PathFollowingGains* g) {
-  a->Visit(Field("K0_Nspm", &g->K0_Nspm, "N*s/m"));
-  a->Visit(Field("k_L_per_s", &g->k_L_per_s, "1/s"));
-  a->Visit(Field("k_v_per_s", &g->k_v_per_s, "1/s"));
-  a->Visit(Field("k_p_per_s", &g->k_p_per_s, "1/s"));
-  a->Visit(Field("k_r1", &g->k_r1, "1/s"));
-  a->Visit(Field("k_Omega", &g->k_Omega, "N*m*s/rad"));
-  a->Visit(Field("k_r_per_s", &g->k_r_per_s, "1/s"));
-  a->Visit(Field("k_r2", &g->k_r2, "1/(m*s)"));
-  a->Visit(Field("lambda_1_per_s", &g->lambda_1_per_s, "1/s"));
-  a->Visit(Field("lambda_2_per_s", &g->lambda_2_per_s, "1/s"));
-}
-
-/// `[estimator]`: the fields of estimation::UdeEstimatorConfig.
-template <typename Archive>
-void Serialize(Archive* a, estimation::UdeEstimatorConfig* c) {
-  a->Visit(Field("period_s", &c->period_s, "s", Period()));
-  a->Visit(Field("lambda_T_per_s", &c->gains.lambda_T_per_s, "1/s", Positive()));
-  a->Visit(Field("lambda_R_per_s", &c->gains.lambda_R_per_s, "1/s", Positive()));
-  a->Visit(Field("kappa_per_s", &c->gains.kappa_per_s, "1/s", Positive()));
-  a->Visit(Field("use_imu", &c->use_imu));
-}
-
-}  // namespace slung::experiments::schema

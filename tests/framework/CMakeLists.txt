@@ -51,3 +51,8 @@ gtest_discover_tests(serial_vector_ops_test)
 add_executable(memory_record_test memory_record_test.cc)
 target_link_libraries(memory_record_test PRIVATE slung_hdf5 slung_primitives GTest::gtest_main)
 gtest_discover_tests(memory_record_test)
+
+# name_value.h needs only the systems layer (no file format).
+add_executable(name_value_test name_value_test.cc)
+target_link_libraries(name_value_test PRIVATE slung_systems GTest::gtest_main)
+gtest_discover_tests(name_value_test)
