@@ -27,11 +27,9 @@ EquilibriumLift CalcEquilibriumLift(const ControlConfiguration& configuration,
 Eigen::VectorXd HoverVirtualForce(const ControlConfiguration& configuration,
                                   const plant::SlungLoadDescription& model) {
   const int n = configuration.num_quads();
-  const Eigen::Vector3d g_I(0, 0, model.gravity_mps2);
   Eigen::VectorXd f_v(3 * n);
   for (int j = 0; j < n; ++j) {
-    f_v.segment<3>(3 * j) =
-        -(model.quads[j].mass_kg + configuration.a(j) * model.payload_mass_kg) * g_I;
+    f_v.segment<3>(3 * j) = -model.HoverThrust(j, configuration.a(j)) * Eigen::Vector3d::UnitZ();
   }
   return f_v;
 }

@@ -84,9 +84,7 @@ void CheckAttitude(const ConfigReader& att, const ScenarioConfig& scenario, cons
   const int n = scenario.description.num_quads();
   const double f_max = c.attitude.max_thrust_N;
   for (int j = 0; j < n && std::isfinite(f_max); ++j) {
-    const auto& q = scenario.description.quads[j];
-    const double hover_N = (q.mass_kg + scenario.description.payload_mass_kg / n) *
-                           scenario.description.gravity_mps2;
+    const double hover_N = scenario.description.HoverThrust(j);
     if (f_max < hover_N) {
       att.Problem("max_thrust_N", "= " + FormatNumber(f_max) + " N is below quadrotor " +
                                       std::to_string(j + 1) + "'s hover share " + FormatNumber(hover_N) +

@@ -21,7 +21,7 @@ void CheckLab(const ConfigReader& root, const LabConfig& lab, const ScenarioConf
   const auto& a = lab.actuators_config;
   const auto& d = scenario.description;
   for (int j = 0; j < d.num_quads() && lab.actuators; ++j) {
-    const double hover_N = (d.quads[j].mass_kg + d.payload_mass_kg / d.num_quads()) * d.gravity_mps2;
+    const double hover_N = d.HoverThrust(j);
     if (a.max_thrust_N < hover_N || a.min_thrust_N > hover_N) {
       root.Table("actuators").Problem(
           "max_thrust_N", "= " + FormatNumber(a.max_thrust_N) + " N with min_thrust_N = " +
