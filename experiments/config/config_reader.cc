@@ -43,22 +43,13 @@ namespace {
 // A user's string quoted in a message: control bytes (C0, DEL, C1) as \xNN,
 // never raw to a terminal, and at most 40 characters, with the length when cut.
 std::string Excerpt(const std::string& text) {
-  std::string out;
-  std::size_t i = 0;
-  for (int shown = 0; i < text.size() && shown < 40; ++i) {
-    const auto c = static_cast<unsigned char>(text[i]);
-    const bool c1 = c == 0xC2 && i + 1 < text.size() && (static_cast<unsigned char>(text[i + 1]) & 0xE0) == 0x80;
-    if (c < 0x20 || c == 0x7F || c1) {
-      char hex[8];
-      std::snprintf(hex, sizeof(hex), "\\x%02X", c1 ? static_cast<unsigned char>(text[++i]) : c);
-      out += hex;
-    } else {
-      out += text[i];
-    }
-    if ((c & 0xC0) != 0x80) ++shown;
+  std::size_t cut = 0;
+  for (int shown = 0; cut < text.size() && shown < 40; ++shown) {
+    ++cut;  // one code point: its lead byte, then its continuation bytes
+    while (cut < text.size() && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) ++cut;
   }
-  while (i < text.size() && (static_cast<unsigned char>(text[i]) & 0xC0) == 0x80) out += text[i++];
-  if (i < text.size()) out += "... (" + std::to_string(text.size()) + " bytes)";
+  std::string out = EscapeControlBytes(text.substr(0, cut));
+  if (cut < text.size()) out += "... (" + std::to_string(text.size()) + " bytes)";
   return out;
 }
 
