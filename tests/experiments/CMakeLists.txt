@@ -1,4 +1,15 @@
 # tests for experiments
+# A campaign test: it drives the `slung` executable (SLUNG_BINARY) as child
+# processes and reads their HDF5 files, so it is labelled `integration`.
+function(slung_campaign_test name)
+  add_executable(${name} ${name}.cc)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/framework)
+  target_link_libraries(${name} PRIVATE slung_hdf5 GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE SLUNG_BINARY="$<TARGET_FILE:slung>")
+  add_dependencies(${name} slung)
+  gtest_discover_tests(${name} PROPERTIES LABELS integration)
+endfunction()
+
 add_executable(config_builder_test config_builder_test.cc)
 target_include_directories(config_builder_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/framework)
 target_link_libraries(config_builder_test PRIVATE slung_experiments GTest::gtest_main)
@@ -75,50 +86,19 @@ gtest_discover_tests(campaign_spec_test)
 
 # Campaigns end to end (local and GNU parallel engines, resume after SIGINT and
 # SIGKILL, reproducibility): child processes and GNU parallel, so `integration`.
-add_executable(campaign_run_test campaign_run_test.cc)
-target_include_directories(campaign_run_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/framework)
-target_link_libraries(campaign_run_test PRIVATE slung_hdf5 GTest::gtest_main)
-target_compile_definitions(campaign_run_test PRIVATE SLUNG_BINARY="$<TARGET_FILE:slung>")
-add_dependencies(campaign_run_test slung)
-gtest_discover_tests(campaign_run_test PROPERTIES LABELS integration)
+slung_campaign_test(campaign_run_test)
 # Incomplete campaigns (exit 75), bad -j, and the directory lock.
-add_executable(campaign_fault_test campaign_fault_test.cc)
-target_include_directories(campaign_fault_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/framework)
-target_link_libraries(campaign_fault_test PRIVATE slung_hdf5 GTest::gtest_main)
-target_compile_definitions(campaign_fault_test PRIVATE SLUNG_BINARY="$<TARGET_FILE:slung>")
-add_dependencies(campaign_fault_test slung)
-gtest_discover_tests(campaign_fault_test PROPERTIES LABELS integration)
+slung_campaign_test(campaign_fault_test)
 # The plan's bounds (runs, free space), --dry-run / --plan-only, signals while planning (fault injection).
-add_executable(campaign_plan_test campaign_plan_test.cc)
-target_include_directories(campaign_plan_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/framework)
-target_link_libraries(campaign_plan_test PRIVATE slung_hdf5 GTest::gtest_main)
-target_compile_definitions(campaign_plan_test PRIVATE SLUNG_BINARY="$<TARGET_FILE:slung>")
-add_dependencies(campaign_plan_test slung)
-gtest_discover_tests(campaign_plan_test PROPERTIES LABELS integration)
+slung_campaign_test(campaign_plan_test)
+# Hostile campaign directories and specs (quick: each row plans one run; bash and timeout).
+slung_campaign_test(campaign_hostile_test)
 # A full disk mid-campaign, then a resume; random stop signals, then a resume
 # (both against a clean campaign's summary).
-# Hostile campaign directories and specs (quick: each row plans one run; bash and timeout).
-add_executable(campaign_hostile_test campaign_hostile_test.cc)
-target_include_directories(campaign_hostile_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/framework)
-target_link_libraries(campaign_hostile_test PRIVATE slung_hdf5 GTest::gtest_main)
-target_compile_definitions(campaign_hostile_test PRIVATE SLUNG_BINARY="$<TARGET_FILE:slung>")
-add_dependencies(campaign_hostile_test slung)
-gtest_discover_tests(campaign_hostile_test PROPERTIES LABELS integration)
-foreach(t campaign_disk_test campaign_sweep_test)
-  add_executable(${t} ${t}.cc)
-  target_include_directories(${t} PRIVATE ${PROJECT_SOURCE_DIR}/tests/framework)
-  target_link_libraries(${t} PRIVATE slung_hdf5 GTest::gtest_main)
-  target_compile_definitions(${t} PRIVATE SLUNG_BINARY="$<TARGET_FILE:slung>")
-  add_dependencies(${t} slung)
-  gtest_discover_tests(${t} PROPERTIES LABELS integration)
-endforeach()
+slung_campaign_test(campaign_disk_test)
+slung_campaign_test(campaign_sweep_test)
 # The local engine's worker mode against one process per run.
-add_executable(campaign_worker_test campaign_worker_test.cc)
-target_include_directories(campaign_worker_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/framework)
-target_link_libraries(campaign_worker_test PRIVATE slung_hdf5 GTest::gtest_main)
-target_compile_definitions(campaign_worker_test PRIVATE SLUNG_BINARY="$<TARGET_FILE:slung>")
-add_dependencies(campaign_worker_test slung)
-gtest_discover_tests(campaign_worker_test PROPERTIES LABELS integration)
+slung_campaign_test(campaign_worker_test)
 
 # A real one-node Slurm cluster (scripts/slurm-up, slurm-down): the slurm
 # engine's run files equal the local engine's.
