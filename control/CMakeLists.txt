@@ -6,6 +6,7 @@ add_library(slung_control
   path_following_gains.cc
   equilibrium_lift.cc
   virtual_control_law.cc
+  outer_loop.cc
   path_following_controller.cc
   switch_guard.cc
   attitude_reference.cc

@@ -107,10 +107,10 @@ void AttitudeTracker::Update(const Context& context, DiscreteValues* next) const
   const AttitudeLoopInputs::Values u = inputs().Eval(context);
 
   Reference& ref = next->get_mutable(reference_);
-  const bool no_sample_yet = u.sample_time < 0.0;
+  const bool no_sample_yet = !u.sample_time.has_value();
   const bool first_sample = !ref.last_sample_time_s.has_value();
-  const bool new_sample = !no_sample_yet && (first_sample || u.sample_time != *ref.last_sample_time_s);
-  const double dt = first_sample ? 0.0 : u.sample_time - *ref.last_sample_time_s;
+  const bool new_sample = !no_sample_yet && (first_sample || *u.sample_time != *ref.last_sample_time_s);
+  const double dt = first_sample || no_sample_yet ? 0.0 : *u.sample_time - *ref.last_sample_time_s;
 
   DiscreteValues& y = *next;
   for (int j = 0; j < n; ++j) {
@@ -148,7 +148,7 @@ void AttitudeTracker::Update(const Context& context, DiscreteValues* next) const
     y[out_.tilt_saturated](j) = a.tilt_saturated ? 1.0 : 0.0;
     y[out_.thrust_saturated](j) = thrust_limited ? 1.0 : 0.0;
   }
-  if (new_sample) ref.last_sample_time_s = u.sample_time;
+  if (new_sample) ref.last_sample_time_s = *u.sample_time;
 }
 
 }  // namespace slung::control

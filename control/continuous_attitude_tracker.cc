@@ -54,9 +54,9 @@ void ContinuousAttitudeTracker::Calc(const Context& context, std::vector<Quad>* 
   const Reference& prev = context.get_abstract_state(previous_);
   // AttitudeTracker's cases: no sample yet / first sample (ω_d = ω̇_d = 0), the
   // stored sample itself, a new sample differenced against the stored one.
-  const bool no_rate = u.sample_time < 0.0 || !prev.last_sample_time_s.has_value();
-  const bool stored = !no_rate && u.sample_time == *prev.last_sample_time_s;
-  const double dt = no_rate ? 0.0 : u.sample_time - *prev.last_sample_time_s;
+  const bool no_rate = !u.sample_time.has_value() || !prev.last_sample_time_s.has_value();
+  const bool stored = !no_rate && *u.sample_time == *prev.last_sample_time_s;
+  const double dt = no_rate ? 0.0 : *u.sample_time - *prev.last_sample_time_s;
   quads->resize(n);
   for (int j = 0; j < n; ++j) {
     Quad& out = (*quads)[j];
@@ -90,14 +90,14 @@ void ContinuousAttitudeTracker::Calc(const Context& context, std::vector<Quad>* 
 
 void ContinuousAttitudeTracker::Update(const Context& context, DiscreteValues* next) const {
   const int n = num_quads();
-  const double sample_time = inputs().reference_sample_time->Eval(context)(0);
+  const std::optional<double> sample_time = inputs().Eval(context).sample_time;
   Reference& prev = next->get_mutable(previous_);
-  if (sample_time < 0.0 || (prev.last_sample_time_s && sample_time == *prev.last_sample_time_s)) return;
+  if (!sample_time || (prev.last_sample_time_s && *sample_time == *prev.last_sample_time_s)) return;
   const std::vector<Quad>& quads = quads_.Eval(context);
   for (int j = 0; j < n; ++j) {
     prev.quads[j] = Reference::Quad{quads[j].R_d, quads[j].w_d, quads[j].w_d_dot};
   }
-  prev.last_sample_time_s = sample_time;
+  prev.last_sample_time_s = *sample_time;
 }
 
 }  // namespace slung::control

@@ -14,8 +14,7 @@ using math::SlungLoadMeasurement;
 PathFollowingController::PathFollowingController(std::string name,
                                                  plant::SlungLoadDescription model, Path path,
                                                  PathFollowingControllerConfig config)
-    : LeafSystem(std::move(name)),
-      n_(model.num_quads()),
+    : OuterLoop(std::move(name), model.num_quads(), config.period_s),
       path_(std::move(path)),
       config_(std::move(config)),
       law_(model, ControlConfiguration(model.Anchors(), config_.weights), config_.gains) {
@@ -31,7 +30,7 @@ PathFollowingController::PathFollowingController(std::string name,
 
 void PathFollowingController::DeclareInputs() {
   namespace sig = plant::signals;
-  const int n = n_;
+  const int n = num_quads();
   in_.measurement = plant::SlungLoadMeasurementInputs(
       n, plant::SlungLoadMeasurementInputs::Position::kDeclare, input_port_declarer());
   in_.delta_T_hat = &DeclareInputPort("delta_T_hat", sig::EffectiveForceDisturbance());
@@ -40,7 +39,7 @@ void PathFollowingController::DeclareInputs() {
 }
 
 void PathFollowingController::DeclareOutputs(const plant::SlungLoadDescription& model) {
-  const int n = n_;
+  const int n = num_quads();
   const std::string fI = plant::signals::kInertialFrame;
   // Before the first update: the zero-disturbance hover trim.
   const Eigen::VectorXd trim = HoverVirtualForce(law_.configuration(), model);
@@ -48,34 +47,17 @@ void PathFollowingController::DeclareOutputs(const plant::SlungLoadDescription& 
       n, config_.quad_yaw == PathFollowingControllerConfig::QuadYaw::kPayloadYaw
              ? path_.PayloadYaw(0)
              : 0.0);
-  out_.virtual_force = DeclareStateOutputPort(
-      "virtual_force", {{n, 3}, "N", fI, "virtual control force f_v,j (Eq. 15)"}, trim);
-  out_.quad_yaw_command = DeclareStateOutputPort(
-      "quad_yaw_command", {{n}, "rad", "", "quadrotor yaw command psi_j for Eq. 19"}, yaw);
-  out_.sample_time = DeclareStateOutputPort(
-      "sample_time", {{1}, "s", "", "time of the update that produced the outputs (-1 before)"},
-      Eigen::VectorXd::Constant(1, -1.0));
-  out_.segment_index =
-      DeclareStateOutputPort("segment_index", {{1}, "1", "", "active path segment, 0-based"});
-  out_.position_error =
-      DeclareStateOutputPort("position_error", {{3}, "m", fI, "path position error e_p"});
-  out_.velocity_error =
-      DeclareStateOutputPort("velocity_error", {{3}, "m/s", fI, "path velocity error e_v"});
-  out_.attitude_error = DeclareStateOutputPort(
-      "attitude_error", {{3}, "1", "F_P", "payload attitude error e_r (Eq. 10)"});
-  out_.payload_yaw_command = DeclareStateOutputPort(
-      "payload_yaw_command", {{1}, "rad", "", "payload yaw command psi_d"},
-      Eigen::VectorXd::Constant(1, path_.PayloadYaw(0)));
-  out_.equilibrium_lift = DeclareStateOutputPort(
+  DeclareContractOutputs(trim, yaw, path_.PayloadYaw(0));
+  out_.equilibrium_lift = DeclareLoggedOutput(
       "equilibrium_lift", {{n, 3}, "N", fI, "equilibrium cable force f_d,j (Eq. 18)"});
-  out_.cable_tip_command = DeclareStateOutputPort(
+  out_.cable_tip_command = DeclareLoggedOutput(
       "cable_tip_command", {{n, 2}, "m", "F_I (x, y)", "equilibrium cable tip r_j,d (Eq. 18)"});
-  out_.filter_state = DeclareStateOutputPort(
+  out_.filter_state = DeclareLoggedOutput(
       "filter_state", {{6}, "", "F_I (F1), F_P (F2)", "filters F1 (m/s), F2 (1/s)"});
 }
 
 void PathFollowingController::Update(const Context& context, DiscreteValues* next) const {
-  const int n = n_;
+  const int n = num_quads();
   const double t = context.get_time();
   const SlungLoadMeasurement m = in_.measurement.Eval(context);
   const Eigen::Vector3d delta_T = in_.delta_T_hat->Eval(context);
@@ -103,17 +85,11 @@ void PathFollowingController::Update(const Context& context, DiscreteValues* nex
   const double psi_j =
       config_.quad_yaw == PathFollowingControllerConfig::QuadYaw::kPayloadYaw ? psi_d : 0.0;
   for (int j = 0; j < n; ++j) {
-    y[out_.virtual_force].segment<3>(3 * j) = r.f_v_I_N[j];
-    y[out_.quad_yaw_command](j) = psi_j;
     y[out_.equilibrium_lift].segment<3>(3 * j) = r.lift.f_d_I_N[j];
     y[out_.cable_tip_command].segment<2>(2 * j) = r.lift.r_d_I_m[j];
   }
-  y[out_.sample_time](0) = t;
-  y[out_.segment_index](0) = index;
-  y[out_.position_error] = ref.e_p;
-  y[out_.velocity_error] = ref.e_v;
-  y[out_.attitude_error] = r.e_r;
-  y[out_.payload_yaw_command](0) = psi_d;
+  WriteCommand(t, Command{r.f_v_I_N, Eigen::VectorXd::Constant(n, psi_j)}, next);
+  WriteReport(Report{index, ref.e_p, ref.e_v, r.e_r, psi_d}, next);
   y[out_.filter_state].head<3>() = F1;
   y[out_.filter_state].tail<3>() = F2;
 }

@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "leaf_system.h"
 #include "name_value.h"
+#include "outer_loop.h"
 #include "path.h"
 #include "path_following_gains.h"
 #include "slung_load_description.h"
@@ -63,7 +63,7 @@ struct PathFollowingControllerConfig {
 /// switches). All outputs are state-only, so the system has no direct
 /// feedthrough: outputs on (t_k, t_k+1] are those computed at t_k. Before the
 /// first update `virtual_force` holds the zero-disturbance hover trim
-/// −(m_j + a_j m_p) g_I and `sample_time` is −1.
+/// −(m_j + a_j m_p) g_I and `sampled` is 0 (the OuterLoop contract).
 /// Timing: with UdeEstimator at the same period and offset, the controller
 /// at t_k reads the estimates stored at t_{k−1} (all discrete updates at one
 /// instant see pre-update values), i.e. a one-period delay on Δ̂.
@@ -73,15 +73,11 @@ struct PathFollowingControllerConfig {
 ///   `payload_rotation` (9, row-major R_IP), `payload_angular_velocity` (3, rad/s, F_P),
 ///   `cable_tip` (N×2, m, F_I x,y), `cable_tip_velocity` (N×2, m/s, F_I x,y);
 /// - `delta_T_hat` (3, N, F_I), `delta_R_hat` (3, N·m, F_P), `delta_perp_hat` (N×3, N, F_I).
-/// Output ports (state-only):
-/// - `virtual_force` (N×3, N, F_I) f_v,j, to AttitudeTracker;
-/// - `quad_yaw_command` (N, rad) ψ_j, to AttitudeTracker;
-/// - `sample_time` (1, s) time of the update that produced the outputs, to AttitudeTracker;
-/// - logging: `segment_index` (1, 0-based), `position_error` e_p (3, m, F_I),
-///   `velocity_error` e_v (3, m/s, F_I), `attitude_error` e_r (3, 1, F_P),
-///   `payload_yaw_command` ψ_d (1, rad), `equilibrium_lift` f̂_d,j (N×3, N, F_I),
-///   `cable_tip_command` r̂_j,d (N×2, m, F_I x,y), `filter_state` [F̂_1 (F_I); F̂_2 (F_P)] (6).
-class PathFollowingController : public LeafSystem {
+/// Output ports (state-only): the OuterLoop contract (`virtual_force`,
+/// `quad_yaw_command`, `sample_time`, `sampled` and the path report), then,
+/// logged: `equilibrium_lift` f̂_d,j (N×3, N, F_I), `cable_tip_command` r̂_j,d
+/// (N×2, m, F_I x,y) and `filter_state` [F̂_1 (F_I); F̂_2 (F_P)] (6).
+class PathFollowingController : public OuterLoop {
  public:
   /// `model` is the controller's model of the plant (masses, inertia, anchors,
   /// cable lengths). Throws std::invalid_argument for an invalid
@@ -92,7 +88,6 @@ class PathFollowingController : public LeafSystem {
   const Path& path() const { return path_; }
   const VirtualControlLaw& law() const { return law_; }
   const PathFollowingControllerConfig& config() const { return config_; }
-  int num_quads() const { return n_; }
 
   /// The controller's memory between updates (abstract state).
   struct State {
@@ -116,9 +111,7 @@ class PathFollowingController : public LeafSystem {
   };
   // The discrete state group behind each output port.
   struct Outputs {
-    DiscreteStateIndex virtual_force, quad_yaw_command, sample_time, segment_index,
-        position_error, velocity_error, attitude_error, payload_yaw_command, equilibrium_lift,
-        cable_tip_command, filter_state;
+    DiscreteStateIndex equilibrium_lift, cable_tip_command, filter_state;
   };
 
   void DeclareInputs();
@@ -134,7 +127,6 @@ class PathFollowingController : public LeafSystem {
   GuardedReference Reference(const Context& context, int old_index, int index,
                              const math::SlungLoadMeasurement& m, State* next) const;
 
-  int n_;
   Path path_;
   PathFollowingControllerConfig config_;
   VirtualControlLaw law_;

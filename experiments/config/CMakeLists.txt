@@ -11,6 +11,7 @@ add_library(slung_experiment_config
   scenario_config.cc
   lab_config.cc
   closed_loop_config.cc
+  outer_loop_registry.cc
   stability_config.cc
 )
 target_include_directories(slung_experiment_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -6,6 +6,7 @@
 
 #include "config_builder.h"
 #include "control_configuration.h"
+#include "outer_loop_registry.h"
 #include "stability_config.h"
 
 namespace slung::experiments {
@@ -64,6 +65,9 @@ control::PathSegment SegmentTable::ToSegment() const {
 toml::table DefaultClosedLoopTable(ClosedLoopTables tables) {
   toml::table t = schema::DefaultsTable(std::move(tables));
   t.insert("stability", schema::DefaultsTable<StabilityConfig>());  // read by `slung check-gains` only
+  for (const auto& type : OuterLoopRegistry::Global().List()) {
+    if (!type->defaults.empty()) t["controller"].as_table()->insert(type->name, type->defaults);
+  }
   for (auto&& [k, v] : DefaultLabTables()) t.insert(k, v);
   return t;
 }
@@ -138,6 +142,18 @@ void BuildPath(const ConfigReader& path, const std::vector<SegmentTable>& segmen
   }
 }
 
+// `controller.type` and its `[controller.<type>]` table.
+void ReadOuterLoopType(const ConfigReader& controller, const std::string& name, ClosedLoopConfig* c) {
+  const auto type = OuterLoopRegistry::Global().Find(name);
+  if (!type) {
+    controller.Problem("type", "= \"" + name + "\" is not an outer-loop type of this program; use one of: " +
+                                   OuterLoopRegistry::Global().Names() + " (--set controller.type=NAME)");
+    return;
+  }
+  c->controller_type = name;
+  c->controller_params = type->read(controller.Table(name));
+}
+
 }  // namespace
 
 ClosedLoopConfig ParseClosedLoop(const toml::table& table, const ScenarioConfig& scenario,
@@ -146,6 +162,7 @@ ClosedLoopConfig ParseClosedLoop(const toml::table& table, const ScenarioConfig&
   const ClosedLoopTables tables = schema::ReadConfig<ClosedLoopTables>(root);
   const int n = scenario.description.num_quads();
   ClosedLoopConfig c;
+  ReadOuterLoopType(root.Table("controller"), tables.controller.type, &c);
   c.controller = tables.controller.config;
   c.path_options.include_arc_acceleration = tables.controller.include_arc_acceleration;
   if (const auto& w = tables.controller.weights; w && !w->empty() && static_cast<int>(w->size()) != n) {

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <any>
 #include <limits>
 #include <optional>
 #include <string>
@@ -22,6 +23,12 @@ namespace slung::experiments {
 struct ClosedLoopConfig {
   std::vector<control::PathSegment> segments;
   control::PathOptions path_options;
+  /// The outer loop: a type of OuterLoopRegistry (`controller.type`) and its
+  /// parameters, read from `[controller.<type>]` by the type's reader.
+  std::string controller_type = "path-following";
+  std::any controller_params;
+  /// `[controller]`: the paper's gains, and the period, offset and weights
+  /// that every outer-loop type shares.
   control::PathFollowingControllerConfig controller;
   control::AttitudeTrackerConfig attitude;
   /// [attitude] continuous: Eq. (20) as a continuous block
@@ -33,14 +40,17 @@ struct ClosedLoopConfig {
   LabConfig lab;  ///< sensors, actuators, PX4 loop, attachment (all off by default).
 };
 
-/// `[controller]`: the outer loop's period, Table 2 gains, weights and yaw rule.
+/// `[controller]`: the outer loop's type, period, Table 2 gains, weights and
+/// yaw rule; a registered type's own keys sit in `[controller.<type>]`.
 struct ControllerTable {
+  std::string type = "path-following";            ///< an OuterLoopRegistry name.
   control::PathFollowingControllerConfig config;  ///< its `weights` come from the key below.
   std::optional<std::vector<double>> weights;     ///< a_j; absent: a_j = 1/N.
   bool include_arc_acceleration = control::PathOptions{}.include_arc_acceleration;
 
   template <typename Archive>
   void Serialize(Archive* a) {
+    a->Visit(schema::Field("type", &type));
     schema::SerializeFields(a, &config, 0);
     a->Visit(schema::Optional("weights", &weights));
     a->Visit(schema::Field("include_arc_acceleration", &include_arc_acceleration));
@@ -136,8 +146,9 @@ struct ClosedLoopTables {
   static std::vector<SegmentTable> Sec5Segments();
 };
 
-/// The tables of `tables`, `[stability]` and the lab tables of
-/// DefaultLabTables (all off).
+/// The tables of `tables`, `[stability]`, the lab tables of DefaultLabTables
+/// (all off), and `[controller.<type>]` for every registered outer-loop type
+/// that has keys.
 toml::table DefaultClosedLoopTable(ClosedLoopTables tables = ClosedLoopTables{});
 
 /// A closed-loop experiment's default config: `scenario`'s tables and

@@ -1,12 +1,15 @@
 #include "closed_loop_diagram.h"
 
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "diagram_builder.h"
 #include "hdf5_logger_builder.h"
+#include "outer_loop_registry.h"
 #include "continuous_attitude_tracker.h"
 #include "px4_attitude_controller.h"
+#include "text_format.h"
 
 namespace slung::experiments {
 
@@ -24,7 +27,7 @@ std::vector<double> HoverThrust(const plant::SlungLoadDescription& d) {
 
 // The closed loop's blocks beside the plant; the lab's are null when off.
 struct Blocks {
-  control::PathFollowingController* controller = nullptr;
+  control::OuterLoop* controller = nullptr;
   LeafSystem* tracker = nullptr;  ///< AttitudeTracker or Px4AttitudeController.
   double inner_period_s = 0.0;
   estimation::UdeEstimator* estimator = nullptr;
@@ -34,16 +37,38 @@ struct Blocks {
   const System* actuators = nullptr;
 };
 
+// The outer loop of `controller.type`, checked against the contract the rest
+// of the loop relies on.
+control::OuterLoop& AddOuterLoop(const ScenarioConfig& scenario, const ClosedLoopConfig& closed_loop,
+                                 DiagramBuilder* builder) {
+  const auto type = OuterLoopRegistry::Global().Find(closed_loop.controller_type);
+  if (!type) {
+    throw std::invalid_argument("controller.type = \"" + closed_loop.controller_type +
+                                "\" is not an outer-loop type of this program; use one of: " +
+                                OuterLoopRegistry::Global().Names());
+  }
+  control::OuterLoop& loop = type->add(OuterLoopSetup{scenario, closed_loop}, closed_loop.controller_params, builder);
+  const std::string who = "outer-loop type \"" + type->name + "\"";
+  if (loop.name() != "controller") {
+    throw std::logic_error(who + " named its block \"" + loop.name() + "\"; it must be \"controller\"");
+  }
+  if (loop.num_quads() != scenario.description.num_quads() || loop.period_s() != closed_loop.controller.period_s) {
+    throw std::logic_error(who + " built a loop for " + std::to_string(loop.num_quads()) + " quadrotors at " +
+                           FormatNumber(loop.period_s()) + " s; the run has " +
+                           std::to_string(scenario.description.num_quads()) + " at controller.period_s = " +
+                           FormatNumber(closed_loop.controller.period_s) + " s");
+  }
+  return loop;
+}
+
 Blocks AddBlocks(const ScenarioConfig& scenario, const ClosedLoopConfig& closed_loop,
                  DiagramBuilder* builder) {
   const LabConfig& lab = closed_loop.lab;
   const int n = scenario.description.num_quads();
   Blocks b;
-  control::Path path(closed_loop.segments, closed_loop.path_options);
   b.estimator =
       &builder->AddSystem<estimation::UdeEstimator>("estimator", closed_loop.model, closed_loop.estimator);
-  b.controller = &builder->AddSystem<control::PathFollowingController>(
-      "controller", closed_loop.model, path, closed_loop.controller);
+  b.controller = &AddOuterLoop(scenario, closed_loop, builder);
   b.inner_period_s = closed_loop.attitude.period_s;
   if (lab.px4) {
     b.tracker = &builder->AddSystem<control::Px4AttitudeController>("px4_attitude", closed_loop.model,
@@ -105,12 +130,9 @@ void Connect(const SlungLoadParts& parts, const Blocks& b, DiagramBuilder* build
   }
   builder->Connect(tracker.GetOutputPort("thrust"), estimator.GetInputPort("thrust"));
   for (const char* port : {"delta_T_hat", "delta_R_hat", "delta_perp_hat"}) {
-    builder->Connect(estimator.GetOutputPort(port), controller.GetInputPort(port));
+    if (controller.HasInputPort(port)) builder->Connect(estimator.GetOutputPort(port), controller.GetInputPort(port));
   }
-  for (const char* port : {"virtual_force", "quad_yaw_command"}) {
-    builder->Connect(controller.GetOutputPort(port), tracker.GetInputPort(port));
-  }
-  builder->Connect(controller.GetOutputPort("sample_time"), tracker.GetInputPort("reference_sample_time"));
+  control::ConnectCommand(controller, tracker, builder);
   // The inner loop drives the plant, through the actuator models when on.
   const System& drive = b.actuators ? *b.actuators : tracker;
   if (b.actuators) {
@@ -148,9 +170,7 @@ void AddMetrics(const ScenarioConfig& scenario, const ClosedLoopConfig& closed_l
 void AddLogs(const ClosedLoopConfig& closed_loop, const Blocks& b, Hdf5LoggerBuilder* logs) {
   const LabConfig& lab = closed_loop.lab;
   const double tc = closed_loop.controller.period_s;
-  for (const char* port : {"segment_index", "position_error", "velocity_error", "attitude_error",
-                           "virtual_force", "payload_yaw_command", "equilibrium_lift",
-                           "cable_tip_command", "filter_state"}) {
+  for (const std::string& port : b.controller->logged_outputs()) {
     logs->Log(b.controller->GetOutputPort(port), tc, "controller", port);
   }
   // The inner loop's commands sampled at the outer period, next to e_p.

@@ -33,10 +33,10 @@ namespace slung::experiments {
 /// Logged (HDF5 group = system unless noted):
 /// - /plant/* and /disturbance/* at the scenario's log period;
 /// - /controller/* at the controller period, each port under its own name:
-///   segment_index, position_error (e_p), velocity_error, attitude_error,
-///   virtual_force, payload_yaw_command, equilibrium_lift, cable_tip_command,
-///   filter_state, and the tracker's thrust (f_j) and torque sampled on the
-///   controller's time axis;
+///   the outer loop's logged_outputs() (control::OuterLoop: virtual_force and
+///   the path report, then the type's own, for the paper's controller
+///   equilibrium_lift, cable_tip_command and filter_state), and the tracker's
+///   thrust (f_j) and torque sampled on the controller's time axis;
 /// - /attitude_tracker/* at the inner-loop period;
 /// - /estimator/* at the estimator period: delta_T_hat, delta_R_hat,
 ///   delta_perp_hat and their truths delta_T_true, delta_R_true, delta_perp_true.
@@ -60,7 +60,8 @@ namespace slung::experiments {
 struct ClosedLoopDiagram {
   std::unique_ptr<Diagram> diagram;
   plant::SlungLoadPlantBase* plant = nullptr;
-  control::PathFollowingController* controller = nullptr;
+  /// The outer loop of `controller.type` (PathFollowingController by default).
+  control::OuterLoop* controller = nullptr;
   /// The inner loop: control::AttitudeTracker or control::Px4AttitudeController.
   LeafSystem* tracker = nullptr;
   estimation::UdeEstimator* estimator = nullptr;

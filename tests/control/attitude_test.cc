@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "outer_loop_test_util.h"
+
 #include "attitude_reference.h"
 #include "attitude_tracker.h"
 #include "slung_load_description.h"
@@ -116,7 +118,7 @@ TEST(AttitudeTracker, ConvergesFrom150Degrees) {
   const Eigen::Matrix3d R_d = CalcAttitudeReference(f_cmd, psi, kMaxTilt).R_Ij_d;
   tracker.GetInputPort("virtual_force").FixValue(context.get(), f_v);
   tracker.GetInputPort("quad_yaw_command").FixValue(context.get(), yaw);
-  tracker.GetInputPort("reference_sample_time").FixValue(context.get(), Eigen::VectorXd::Zero(1));
+  FixReferenceSample(tracker, context.get(), 0.0);
   const Eigen::Vector3d axes[3] = {{1, 0, 0}, {0.3, -1, 0.2}, {0.2, 0.5, 1}};
   std::vector<RigidBody> bodies;
   for (const auto& a : axes) {
@@ -168,18 +170,17 @@ TEST(AttitudeTracker, DesiredRateDifferencedAtOuterRate) {
   const Eigen::Vector3d w_exact = R_d0.transpose() * Eigen::Vector3d(0, 0, rate);
   for (int k = 0; k < 50; ++k) {
     const double t = k * inner;
-    // Outer loop publishes at 0.01 s multiples, seen one inner tick later; −1 before that.
+    // Outer loop publishes at 0.01 s multiples, seen one inner tick later; none before that.
     const int sample = (k - 1) / 5;
-    const double sample_time = k == 0 ? -1.0 : sample * outer;
-    const double psi = k == 0 ? 1.0 : rate * sample_time;
+    const std::optional<double> sample_time = k == 0 ? std::nullopt : std::optional<double>(sample * outer);
+    const double psi = k == 0 ? 1.0 : rate * *sample_time;
     Eigen::VectorXd f_v(9), yaw(3);
     for (int j = 0; j < 3; ++j) f_v.segment<3>(3 * j) = RotationZYX(psi, 0, 0) * f0;
     yaw.setConstant(psi);
     context->SetTime(t);
     tracker.GetInputPort("virtual_force").FixValue(context.get(), f_v);
     tracker.GetInputPort("quad_yaw_command").FixValue(context.get(), yaw);
-    tracker.GetInputPort("reference_sample_time")
-        .FixValue(context.get(), Eigen::VectorXd::Constant(1, sample_time));
+    FixReferenceSample(tracker, context.get(), sample_time);
     RunUpdate(tracker, context.get());
     const Eigen::Vector3d w_d = tracker.GetOutputPort("desired_angular_velocity").Eval(*context).head<3>();
     const AttitudeTracker::Reference& ref = tracker.reference(*context);
@@ -214,8 +215,7 @@ TEST(AttitudeTracker, DesiredRateLimit) {
     for (int k = 0; k < 2; ++k) {
       tracker.GetInputPort("quad_yaw_command")
           .FixValue(context.get(), Eigen::VectorXd::Constant(3, k * M_PI / 2));
-      tracker.GetInputPort("reference_sample_time")
-          .FixValue(context.get(), Eigen::VectorXd::Constant(1, 0.01 * k));
+      FixReferenceSample(tracker, context.get(), 0.01 * k);
       RunUpdate(tracker, context.get());
     }
     const Eigen::Vector3d w_d =
@@ -237,7 +237,7 @@ TEST(AttitudeTracker, ThrustLimit) {
   for (int j = 0; j < 3; ++j) q.segment<4>(4 * j) << 1, 0, 0, 0;
   tracker.GetInputPort("virtual_force").FixValue(context.get(), f_v);
   tracker.GetInputPort("quad_yaw_command").FixValue(context.get(), Eigen::VectorXd::Zero(3));
-  tracker.GetInputPort("reference_sample_time").FixValue(context.get(), Eigen::VectorXd::Zero(1));
+  FixReferenceSample(tracker, context.get(), 0.0);
   tracker.GetInputPort("quad_quaternion").FixValue(context.get(), q);
   tracker.GetInputPort("quad_angular_velocity").FixValue(context.get(), Eigen::VectorXd::Zero(9));
   // Before the first update the thrust is the hover share (m_j + m_p/N) g.

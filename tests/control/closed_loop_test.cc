@@ -61,9 +61,7 @@ Loop BuildLoop() {
   for (const char* name : {"delta_T_hat", "delta_R_hat", "delta_perp_hat"}) {
     b.Connect(e.GetOutputPort(name), c.GetInputPort(name));
   }
-  b.Connect(c.GetOutputPort("virtual_force"), t.GetInputPort("virtual_force"));
-  b.Connect(c.GetOutputPort("quad_yaw_command"), t.GetInputPort("quad_yaw_command"));
-  b.Connect(c.GetOutputPort("sample_time"), t.GetInputPort("reference_sample_time"));
+  ConnectCommand(c, t, &b);
   b.Connect(p.GetOutputPort("quad_quaternion"), t.GetInputPort("quad_quaternion"));
   b.Connect(p.GetOutputPort("quad_angular_velocity"), t.GetInputPort("quad_angular_velocity"));
   b.Connect(t.GetOutputPort("thrust"), p.GetInputPort("thrust"));

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include "outer_loop_test_util.h"
+
 #include "attitude_reference.h"
 #include "attitude_tracker.h"
 #include "continuous_attitude_tracker.h"
@@ -11,12 +13,12 @@ namespace {
 
 struct Sample {
   Eigen::VectorXd f_v, yaw;
-  double time_s;
+  std::optional<double> time_s;
 };
 
 // Outer-loop samples: a virtual force that tilts and yaws (yaw step at k = 3).
 Sample OuterSample(int k) {
-  Sample s{Eigen::VectorXd(9), Eigen::VectorXd(3), k < 0 ? -1.0 : 0.01 * k};
+  Sample s{Eigen::VectorXd(9), Eigen::VectorXd(3), k < 0 ? std::nullopt : std::optional<double>(0.01 * k)};
   for (int j = 0; j < 3; ++j) {
     const double psi = 0.3 * k + (k >= 3 ? 1.2 : 0.0) + 0.1 * j;
     s.f_v.segment<3>(3 * j) = Eigen::Vector3d(2.0 + 0.4 * k, -1.0 + 0.2 * j, -20.0 - k);
@@ -30,7 +32,7 @@ void Fix(const Tracker& tracker, Context* c, const Sample& s, const Eigen::Vecto
          const Eigen::VectorXd& w) {
   tracker.GetInputPort("virtual_force").FixValue(c, s.f_v);
   tracker.GetInputPort("quad_yaw_command").FixValue(c, s.yaw);
-  tracker.GetInputPort("reference_sample_time").FixValue(c, Eigen::VectorXd::Constant(1, s.time_s));
+  FixReferenceSample(tracker, c, s.time_s);
   tracker.GetInputPort("quad_quaternion").FixValue(c, q);
   tracker.GetInputPort("quad_angular_velocity").FixValue(c, w);
 }

@@ -65,7 +65,7 @@ TEST(PathFollowingController, OutputsAreStateOnlyWithHoverDefaults) {
   for (int j = 0; j < 3; ++j) {
     EXPECT_LT((f.segment<3>(3 * j) - Eigen::Vector3d(0, 0, -(1.63 + 1.3 / 3) * 9.81)).norm(), 1e-12);
   }
-  EXPECT_EQ(c.GetOutputPort("sample_time").Eval(*context)(0), -1.0);
+  EXPECT_EQ(c.GetOutputPort("sampled").Eval(*context)(0), 0.0);
 }
 
 // One update stores exactly VirtualControlLaw's f_v, the path errors, and steps the filters by Euler.
@@ -92,6 +92,7 @@ TEST(PathFollowingController, UpdateMatchesLawAndStepsFilters) {
   EXPECT_LT((c.GetOutputPort("position_error").Eval(*context) - Eigen::Vector3d(0, 0.5, 0.2)).norm(),
             1e-13);
   EXPECT_DOUBLE_EQ(c.GetOutputPort("sample_time").Eval(*context)(0), 0.37);
+  EXPECT_EQ(c.GetOutputPort("sampled").Eval(*context)(0), 1.0);
   const PathFollowingController::State& state = c.state(*context);
   EXPECT_LT((state.F1_hat_mps - 0.01 * r.F1_dot).norm(), 1e-15);
   EXPECT_LT((state.F2_hat_per_s - 0.01 * r.F2_dot).norm(), 1e-15);
