@@ -15,5 +15,5 @@ set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g")
 
 find_package(Slung 0.2 REQUIRED)
 
-add_executable(custom_slung main.cc pd_lift_controller.cc pd_lift_experiment.cc)
+add_executable(custom_slung main.cc pd_lift_controller.cc)
 target_link_libraries(custom_slung PRIVATE Slung::experiments)

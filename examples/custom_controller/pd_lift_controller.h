@@ -1,36 +1,45 @@
 #pragma once
 
-#include <string>
-#include <vector>
-
-#include <Eigen/Core>
-
-#include "slung/control/control_configuration.h"
 #include "slung/control/equilibrium_lift.h"
+#include "slung/control/outer_loop.h"
 #include "slung/control/path.h"
-#include "slung/math/slung_load_measurement.h"
-#include "slung/plant/slung_load_description.h"
 #include "slung/plant/slung_load_measurement_inputs.h"
-#include "slung/systems/leaf_system.h"
+#include "slung/systems/name_value.h"
 
 namespace custom {
 
-/// Gains of PdLiftController; all per unit mass or inertia, so they do not
-/// depend on the payload.
+namespace ctl = slung::control;
+namespace plt = slung::plant;
+
+/// Gains of PdLiftController, the keys of `[controller.pd-lift]`; all per unit
+/// mass or inertia, so they do not depend on the payload.
 struct PdLiftGains {
-  double k_p_per_s2 = 1.0;              ///< payload position stiffness, 1/s².
-  double k_d_per_s = 1.6;               ///< payload velocity damping, 1/s.
-  double max_acceleration_mps2 = 3.0;   ///< limit on ‖a_d‖, m/s².
-  double k_R_per_s2 = 4.0;              ///< payload attitude stiffness, 1/s².
-  double k_W_per_s = 4.0;               ///< payload rate damping, 1/s.
-  double k_tip_per_s2 = 4.0;            ///< cable tip stiffness, 1/s².
-  double k_tip_rate_per_s = 4.0;        ///< cable tip damping, 1/s.
+  double k_p_per_s2 = 1.0;             ///< payload position stiffness, 1/s².
+  double k_d_per_s = 1.6;              ///< payload velocity damping, 1/s.
+  double max_acceleration_mps2 = 3.0;  ///< limit on ‖a_d‖, m/s².
+  double k_R_per_s2 = 4.0;             ///< payload attitude stiffness, 1/s².
+  double k_W_per_s = 4.0;              ///< payload rate damping, 1/s.
+  double k_tip_per_s2 = 4.0;           ///< cable tip stiffness, 1/s².
+  double k_tip_rate_per_s = 4.0;       ///< cable tip damping, 1/s.
+
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    using slung::schema::Field;
+    using slung::schema::Positive;
+    a->Visit(Field("k_p_per_s2", &k_p_per_s2, "1/s^2", Positive()));
+    a->Visit(Field("k_d_per_s", &k_d_per_s, "1/s", Positive()));
+    a->Visit(Field("max_acceleration_mps2", &max_acceleration_mps2, "m/s^2", Positive()));
+    a->Visit(Field("k_R_per_s2", &k_R_per_s2, "1/s^2", Positive()));
+    a->Visit(Field("k_W_per_s", &k_W_per_s, "1/s", Positive()));
+    a->Visit(Field("k_tip_per_s2", &k_tip_per_s2, "1/s^2", Positive()));
+    a->Visit(Field("k_tip_rate_per_s", &k_tip_rate_per_s, "1/s", Positive()));
+  }
 };
 
 /// What CalcPdLift produces at one sample.
 struct PdLiftCommand {
-  std::vector<Eigen::Vector3d> f_v_I_N;      ///< f_v,j, quad force command, N, F_I.
-  slung::control::EquilibriumLift lift;      ///< f̂_d,j and r̂_j,d of Eq. (18).
+  std::vector<Eigen::Vector3d> f_v_I_N;  ///< f_v,j, quad force command, N, F_I.
+  ctl::EquilibriumLift lift;             ///< f̂_d,j and r̂_j,d of Eq. (18).
   Eigen::Vector3d a_d_I_mps2 = Eigen::Vector3d::Zero();  ///< desired payload acceleration, F_I.
   Eigen::Vector3d e_r = Eigen::Vector3d::Zero();         ///< payload attitude error, F_P.
 };
@@ -45,55 +54,35 @@ struct PdLiftCommand {
 /// is steered so that its cable points along f̂_d,j. e_p, e_v, v̇_d come from
 /// the path, e_r = ½ vee(R_dᵀR − RᵀR_d) with R_d = Rz(ψ_d). No disturbance
 /// estimate: a constant disturbance F leaves a position offset F/(m_p k_p).
-PdLiftCommand CalcPdLift(const slung::control::ControlConfiguration& configuration,
-                         const slung::plant::SlungLoadDescription& model, const PdLiftGains& gains,
-                         const slung::math::SlungLoadMeasurement& measurement,
-                         const slung::control::PathReference& reference,
-                         const Eigen::Matrix3d& R_IP_d);
+PdLiftCommand CalcPdLift(const ctl::ControlConfiguration& configuration, const plt::SlungLoadDescription& model,
+                         const PdLiftGains& gains, const slung::math::SlungLoadMeasurement& measurement,
+                         const ctl::PathReference& reference, const Eigen::Matrix3d& R_IP_d);
 
-/// The discrete block around CalcPdLift, period `period_s`: at each update t_k
-/// it samples the plant outputs, advances the path segment (Path::Advance),
-/// evaluates the law on it and stores every output in a discrete state group
-/// of its own, exposed as a state output port (no direct feedthrough: outputs
-/// on (t_k, t_k+1] are those computed at t_k). Before the first update
-/// `virtual_force` is the hover trim −(m_j + a_j m_p) g_I and `sample_time` is
-/// −1, as for PathFollowingController, so that it drives
-/// slung::control::AttitudeTracker the same way.
-///
-/// Input ports (plant outputs, slung::plant::SlungLoadMeasurementInputs):
-/// `payload_position` (3, m, F_I), `payload_velocity` (3, m/s, F_I),
-/// `payload_rotation` (9, row-major R_IP), `payload_angular_velocity` (3, rad/s, F_P),
-/// `cable_tip` (N×2, m, F_I x,y), `cable_tip_velocity` (N×2, m/s, F_I x,y).
-/// Output ports (state-only): `virtual_force` (N×3, N, F_I), `quad_yaw_command`
-/// (N, rad, 0), `sample_time` (1, s), and for logging `segment_index` (1),
-/// `position_error` e_p (3, m, F_I), `velocity_error` e_v (3, m/s, F_I),
-/// `attitude_error` e_r (3, 1, F_P), `desired_acceleration` a_d (3, m/s², F_I),
-/// `equilibrium_lift` f̂_d,j (N×3, N, F_I), `cable_tip_command` r̂_j,d (N×2, m).
-/// Discrete state: the active path segment, then one group per output port.
-class PdLiftController : public slung::LeafSystem {
+/// The discrete block around CalcPdLift, an slung::control::OuterLoop at
+/// `period_s`: at each update it samples the plant outputs (inputs declared
+/// with slung::plant::SlungLoadMeasurementInputs), advances the path segment
+/// (Path::Advance), evaluates the law on it and writes the OuterLoop command
+/// (ψ_j = 0) and path report. Logged besides: `desired_acceleration` a_d (3,
+/// m/s², F_I) and `equilibrium_lift` f̂_d,j (N×3, N, F_I). State: the active
+/// path segment (abstract).
+class PdLiftController : public ctl::OuterLoop {
  public:
-  PdLiftController(std::string name, slung::plant::SlungLoadDescription model,
-                   slung::control::Path path, PdLiftGains gains, double period_s);
+  PdLiftController(plt::SlungLoadDescription model, ctl::Path path, PdLiftGains gains, double period_s);
 
  private:
-  // The discrete state group behind each output port.
-  struct Outputs {
-    slung::DiscreteStateIndex virtual_force, quad_yaw_command, sample_time, segment_index,
-        position_error, velocity_error, attitude_error, desired_acceleration, equilibrium_lift,
-        cable_tip_command;
-  };
-
-  void DeclareOutputs();
   void Update(const slung::Context& context, slung::DiscreteValues* next) const;
 
-  int n_;
-  slung::plant::SlungLoadDescription model_;
-  slung::control::ControlConfiguration configuration_;
-  slung::control::Path path_;
+  plt::SlungLoadDescription model_;
+  ctl::ControlConfiguration configuration_;
+  ctl::Path path_;
   PdLiftGains gains_;
-  slung::plant::SlungLoadMeasurementInputs measurement_;  // the input ports
-  slung::AbstractStateIndex<int> segment_;                // active path segment (abstract state)
-  Outputs out_;
+  plt::SlungLoadMeasurementInputs measurement_;
+  slung::AbstractStateIndex<int> segment_;
+  slung::DiscreteStateIndex desired_acceleration_, equilibrium_lift_;
 };
+
+/// Registers PdLiftController as `controller.type = "pd-lift"`, with its
+/// gains in `[controller.pd-lift]`. Call it before slung::experiments::SlungMain.
+void RegisterPdLift();
 
 }  // namespace custom

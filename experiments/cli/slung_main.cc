@@ -20,6 +20,7 @@
 #include "hdf5_error.h"
 #include "hdf5_file.h"
 #include "inspect_command.h"
+#include "outer_loop_registry.h"
 #include "plant_comparison.h"
 #include "run_command.h"
 #include "run_context.h"
@@ -217,7 +218,10 @@ int SlungMainUnguarded(int argc, char** argv, std::vector<std::unique_ptr<Experi
   app.set_version_flag("--version", "slung " SLUNG_VERSION_STRING);
   app.footer(exit_code::Footer());
 
-  app.add_subcommand("list", "List the experiments");
+  CLI::App* list = app.add_subcommand("list", "List the experiments (--controllers: the outer-loop types)");
+  bool list_controllers = false;
+  list->add_flag("--controllers", list_controllers,
+                 "List the outer-loop types that controller.type selects in the closed-loop experiments");
 
   ConfigOptions config_options;
   CLI::App* config_command =
@@ -248,6 +252,12 @@ int SlungMainUnguarded(int argc, char** argv, std::vector<std::unique_ptr<Experi
     return code == 0 ? exit_code::kOk : exit_code::kUsage;
   }
 
+  if (app.got_subcommand("list") && list_controllers) {
+    for (const auto& type : OuterLoopRegistry::Global().List()) {
+      std::cout << type->name << "  " << type->description << "\n";
+    }
+    return exit_code::kOk;
+  }
   if (app.got_subcommand("list")) {
     for (const Experiment* e : ExperimentRegistry::Global().List()) {
       std::cout << e->name() << "  " << e->description() << "\n";

@@ -37,3 +37,5 @@ add_custom_command(
   COMMENT "Bundling the slung view page (esbuild)"
   VERBATIM)
 add_custom_target(slung_viewer_bundle ALL DEPENDS ${SLUNG_VIEWER_BUNDLE})
+# Installed next to bin/slung's ../share/slung, where `slung view` looks.
+install(FILES ${SLUNG_VIEWER_BUNDLE} DESTINATION share/slung OPTIONAL)

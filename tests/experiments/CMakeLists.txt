@@ -24,6 +24,11 @@ add_executable(slung_main_extension_test slung_main_extension_test.cc)
 target_link_libraries(slung_main_extension_test PRIVATE slung_experiments GTest::gtest_main)
 gtest_discover_tests(slung_main_extension_test)
 
+# controller.type and OuterLoopRegistry, in process.
+add_executable(outer_loop_registry_test outer_loop_registry_test.cc)
+target_link_libraries(outer_loop_registry_test PRIVATE slung_experiments GTest::gtest_main)
+gtest_discover_tests(outer_loop_registry_test)
+
 # Runs the `slung` executable (exit codes, signals, files on disk).
 add_executable(slung_cli_test slung_cli_test.cc)
 target_include_directories(slung_cli_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/framework

@@ -1,5 +1,7 @@
-"""Checks a `custom_slung run pd-lift` file: status ok, the datasets a
-consumer relies on, finite values, and a payload that closes on the path."""
+"""Checks a `custom_slung run sec5 --set controller.type=pd-lift` file: status
+ok, the outer loop's type in /config, the datasets a consumer relies on (the
+loop's own and the closed loop's monitors and /summary), finite values, and a
+payload that closes on the path."""
 import sys
 
 import h5py
@@ -10,12 +12,15 @@ f = h5py.File(path, "r")
 fail = []
 if f.attrs["status"] != "ok":
     fail.append(f"status is {f.attrs['status']!r}, expected 'ok'")
-if f.attrs["experiment"] != "pd-lift":
+if f.attrs["experiment"] != "sec5":
     fail.append(f"experiment is {f.attrs['experiment']!r}")
+if 'type = "pd-lift"' not in f["config"][()].decode():
+    fail.append("/config does not say controller.type = \"pd-lift\"")
 for name in ["config", "plant/t", "plant/payload_position", "plant/cable_tension",
              "controller/t", "controller/position_error", "controller/virtual_force",
              "controller/equilibrium_lift", "controller/desired_acceleration", "controller/thrust",
-             "attitude_tracker/thrust", "attitude_tracker/torque"]:
+             "attitude_tracker/thrust", "attitude_tracker/torque", "estimator/delta_T_hat",
+             "summary/max_tension_N"]:
     if name not in f:
         fail.append(f"/{name} is missing")
 if fail:
