@@ -200,6 +200,20 @@ CLI::App* AddCompareCommand(CLI::App& app, CompareOptions* o) {
   return compare;
 }
 
+// `slung list`: the experiments, or the outer-loop types, with one line each.
+int RunList(bool controllers) {
+  if (controllers) {
+    for (const auto& type : OuterLoopRegistry::Global().List()) {
+      std::cout << type->name << "  " << type->description << "\n";
+    }
+  } else {
+    for (const Experiment* e : ExperimentRegistry::Global().List()) {
+      std::cout << e->name() << "  " << e->description() << "\n";
+    }
+  }
+  return exit_code::kOk;
+}
+
 }  // namespace
 
 // SlungMain without its last-resort handler.
@@ -218,10 +232,9 @@ int SlungMainUnguarded(int argc, char** argv, std::vector<std::unique_ptr<Experi
   app.set_version_flag("--version", "slung " SLUNG_VERSION_STRING);
   app.footer(exit_code::Footer());
 
-  CLI::App* list = app.add_subcommand("list", "List the experiments (--controllers: the outer-loop types)");
   bool list_controllers = false;
-  list->add_flag("--controllers", list_controllers,
-                 "List the outer-loop types that controller.type selects in the closed-loop experiments");
+  app.add_subcommand("list", "List the experiments (--controllers: the outer-loop types)")
+      ->add_flag("--controllers", list_controllers, "List the outer-loop types that controller.type selects");
 
   ConfigOptions config_options;
   CLI::App* config_command =
@@ -252,18 +265,7 @@ int SlungMainUnguarded(int argc, char** argv, std::vector<std::unique_ptr<Experi
     return code == 0 ? exit_code::kOk : exit_code::kUsage;
   }
 
-  if (app.got_subcommand("list") && list_controllers) {
-    for (const auto& type : OuterLoopRegistry::Global().List()) {
-      std::cout << type->name << "  " << type->description << "\n";
-    }
-    return exit_code::kOk;
-  }
-  if (app.got_subcommand("list")) {
-    for (const Experiment* e : ExperimentRegistry::Global().List()) {
-      std::cout << e->name() << "  " << e->description() << "\n";
-    }
-    return exit_code::kOk;
-  }
+  if (app.got_subcommand("list")) return RunList(list_controllers);
   if (app.got_subcommand(config_command)) {
     const Experiment* experiment = nullptr;
     toml::table config;

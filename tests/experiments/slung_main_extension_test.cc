@@ -50,6 +50,14 @@ TEST(SlungMainExtensionTest, ExtraExperimentGetsTheSubcommands) {
   EXPECT_NE(testing::internal::GetCapturedStdout().find("my-controller  test experiment\n"), std::string::npos);
 }
 
+TEST(SlungMainExtensionTest, ListControllersShowsEveryRegisteredOuterLoopType) {
+  testing::internal::CaptureStdout();
+  EXPECT_EQ(Main({"my_app", "list", "--controllers"}, {}), exit_code::kOk);
+  const std::string out = testing::internal::GetCapturedStdout();
+  EXPECT_EQ(out.rfind("path-following  the paper's virtual control force", 0), 0u) << out;
+  EXPECT_EQ(out.find("sec5"), std::string::npos) << out;  // experiments are not outer loops
+}
+
 TEST(SlungMainExtensionTest, ExtraExperimentWithATakenNameIsRefused) {
   std::vector<std::unique_ptr<Experiment>> extra;
   extra.push_back(std::make_unique<NamedExperiment>("sec5"));
