@@ -24,7 +24,7 @@ struct ClosedLoopConfig {
   std::vector<control::PathSegment> segments;
   control::PathOptions path_options;
   /// The outer loop: a type of OuterLoopRegistry (`controller.type`) and its
-  /// parameters, read from `[controller.<type>]` by the type's reader.
+  /// parameters, read from `[controller.TYPE]` by the type's reader.
   std::string controller_type = "path-following";
   std::any controller_params;
   /// `[controller]`: the paper's gains, and the period, offset and weights
@@ -41,7 +41,7 @@ struct ClosedLoopConfig {
 };
 
 /// `[controller]`: the outer loop's type, period, Table 2 gains, weights and
-/// yaw rule; a registered type's own keys sit in `[controller.<type>]`.
+/// yaw rule; a registered type's own keys sit in `[controller.TYPE]`.
 struct ControllerTable {
   std::string type = "path-following";            ///< an OuterLoopRegistry name.
   control::PathFollowingControllerConfig config;  ///< its `weights` come from the key below.
@@ -147,7 +147,7 @@ struct ClosedLoopTables {
 };
 
 /// The tables of `tables`, `[stability]`, the lab tables of DefaultLabTables
-/// (all off), and `[controller.<type>]` for every registered outer-loop type
+/// (all off), and `[controller.TYPE]` for every registered outer-loop type
 /// that has keys.
 toml::table DefaultClosedLoopTable(ClosedLoopTables tables = ClosedLoopTables{});
 

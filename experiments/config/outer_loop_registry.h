@@ -26,16 +26,16 @@ struct OuterLoopSetup {
 };
 
 /// An outer loop that a closed-loop experiment can fly: `controller.type =
-/// "<name>"` selects it, and its own keys live in `[controller.<name>]`.
+/// "NAME"` selects it, and its own keys live in `[controller.NAME]`.
 /// Everything else in the loop stays: the UDE, the inner loop, the lab
 /// models, the monitors, the logs and /summary (control::OuterLoop is the
 /// contract it meets).
 struct OuterLoopType {
   std::string name;
   std::string description;
-  /// `[controller.<name>]` with its defaults; empty when the type has no keys.
+  /// `[controller.NAME]` with its defaults; empty when the type has no keys.
   toml::table defaults;
-  /// Reads `[controller.<name>]` (defaults merged) into the type's parameters,
+  /// Reads `[controller.NAME]` (defaults merged) into the type's parameters,
   /// reporting every bad value through `in`.
   std::function<std::any(const ConfigReader& in)> read;
   /// Adds the outer loop, named "controller", to `builder`. Throws
