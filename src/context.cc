@@ -8,16 +8,20 @@
 namespace slung {
 
 Context::Context(const System* system)
-    : system_(system), version_(std::make_shared<std::uint64_t>(0)) {}
+    : system_(system), versions_(std::make_shared<Versions>()) {}
 
 void Context::SetTime(double time_s) {
+  SetTimeOfTree(time_s);
+  NoteContinuousChanged();
+}
+
+void Context::SetTimeOfTree(double time_s) {
   time_s_ = time_s;
-  for (auto& child : children_) child->SetTime(time_s);
-  NoteChanged();
+  for (auto& child : children_) child->SetTimeOfTree(time_s);
 }
 
 Eigen::VectorXd& Context::get_mutable_continuous_state() {
-  NoteChanged();
+  NoteContinuousChanged();
   return x_;
 }
 
@@ -117,18 +121,21 @@ std::unique_ptr<AbstractCacheValue>& Context::cache_value_slot(int index) const 
   return cache_values_[index];
 }
 
-void Context::NoteChanged() { ++*version_; }
+void Context::NoteChanged() {
+  ++versions_->any;
+  ++versions_->discrete;
+}
 
 void Context::AddSubcontext(std::unique_ptr<Context> child) {
   child->parent_ = this;
   child->index_in_parent_ = static_cast<int>(children_.size());
-  child->ShareVersion(version_);
+  child->ShareVersions(versions_);
   children_.push_back(std::move(child));
 }
 
-void Context::ShareVersion(std::shared_ptr<std::uint64_t> version) {
-  version_ = std::move(version);
-  for (auto& child : children_) child->ShareVersion(version_);
+void Context::ShareVersions(std::shared_ptr<Versions> versions) {
+  versions_ = std::move(versions);
+  for (auto& child : children_) child->ShareVersions(versions_);
 }
 
 void Context::InitLeaf(int num_continuous, const std::vector<Eigen::VectorXd>& discrete,

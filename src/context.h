@@ -23,7 +23,10 @@ class System;
 /// subsystem; a leaf Context owns its own state.
 ///
 /// Every mutable accessor marks the whole context tree as changed, which
-/// invalidates every cached output (a coarse but always-correct policy).
+/// invalidates every cached output (a coarse but always-correct policy). A
+/// second counter, discrete_version(), ignores changes of time and continuous
+/// state: values that read only discrete state (state output ports) stay
+/// cached across the integrator's right-hand-side evaluations.
 class Context {
  public:
   explicit Context(const System* system);
@@ -86,7 +89,10 @@ class Context {
   /// Marks every cached value in the tree stale.
   void NoteChanged();
   /// Monotone counter that changes whenever anything in the tree changes.
-  std::uint64_t version() const { return *version_; }
+  std::uint64_t version() const { return versions_->any; }
+  /// Monotone counter that changes whenever anything in the tree but the time
+  /// and the continuous state changes.
+  std::uint64_t discrete_version() const { return versions_->discrete; }
 
   // --- used by System implementations while building contexts ---
   void AddSubcontext(std::unique_ptr<Context> child);
@@ -103,7 +109,14 @@ class Context {
   OutputCache& output_cache(int output_index) const { return cache_.at(output_index); }
 
  private:
-  void ShareVersion(std::shared_ptr<std::uint64_t> version);
+  struct Versions {
+    std::uint64_t any = 0;
+    std::uint64_t discrete = 0;
+  };
+  void ShareVersions(std::shared_ptr<Versions> versions);
+  void SetTimeOfTree(double time_s);
+  /// A change of time or continuous state only.
+  void NoteContinuousChanged() { ++versions_->any; }
   const AbstractValue& abstract_value(int index) const;
   void CheckGroups(const std::vector<Eigen::VectorXd>& xd) const;
 
@@ -117,7 +130,7 @@ class Context {
   std::vector<std::unique_ptr<Context>> children_;
   const Context* parent_ = nullptr;
   int index_in_parent_ = -1;
-  std::shared_ptr<std::uint64_t> version_;
+  std::shared_ptr<Versions> versions_;
   mutable std::vector<OutputCache> cache_;
   mutable std::vector<std::unique_ptr<AbstractCacheValue>> cache_values_;
 };

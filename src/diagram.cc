@@ -49,17 +49,32 @@ void Diagram::GetLeaves(Context* context,
   }
 }
 
+void Diagram::IndexInputSources() {
+  input_sources_.assign(systems_.size(), {});
+  for (size_t i = 0; i < systems_.size(); ++i) {
+    input_sources_[i].resize(systems_[i]->num_input_ports());
+  }
+  for (const auto& [in, out] : connections_) {
+    input_sources_[in.first][in.second] = InputSource{out.first, out.second, -1};
+  }
+  for (const auto& [in, index] : input_exports_) {
+    input_sources_[in.first][in.second] = InputSource{-1, -1, index};
+  }
+}
+
 const Eigen::VectorXd& Diagram::EvalSubsystemInput(const Context& context, int child,
                                                    int input_index) const {
-  const PortLocator in{child, input_index};
-  if (auto it = connections_.find(in); it != connections_.end()) {
-    const auto [src, port] = it->second;
-    return systems_[src]->EvalOutput(context.get_subcontext(src), port);
+  const InputSource* source = nullptr;
+  if (child >= 0 && child < static_cast<int>(input_sources_.size()) && input_index >= 0 &&
+      input_index < static_cast<int>(input_sources_[child].size())) {
+    source = &input_sources_[child][input_index];
   }
-  if (auto it = input_exports_.find(in); it != input_exports_.end()) {
-    return EvalInput(context, it->second);
+  if (source != nullptr && source->system >= 0) {
+    return systems_[source->system]->EvalOutput(context.get_subcontext(source->system),
+                                                source->port);
   }
-  throw std::logic_error(systems_[child]->get_input_port(input_index).Describe() +
+  if (source != nullptr && source->export_index >= 0) return EvalInput(context, source->export_index);
+  throw std::logic_error(systems_.at(child)->get_input_port(input_index).Describe() +
                          " is not connected in diagram '" + name() + "'");
 }
 

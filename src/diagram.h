@@ -41,11 +41,23 @@ class Diagram : public System {
  private:
   friend class DiagramBuilder;
   explicit Diagram(std::string name) : System(std::move(name)) {}
+  /// Fills input_sources_ from connections_ and input_exports_ (once built).
+  void IndexInputSources();
+
+  /// Where one subsystem input reads from: a subsystem output, or a diagram
+  /// input (system < 0, export_index >= 0); neither when unconnected.
+  struct InputSource {
+    int system = -1;
+    int port = -1;
+    int export_index = -1;
+  };
 
   std::vector<std::unique_ptr<System>> systems_;
   std::map<PortLocator, PortLocator> connections_;       ///< input → output.
   std::map<PortLocator, int> input_exports_;             ///< subsystem input → diagram input.
   std::vector<PortLocator> output_exports_;              ///< diagram output → subsystem output.
+  /// [subsystem][input port]: the maps above as a table, for the per-evaluation lookup.
+  std::vector<std::vector<InputSource>> input_sources_;
 };
 
 }  // namespace slung

@@ -62,6 +62,7 @@ std::unique_ptr<Diagram> DiagramBuilder::Build(const std::string& name) {
     diagram->output_exports_.push_back(out);
   }
   diagram->systems_ = std::move(systems_);
+  diagram->IndexInputSources();
   systems_.clear();
   connections_.clear();
   input_exports_.clear();

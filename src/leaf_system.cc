@@ -74,12 +74,13 @@ const OutputPort& LeafSystem::DeclareStateOutputPort(std::string name, SignalInf
                                 " has size " + std::to_string(default_xd_[group].size()) +
                                 "; give the port the group's shape");
   }
-  return DeclareOutputPort(
-      std::move(name), std::move(info),
-      [group](const Context& context, Eigen::VectorXd* y) {
-        *y = context.get_discrete_state(group);
-      },
-      Feedthrough::kStateOnly);
+  calcs_.push_back([group](const Context& context, Eigen::VectorXd* y) {
+    *y = context.get_discrete_state(group);
+  });
+  OutputPort& port = AddOutputPort(std::move(name), std::move(info), /*direct_feedthrough=*/false);
+  // Held between discrete updates: not recomputed at every integrator stage.
+  port.set_reads_discrete_state_only();
+  return port;
 }
 
 DiscreteStateIndex LeafSystem::DeclareStateOutputPort(std::string name, SignalInfo info,

@@ -207,6 +207,12 @@ const T& CacheEntry<T>::Eval(const Context& context) const {
     throw std::logic_error(
         "CacheEntry::Eval on an empty handle; assign it from DeclareCacheEntry first");
   }
+  // A current value was computed by this handle's (typed) entry: return it
+  // without the checks below. Scratch values never carry a context version.
+  if (&context.system() == static_cast<const System*>(system_)) {
+    const std::unique_ptr<AbstractCacheValue>& slot = context.cache_value_slot(index_);
+    if (slot && slot->version == context.version()) return static_cast<CacheValue<T>&>(*slot).value;
+  }
   AbstractCacheValue& value = system_->GetCacheValue(context, index_, typeid(T), false);
   if (value.version != context.version()) {
     system_->CalcCacheValue(context, index_, &value);

@@ -57,6 +57,11 @@ class OutputPort {
   /// True when the value may depend on the system's inputs at the same instant
   /// (used for algebraic-loop detection).
   bool direct_feedthrough() const { return direct_feedthrough_; }
+  /// True when the value reads only discrete state (a state output port): it
+  /// is then cached until the discrete state changes, across changes of the
+  /// time and the continuous state (Context::discrete_version).
+  bool reads_discrete_state_only() const { return reads_discrete_state_only_; }
+  void set_reads_discrete_state_only() { reads_discrete_state_only_ = true; }
   std::string Describe() const;
   /// Evaluates (with caching) the port's value in `context`.
   const Eigen::VectorXd& Eval(const Context& context) const;
@@ -67,6 +72,7 @@ class OutputPort {
   std::string name_;
   SignalInfo info_;
   bool direct_feedthrough_;
+  bool reads_discrete_state_only_ = false;
 };
 
 }  // namespace slung

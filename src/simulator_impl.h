@@ -42,6 +42,9 @@ struct Simulator::Impl {
   sundials::Method method = sundials::Method::kCvodeBdf;
   std::unique_ptr<sundials::OdeIntegrator> integrator;
   bool needs_reset = true;
+  // The state was projected after an ERK step: restart at it before the next
+  // step, unless a restart for an event comes first (one restart, not two).
+  bool needs_reinitialize = false;
   Eigen::VectorXd x;
   long own_projections = 0;  // projections the Simulator applied itself
   std::string rhs_error;  // last recoverable RHS failure (e.g. invalid state)

@@ -246,7 +246,13 @@ void Simulator::HandleRootsFound() {
 bool Simulator::IntegrateToNextStop(double t_stop, SimulatorStatus* status) {
   Impl& m = *impl_;
   const double t = context_->get_time();
-  if (m.needs_reset || !m.problem_installed) RestartIntegrator();
+  if (m.needs_reset || !m.problem_installed) {
+    RestartIntegrator();
+  } else if (m.needs_reinitialize) {
+    GatherState();
+    m.integrator->Reinitialize(t, m.x.data());
+  }
+  m.needs_reinitialize = false;
   GatherState();
   m.x_good = m.x;
   m.t_good = t;
@@ -269,10 +275,10 @@ bool Simulator::IntegrateToNextStop(double t_stop, SimulatorStatus* status) {
   if (outcome == sundials::StepOutcome::kRootFound) {
     HandleRootsFound();
   } else if (m.has_projection && m.method == sundials::Method::kArkodeErk) {
-    // ERKStep has no projection hook: project after every step and restart.
+    // ERKStep has no projection hook: project after every step and restart
+    // (before the next step; see needs_reinitialize).
     ProjectAll(nullptr);
-    GatherState();
-    m.integrator->Reinitialize(context_->get_time(), m.x.data());
+    m.needs_reinitialize = true;
   }
   return true;
 }

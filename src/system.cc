@@ -83,9 +83,12 @@ bool System::HasOutputPort(const std::string& name) const {
 
 const Eigen::VectorXd& System::EvalOutput(const Context& context, int index) const {
   CheckContext(context);
-  const OutputPort& port = get_output_port(index);
+  if (index < 0 || index >= num_output_ports()) get_output_port(index);  // throws, naming the port
+  const OutputPort& port = *outputs_[index];
   Context::OutputCache& entry = context.output_cache(index);
-  if (entry.version != context.version()) {
+  const std::uint64_t version =
+      port.reads_discrete_state_only() ? context.discrete_version() : context.version();
+  if (entry.version != version) {
     entry.value.resize(port.size());
     DoCalcOutput(context, index, &entry.value);
     if (entry.value.size() != port.size()) {
@@ -94,20 +97,20 @@ const Eigen::VectorXd& System::EvalOutput(const Context& context, int index) con
     }
     // Computing an output never changes the context, so the version read
     // before the computation is still current.
-    entry.version = context.version();
+    entry.version = version;
   }
   return entry.value;
 }
 
 const Eigen::VectorXd& System::EvalInput(const Context& context, int index) const {
   CheckContext(context);
-  const InputPort& port = get_input_port(index);
+  if (index < 0 || index >= num_input_ports()) get_input_port(index);  // throws, naming the port
   if (const Eigen::VectorXd* fixed = context.get_fixed_input(index)) return *fixed;
   if (context.parent() != nullptr) {
     return context.parent()->system().EvalSubsystemInput(*context.parent(),
                                                          context.index_in_parent(), index);
   }
-  throw std::logic_error(port.Describe() + " is neither connected nor fixed in the context");
+  throw std::logic_error(inputs_[index]->Describe() + " is neither connected nor fixed in the context");
 }
 
 const Eigen::VectorXd& System::EvalSubsystemInput(const Context&, int, int) const {

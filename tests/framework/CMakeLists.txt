@@ -33,7 +33,7 @@ target_link_libraries(abstract_state_test PRIVATE slung_systems GTest::gtest_mai
 gtest_discover_tests(abstract_state_test)
 
 add_executable(leaf_system_test leaf_system_test.cc)
-target_link_libraries(leaf_system_test PRIVATE slung_systems GTest::gtest_main GTest::gmock)
+target_link_libraries(leaf_system_test PRIVATE slung_primitives GTest::gtest_main GTest::gmock)
 gtest_discover_tests(leaf_system_test)
 
 # The optimized serial N_Vector kernels against Debian's stock ones, bitwise.

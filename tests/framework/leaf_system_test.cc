@@ -1,5 +1,6 @@
 // State output ports and typed cache entries of LeafSystem.
 
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 
@@ -7,7 +8,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "diagram_builder.h"
 #include "leaf_system.h"
+#include "primitives/gain.h"
+#include "primitives/zero_order_hold.h"
 
 namespace slung {
 namespace {
@@ -64,6 +68,66 @@ TEST(StateOutputPortTest, ReturnsTheGroup) {
   EXPECT_EQ(port.Eval(*context), Eigen::Vector2d(4.0, 5.0));
   context->get_mutable_discrete_state(system.held()) = Eigen::Vector2d(-1.0, 7.5);
   EXPECT_EQ(port.Eval(*context), Eigen::Vector2d(-1.0, 7.5));
+}
+
+// A state output is held between discrete updates: a new time or continuous
+// state (an integrator stage) leaves its cached value alone, a discrete change
+// recomputes it.
+TEST(StateOutputPortTest, CachedAcrossTimeAndContinuousStateChanges) {
+  CachingSystem system("sys");
+  auto context = system.CreateDefaultContext();
+  const OutputPort& port = system.GetOutputPort("held");
+  ASSERT_TRUE(port.reads_discrete_state_only());
+  ASSERT_EQ(port.Eval(*context), Eigen::Vector2d(4.0, 5.0));
+  const std::uint64_t computed_at = context->output_cache(port.index()).version;
+  const std::uint64_t version = context->version();
+  context->SetTime(0.25);
+  context->get_mutable_continuous_state()(1) = -3.0;
+  EXPECT_GT(context->version(), version);
+  EXPECT_EQ(port.Eval(*context), Eigen::Vector2d(4.0, 5.0));
+  EXPECT_EQ(context->output_cache(port.index()).version, computed_at);  // not recomputed
+  context->get_mutable_discrete_state(system.held()) = Eigen::Vector2d(8.0, 9.0);
+  EXPECT_EQ(port.Eval(*context), Eigen::Vector2d(8.0, 9.0));
+  EXPECT_NE(context->output_cache(port.index()).version, computed_at);
+}
+
+// discrete_version ignores exactly the time and the continuous state.
+TEST(StateOutputPortTest, DiscreteVersionCountsEveryOtherChange) {
+  CachingSystem system("sys");
+  auto context = system.CreateDefaultContext();
+  std::uint64_t discrete = context->discrete_version();
+  context->SetTime(1.0);
+  context->get_mutable_continuous_state()(0) = 2.0;
+  EXPECT_EQ(context->discrete_version(), discrete);
+  context->get_mutable_discrete_state(system.held())(0) = 1.0;
+  EXPECT_GT(context->discrete_version(), discrete);
+  discrete = context->discrete_version();
+  context->get_mutable_numeric_parameters();
+  EXPECT_GT(context->discrete_version(), discrete);
+}
+
+// Through a diagram: a subsystem input reads a subsystem output (the held
+// value of a ZeroOrderHold, read after a change of time) or a diagram input.
+TEST(StateOutputPortTest, HeldValueReachesASubsystemInputThroughADiagram) {
+  DiagramBuilder builder;
+  auto& hold = builder.AddSystem<ZeroOrderHold>("hold", VectorSignal(2), 0.1);
+  auto& gain = builder.AddSystem<Gain>("gain", 3.0, 2);
+  builder.ExportInput(hold.GetInputPort("u"), "u");
+  builder.Connect(hold.GetOutputPort("y"), gain.GetInputPort("u"));
+  builder.ExportOutput(gain.GetOutputPort("y"), "y");
+  const auto diagram = builder.Build();
+  auto context = diagram->CreateDefaultContext();
+  const OutputPort& y = diagram->GetOutputPort("y");
+  EXPECT_EQ(y.Eval(*context), Eigen::Vector2d::Zero());
+  Context& hold_context = diagram->GetMutableSubsystemContext(hold, context.get());
+  EXPECT_THAT([&] { hold.GetInputPort("u").Eval(hold_context); },
+              ThrowsMessage<std::logic_error>(HasSubstr(
+                  "input port 'u' of system 'diagram' is neither connected nor fixed")));
+  diagram->get_input_port(0).FixValue(context.get(), Eigen::Vector2d(1.0, -2.0));
+  EXPECT_EQ(hold.GetInputPort("u").Eval(hold_context), Eigen::Vector2d(1.0, -2.0));
+  hold_context.get_mutable_discrete_state(0) = Eigen::Vector2d(1.0, -2.0);
+  context->SetTime(0.05);
+  EXPECT_EQ(y.Eval(*context), Eigen::Vector2d(3.0, -6.0));
 }
 
 // A state output port reads no input, so it breaks algebraic loops.
