@@ -17,6 +17,7 @@ set(SLUNG_PYTHON_DIR ${CMAKE_BINARY_DIR}/python CACHE INTERNAL "the importable p
 pybind11_add_module(slung_python MODULE NO_EXTRAS
   core_module.cc
   rollout.cc
+  env_session.cc
   record_convert.cc
   worker_pool.cc
 )

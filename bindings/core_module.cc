@@ -140,4 +140,5 @@ PYBIND11_MODULE(_core, m) {
   m.def("run", &Run, py::arg("experiment"), py::arg("config_file"), py::arg("sets"), py::arg("t_final"),
         py::arg("seed"), py::arg("out"), py::arg("force"), py::arg("command_line"));
   BindRollout(m);
+  BindEnv(m);
 }

@@ -41,5 +41,6 @@ experiments::RunRequest MakeRequest(const std::string& command_line, StopFlag* f
 void WaitInterruptibly(const std::function<bool(int)>& wait, StopFlag* flag);
 
 void BindRollout(pybind11::module_& m);
+void BindEnv(pybind11::module_& m);
 
 }  // namespace slung::python

@@ -88,10 +88,16 @@ void PathFollowingController::Update(const Context& context, DiscreteValues* nex
     y[out_.equilibrium_lift].segment<3>(3 * j) = r.lift.f_d_I_N[j];
     y[out_.cable_tip_command].segment<2>(2 * j) = r.lift.r_d_I_m[j];
   }
-  WriteCommand(t, Command{r.f_v_I_N, Eigen::VectorXd::Constant(n, psi_j)}, next);
-  WriteReport(Report{index, ref.e_p, ref.e_v, r.e_r, psi_d}, next);
   y[out_.filter_state].head<3>() = F1;
   y[out_.filter_state].tail<3>() = F2;
+  WriteUpdate(context, Command{r.f_v_I_N, Eigen::VectorXd::Constant(n, psi_j)},
+              Report{index, ref.e_p, ref.e_v, r.e_r, psi_d}, next);
+}
+
+void PathFollowingController::WriteUpdate(const Context& context, const Command& command, const Report& report,
+                                          DiscreteValues* next) const {
+  WriteCommand(context.get_time(), command, next);
+  WriteReport(report, next);
 }
 
 PathFollowingController::GuardedReference PathFollowingController::Reference(

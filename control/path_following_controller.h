@@ -102,6 +102,13 @@ class PathFollowingController : public OuterLoop {
   /// The state stored by the last update.
   const State& state(const Context& context) const { return context.get_abstract_state(state_); }
 
+ protected:
+  /// Writes one update's command and report into `next`: as they are here; a
+  /// derived loop may change the command (the learning environment's
+  /// residual action, experiments/scenarios/action_outer_loop.h).
+  virtual void WriteUpdate(const Context& context, const Command& command, const Report& report,
+                           DiscreteValues* next) const;
+
  private:
   struct Inputs {
     plant::SlungLoadMeasurementInputs measurement;

@@ -30,6 +30,8 @@ add_library(slung_experiments
   scenarios/closed_loop_diagram.cc
   scenarios/closed_loop_experiment.cc
   scenarios/closed_loop_metrics.cc
+  scenarios/action_outer_loop.cc
+  scenarios/closed_loop_session.cc
   scenarios/demo/simbody_pendulum.cc
   scenarios/demo/pd_controller.cc
   scenarios/demo/demo_experiment.cc

@@ -59,7 +59,13 @@ Context& Simulator::get_mutable_context() {
   return *context_;
 }
 
-SimulatorStatus Simulator::AdvanceTo(double boundary_time_s) {
+SimulatorStatus Simulator::AdvanceTo(double boundary_time_s) { return Advance(boundary_time_s, true); }
+
+SimulatorStatus Simulator::AdvanceToBeforeEvents(double boundary_time_s) {
+  return Advance(boundary_time_s, false);
+}
+
+SimulatorStatus Simulator::Advance(double boundary_time_s, bool boundary_events) {
   Impl& m = *impl_;
   m.wall_start = std::chrono::steady_clock::now();
   m.wall_before = stats_.wall_time_s;
@@ -77,6 +83,7 @@ SimulatorStatus Simulator::AdvanceTo(double boundary_time_s) {
       const double t = context_->get_time();
       const double t_event = NextEventTime();
       if (t_event <= t + Slack(t)) {
+        if (!boundary_events && t + Slack(t) >= boundary_time_s) break;
         HandleEventsAt(t);
         if (!CheckAfterStep(&status)) return Finish(status);
         continue;

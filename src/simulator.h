@@ -76,6 +76,11 @@ class Simulator {
 
   /// Advances to `boundary_time_s` (events at exactly that time are processed).
   SimulatorStatus AdvanceTo(double boundary_time_s);
+  /// The same, but stops before the events at exactly `boundary_time_s`: the
+  /// next AdvanceTo processes them first. A stepping caller (slung.env) sets a
+  /// discrete block's command between the sample at t_k and its update there;
+  /// the run is the same as one AdvanceTo over the whole span.
+  SimulatorStatus AdvanceToBeforeEvents(double boundary_time_s);
 
   /// Called after every integrator step and event with the context (progress,
   /// monitors). Returning false stops the run with kFailed and the given message
@@ -94,6 +99,7 @@ class Simulator {
 
   // The steps of AdvanceTo, named after the contract above (simulator.cc,
   // simulator_steps.cc).
+  SimulatorStatus Advance(double boundary_time_s, bool boundary_events);
   /// Collects the leaves, their events and witnesses; schedules the events.
   void CollectLeaves();
   /// Leaf continuous states → the flat vector x, and back (with the time).

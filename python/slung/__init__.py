@@ -42,5 +42,6 @@ except ImportError:
 else:
     from ._memory import MemoryRun
     from ._native import ConfigError, Rollout, config, experiments, rollout, run
+    from . import env  # slung.env.SlungEnv, slung.env.VectorSlungEnv
 
     __all__ += ["run", "rollout", "config", "experiments", "ConfigError", "MemoryRun", "Rollout"]
