@@ -88,7 +88,7 @@ def test_direct_mode_with_the_paper_command_equals_slung_run():
     assert truncated and info["status"] == "ok" and len(given) == 50
     run = slung.run("sec5", set=SHORT)
     x = run["plant/payload_position"][:: int(round(0.01 / run.config["log_period_s"]))]
-    assert np.max(np.abs(obs[:, :3] - x[: len(obs)])) <= 1e-9
+    np.testing.assert_array_equal(obs[:, :3], x[: len(obs)])  # bit for bit (1e-9 m asked)
 
 
 def test_a_diverged_episode_terminates_with_its_status():
