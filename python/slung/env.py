@@ -13,6 +13,8 @@ controller (mode="residual", default; its command is info["paper_command"])
 or the command itself (mode="direct"). The observation, the reward terms and
 the status are described in docs/env.md.
 """
+import os
+
 import numpy as np
 
 try:
@@ -114,10 +116,11 @@ def _weights(reward):
     return weights
 
 
-def _session(experiment, mode, yaw, reward, force):
+def _session(experiment, mode, yaw, reward):
     if mode not in ("residual", "direct"):
         raise ValueError(f"mode = {mode!r}: use 'residual' (the paper's command + the action) or 'direct'")
-    return _core.EnvSession(experiment, mode, bool(yaw), _weights(reward), bool(force),
+    # The file check is SlungEnv.reset's: an env replaces its own episode file.
+    return _core.EnvSession(experiment, mode, bool(yaw), _weights(reward), True,
                             _call("env.SlungEnv", experiment))
 
 
@@ -144,8 +147,8 @@ class SlungEnv(_gym.Env if _gym is not None else object):
     def __init__(self, experiment="sec5", set=None, mode="residual", yaw=False, reward=None, vary=None,
                  action_bound_N=None, out=None, force=False):
         self._episodes = _Episodes(experiment, set, vary)
-        self._session = _session(experiment, mode, yaw, reward, force)
-        self._out = str(out) if out else ""
+        self._session = _session(experiment, mode, yaw, reward)
+        self._out, self._force = (os.fspath(out) if out else ""), bool(force)
         self._started = False
         self.episode_config = None
         self._session.reset(self._episodes.next(None), "")  # the spaces, from the first episode's loop
@@ -158,8 +161,12 @@ class SlungEnv(_gym.Env if _gym is not None else object):
         draws of the episode configs (the run's `seed` key and the vary entries)."""
         if seed is not None and _gym is not None:
             super().reset(seed=seed)
+        if self._out and not self._force and os.path.lexists(self._out):
+            raise FileExistsError(f"'{self._out}' already exists; pass force=True to overwrite it or "
+                                  "choose another out")
         text = self._episodes.next(seed)
         obs, _, _, _, info = self._session.reset(text, self._out)
+        self._force = True  # later episodes replace this env's own file
         self.episode_config = tomllib.loads(text)  # the episode's effective configuration
         self._started = True
         return obs, info
@@ -185,7 +192,6 @@ class VectorSlungEnv:
 
     def __init__(self, num_envs, threads=None, experiment="sec5", set=None, mode="residual", yaw=False,
                  reward=None, vary=None, action_bound_N=None):
-        import os
         if isinstance(num_envs, bool) or not isinstance(num_envs, int) or num_envs < 1:
             raise ValueError(f"num_envs = {num_envs!r}: give a positive number of environments")
         threads = (os.cpu_count() or 1) if threads is None else threads
@@ -193,7 +199,7 @@ class VectorSlungEnv:
             raise ValueError(f"threads = {threads!r}: give a positive number of threads")
         self.num_envs, self.threads = num_envs, threads
         self._episodes = [_Episodes(experiment, set, vary) for _ in range(num_envs)]
-        self._sessions = [_session(experiment, mode, yaw, reward, False) for _ in range(num_envs)]
+        self._sessions = [_session(experiment, mode, yaw, reward) for _ in range(num_envs)]
         self._sessions[0].reset(self._episodes[0].next(None), "")
         self._episodes[0].index = 0
         self.single_action_space, self.single_observation_space = _spaces(self._sessions[0], mode, action_bound_N)

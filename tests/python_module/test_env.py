@@ -127,3 +127,23 @@ def test_bad_options_are_refused_with_the_fix():
         slung.env.SlungEnv("hover-perturbed", set=KANE)
     with pytest.raises(ValueError, match="not a reward term"):
         slung.env.SlungEnv("sec5", set=KANE, reward={"speed": 1.0})
+
+
+def test_an_existing_episode_file_is_kept_without_force(tmp_path):
+    out = tmp_path / "e.h5"
+    out.write_bytes(b"x")
+    env = slung.env.SlungEnv("sec5", set={**KANE, "t_final_s": 0.02}, out=out)
+    with pytest.raises(FileExistsError, match="force"):
+        env.reset()
+    assert out.read_bytes() == b"x"
+    env = slung.env.SlungEnv("sec5", set={**KANE, "t_final_s": 0.02}, out=out, force=True)
+    for _ in range(2):  # the second episode replaces the env's own file
+        episode(env, lambda o, i: np.zeros(9))
+        with slung.load(out) as run:
+            assert run.status == "ok" and run.time("controller")[-1] == pytest.approx(0.02)
+    # An episode left before its end is closed as interrupted.
+    env.reset()
+    env.step(np.zeros(9))
+    env.close()
+    with slung.load(out) as run:
+        assert run.status == "interrupted"
