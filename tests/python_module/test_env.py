@@ -147,3 +147,16 @@ def test_an_existing_episode_file_is_kept_without_force(tmp_path):
     env.close()
     with slung.load(out) as run:
         assert run.status == "interrupted"
+
+
+def test_yaw_actions_set_the_quad_yaw_commands():
+    env = slung.env.SlungEnv("sec5", set={**KANE, "t_final_s": 0.05}, yaw=True, mode="direct")
+    assert env.action_space.shape == (12,)
+    np.testing.assert_allclose(env.action_space.high[9:], np.pi)
+    obs, info = env.reset()
+    assert info["paper_command"].shape == (12,)
+    np.testing.assert_array_equal(info["paper_command"][9:], 0.0)  # quad_yaw = "zero"
+    action = info["paper_command"].copy()
+    action[9:] = [0.1, 0.2, 0.3]
+    obs, reward, terminated, truncated, info = env.step(action)
+    assert info["applied_command"].tobytes() == action.tobytes() and not terminated
