@@ -86,10 +86,10 @@ class _Episodes:
     """Draws each episode's config: the configured run, or with a reset seed or
     `vary` entries the campaign sampler's run `index` of seed `seed`."""
 
-    def __init__(self, experiment, set, vary):
+    def __init__(self, experiment, set, vary, default_seed=1):
         self.experiment, self.set, self.vary = experiment, dict(set or {}), list(vary or [])
         self.assignments = _assignments(self.set)
-        self.seed, self.index = None, 0
+        self.seed, self.index, self.default_seed = None, 0, default_seed
 
     def next(self, seed):
         if seed is not None:
@@ -98,7 +98,7 @@ class _Episodes:
             self.seed, self.index = int(seed), 0
         spec = ""
         if self.seed is not None or self.vary:
-            base_seed = self.seed if self.seed is not None else 1
+            base_seed = self.seed if self.seed is not None else self.default_seed
             spec = _spec_text(self.experiment, self.set, self.vary, base_seed, self.index)
         result = _core.env_sample(self.experiment, self.assignments, spec, self.index)
         if result["code"] != 0:
@@ -198,7 +198,8 @@ class VectorSlungEnv:
         if isinstance(threads, bool) or not isinstance(threads, int) or threads < 1:
             raise ValueError(f"threads = {threads!r}: give a positive number of threads")
         self.num_envs, self.threads = num_envs, threads
-        self._episodes = [_Episodes(experiment, set, vary) for _ in range(num_envs)]
+        # Unseeded, env i draws as if seeded with 1 + i (a SlungEnv as if with 1).
+        self._episodes = [_Episodes(experiment, set, vary, 1 + i) for i in range(num_envs)]
         self._sessions = [_session(experiment, mode, yaw, reward) for _ in range(num_envs)]
         self._sessions[0].reset(self._episodes[0].next(None), "")
         self._episodes[0].index = 0

@@ -64,3 +64,13 @@ def test_bad_arguments_are_refused():
         venv.step(np.zeros((2, 9)))
     with pytest.raises(ValueError, match="seeds"):
         venv.reset(seed=[1, 2, 3])
+
+
+def test_unseeded_envs_draw_different_episodes():
+    venv = slung.env.VectorSlungEnv(2, threads=1, set={**KANE, "t_final_s": 0.05}, vary=VARY)
+    obs, info = venv.reset()
+    env = slung.env.SlungEnv("sec5", set={**KANE, "t_final_s": 0.05}, vary=VARY)
+    one, _ = env.reset(seed=2)
+    obs, *_ = venv.step(np.zeros((2, 9)))
+    mine, *_ = env.step(np.zeros(9))
+    assert obs[1].tobytes() == mine.tobytes() and obs[0].tobytes() != obs[1].tobytes()
