@@ -160,3 +160,16 @@ def test_yaw_actions_set_the_quad_yaw_commands():
     action[9:] = [0.1, 0.2, 0.3]
     obs, reward, terminated, truncated, info = env.step(action)
     assert info["applied_command"].tobytes() == action.tobytes() and not terminated
+
+
+def test_sec6_with_motion_capture_agrees_with_slung_run(tmp_path):
+    set = {**KANE, "t_final_s": 0.4, "mocap.enabled": True, "seed": 3}
+    env = slung.env.SlungEnv("sec6-position", set=set, out=tmp_path / "env.h5")
+    assert env.period_s == 0.02
+    _, rewards, (_, truncated, info) = episode(env, lambda o, i: np.zeros(9))
+    assert truncated and len(rewards) == 20
+    env.close()
+    slung.run("sec6-position", set=set, out=tmp_path / "run.h5")
+    mine = datasets(tmp_path / "env.h5")
+    mine.pop("controller/paper_virtual_force")
+    assert_bitwise(mine, datasets(tmp_path / "run.h5"))
