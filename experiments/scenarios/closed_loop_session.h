@@ -80,7 +80,7 @@ class ClosedLoopSession {
   int num_quads() const { return num_quads_; }
   double period_s() const { return loop_->period_s(); }
   double t_final_s() const { return run_->scenario.t_final_s; }
-  /// Hover share of each quad, (m_j + a_j m_p) g (N): a scale for the action bounds.
+  /// The largest hover share (m_j + m_p/N) g of a quad, N: a scale for the action bounds.
   double hover_force_N() const;
 
  private:
