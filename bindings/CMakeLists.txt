@@ -16,6 +16,8 @@ find_package(pybind11 CONFIG REQUIRED)
 set(SLUNG_PYTHON_DIR ${CMAKE_BINARY_DIR}/python CACHE INTERNAL "the importable package in the build tree")
 pybind11_add_module(slung_python MODULE NO_EXTRAS
   core_module.cc
+  py_outer_loop.cc
+  py_outer_loop_binding.cc
   rollout.cc
   record_convert.cc
   worker_pool.cc

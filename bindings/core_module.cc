@@ -10,6 +10,7 @@
 #include "config_builder.h"
 #include "experiment_registry.h"
 #include "exit_codes.h"
+#include "py_outer_loop.h"
 #include "py_request.h"
 #include "record_convert.h"
 #include "text_format.h"
@@ -94,7 +95,7 @@ py::dict Config(const std::string& experiment, const std::string& config_file,
 // thread of its own, the GIL released, so that Ctrl-C can be seen meanwhile.
 py::dict Run(const std::string& experiment, const std::string& config_file,
              const std::vector<std::string>& sets, const std::string& t_final, const std::string& seed,
-             const std::string& out, bool force, const std::string& command_line) {
+             const std::string& out, bool force, const std::string& command_line, const py::object& outer_loop) {
   const BuiltConfig built = Build(Options(experiment, config_file, sets, t_final, seed));
   if (built.code != ex::exit_code::kOk) return ConfigFailure(built);
   std::ostringstream messages;
@@ -106,6 +107,7 @@ py::dict Run(const std::string& experiment, const std::string& config_file,
   StopFlag flag;
   ex::RunRequest request = MakeRequest(command_line, &flag, &messages);
   request.context.progress = &std::cerr;
+  if (!outer_loop.is_none()) request.context.failure_reason = OuterLoopFailureReason(outer_loop);
   MemoryRecord record;
   ex::RunOutcome outcome;
   auto work = std::async(std::launch::async, [&] {
@@ -138,6 +140,8 @@ PYBIND11_MODULE(_core, m) {
   m.def("config", &Config, py::arg("experiment"), py::arg("config_file"), py::arg("sets"),
         py::arg("t_final"), py::arg("seed"));
   m.def("run", &Run, py::arg("experiment"), py::arg("config_file"), py::arg("sets"), py::arg("t_final"),
-        py::arg("seed"), py::arg("out"), py::arg("force"), py::arg("command_line"));
+        py::arg("seed"), py::arg("out"), py::arg("force"), py::arg("command_line"),
+        py::arg("outer_loop") = py::none());
   BindRollout(m);
+  BindOuterLoop(m);
 }

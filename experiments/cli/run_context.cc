@@ -142,6 +142,8 @@ int RunContext::SetStatusFrom(const SimulatorStatus& result) {
   } else if (file_ && !file_->write_error().empty()) {
     status_ = "failed: I/O error: " + file_->write_error();
     code = exit_code::kIoError;
+  } else if (const std::string reason = options_.failure_reason ? options_.failure_reason() : ""; !reason.empty()) {
+    status_ = "failed: " + reason;
   } else if (result.flag_name == "MONITOR" && result.message.rfind("DIVERGED: ", 0) == 0) {
     status_ = "failed: " + result.message;
   }

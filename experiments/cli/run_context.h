@@ -37,6 +37,10 @@ class RunContext {
     double max_wall_s = 0.0;
     std::ostream* progress = &std::cerr;
     std::ostream* report = &std::cout;
+    /// For an in-process caller whose own block ended the run (a Python outer
+    /// loop whose update raised): when the simulation fails and this returns
+    /// a non-empty reason, the status is "failed: " + reason (exit code 3).
+    std::function<std::string()> failure_reason;
   };
 
   RunContext(std::shared_ptr<RecordSink> file, Options options);

@@ -25,6 +25,7 @@ the package also runs experiments in this process:
     slung.experiments(), slung.config("sec5", set={"plant": "kane"})
     r = slung.rollout("sec5", [{"plant": "kane", "payload.mass_kg": m} for m in (1.2, 1.4)],
                       keep=["plant/payload_position"])
+    run = slung.run("sec5", controller=MyLoop())   # MyLoop: a slung.OuterLoop subclass
 """
 from ._files import NotASlungFile, exit_on_bad_input
 from ._run import Metrics, Run, load
@@ -42,5 +43,7 @@ except ImportError:
 else:
     from ._memory import MemoryRun
     from ._native import ConfigError, Rollout, config, experiments, rollout, run
+    from ._outer_loop import Measurement, Model, OuterLoop
 
-    __all__ += ["run", "rollout", "config", "experiments", "ConfigError", "MemoryRun", "Rollout"]
+    __all__ += ["run", "rollout", "config", "experiments", "ConfigError", "MemoryRun", "Rollout",
+                "OuterLoop", "Measurement", "Model"]

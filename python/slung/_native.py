@@ -7,7 +7,7 @@ import os
 
 import numpy as np
 
-from . import _core
+from . import _core, _outer_loop
 from ._memory import MemoryRun
 
 try:
@@ -103,7 +103,8 @@ def _call(function, name, **kwargs):
     return f"python: slung.{function}({', '.join(parts)})"
 
 
-def run(experiment, set=None, t_final=None, seed=None, out=None, force=False, config_file=None):
+def run(experiment, set=None, t_final=None, seed=None, out=None, force=False, config_file=None,
+        controller=None):
     """Runs `experiment` in this process, the GIL released, and returns the run.
 
     Keys as `slung run` takes them: `set` is a dict of config keys
@@ -117,18 +118,43 @@ def run(experiment, set=None, t_final=None, seed=None, out=None, force=False, co
     configuration raises ConfigError (every problem), a missing config_file
     FileNotFoundError, an existing `out` FileExistsError, an I/O error OSError,
     and Ctrl-C KeyboardInterrupt (a file is kept with status "interrupted").
+
+    `controller` (a slung.OuterLoop) flies in place of the experiment's outer
+    loop (controller.type), at its period_s; what its update raises ends the
+    run and is raised here (slung.OuterLoop tells how).
     """
     command = _call("run", experiment, set=set, t_final=t_final, seed=seed, out=out, force=force,
-                    config_file=config_file)
-    result = _core.run(experiment, os.fspath(config_file or ""), _assignments(set),
-                       _number(t_final, "t_final"), _number(seed, "seed"),
-                       os.fspath(out or ""), bool(force), command)
+                    config_file=config_file,
+                    controller=None if controller is None else _Name(type(controller).__qualname__))
+    assignments, registration = _assignments(set), None
+    if controller is not None:
+        assignments = _outer_loop.controller_assignments(controller, assignments, "")
+        registration = _core.register_outer_loop(controller)
+        assignments[-1] = f'controller.type="{registration.name}"'
+    try:
+        result = _core.run(experiment, os.fspath(config_file or ""), assignments,
+                           _number(t_final, "t_final"), _number(seed, "seed"),
+                           os.fspath(out or ""), bool(force), command, registration)
+    finally:
+        if registration is not None:
+            registration.unregister()
     if result["code"] not in (0, 3):
         _raise_for(result, f"slung.run({experiment!r})")
     if out:
         from ._run import load
-        return load(out)
-    return MemoryRun(result["record"])
+        loaded = load(out)
+    else:
+        loaded = MemoryRun(result["record"])
+    if registration is not None and registration.exception is not None:
+        _outer_loop.raise_from_loop(registration, loaded, result["status"], out)
+    return loaded
+
+
+class _Name(str):
+    """A name shown bare in the recorded call (controller=MyLoop)."""
+
+    def __repr__(self):
+        return str(self)
 
 
 class Rollout:
