@@ -3,8 +3,10 @@
 // user sees).
 #include "py_outer_loop.h"
 
+#include <map>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -41,6 +43,15 @@ py::array_t<double> Matrix(const Eigen::Matrix3d& m) {
   return Array(r.data(), {3, 3});
 }
 
+// `name` as an interned Python str, kept for the life of the process (the GIL held).
+PyObject* Interned(const std::string& name) {
+  static std::map<std::string, PyObject*>* names = new std::map<std::string, PyObject*>();
+  PyObject*& s = (*names)[name];
+  if (s == nullptr) s = PyUnicode_InternFromString(name.c_str());
+  if (s == nullptr) throw py::error_already_set();
+  return s;
+}
+
 // Raises a Python ValueError (caught with the loop's own exceptions).
 [[noreturn]] void RaiseValueError(const std::string& message) {
   PyErr_SetString(PyExc_ValueError, message.c_str());
@@ -75,12 +86,17 @@ class PyOuterLoop : public control::OuterLoop {
              {"delta_perp_hat", sig::PerpendicularQuadDisturbance(n)}}) {
       DeclareInputPort(name, info);
     }
+    for (int i = 0; i < num_input_ports(); ++i) {
+      const InputPort& in = get_input_port(i);
+      inputs_.push_back({&in, std::vector<py::ssize_t>(in.info().shape.begin(), in.info().shape.end())});
+    }
     segment_ = DeclareAbstractState(0);
     DeclareContractOutputs(control::HoverVirtualForce(configuration_, model_), Eigen::VectorXd::Zero(n),
                            path_.PayloadYaw(0));
     DeclarePeriodicDiscreteUpdate(period_s(), setup.closed_loop.controller.offset_s, &PyOuterLoop::Update,
                                   "Python outer loop (slung.OuterLoop.update)");
   }
+  ~PyOuterLoop() override;
 
  private:
   struct Sample {
@@ -111,6 +127,12 @@ class PyOuterLoop : public control::OuterLoop {
   // LoopBinding::FailureReason).
   Command CallPython(const Context& context, double t, const Sample& s) const {
     py::gil_scoped_acquire gil;
+    if (!kept_thread_state_) {
+      // One Python thread state for the run's thread, not one per sample.
+      gil.inc_ref();
+      kept_thread_state_ = true;
+      thread_ = std::this_thread::get_id();
+    }
     try {
       if (!binding_->started) {
         binding_->started = true;
@@ -129,6 +151,11 @@ class PyOuterLoop : public control::OuterLoop {
   }
 
   py::object Measurement(const Context& context, const Sample& s) const;
+  // Each input port, given to update under its own name with this shape.
+  struct Input {
+    const InputPort* port;
+    std::vector<py::ssize_t> shape;
+  };
   py::dict ModelDict() const;
   Command ToCommand(const py::object& result) const;
 
@@ -138,28 +165,25 @@ class PyOuterLoop : public control::OuterLoop {
   std::shared_ptr<LoopBinding> binding_;
   plant::SlungLoadMeasurementInputs measurement_;
   AbstractStateIndex<int> segment_;
+  mutable bool kept_thread_state_ = false;
+  mutable std::thread::id thread_;
+  std::vector<Input> inputs_;
 };
 
+PyOuterLoop::~PyOuterLoop() {
+  // The thread state kept by CallPython goes with the run's thread (on
+  // another thread it is left: PyThreadState_DeleteCurrent must run on its own).
+  if (!kept_thread_state_ || thread_ != std::this_thread::get_id() || !Py_IsInitialized()) return;
+  py::gil_scoped_acquire gil;
+  gil.dec_ref();
+}
+
 py::object PyOuterLoop::Measurement(const Context& context, const Sample& s) const {
-  const py::ssize_t n = num_quads();
   py::object out = binding_->measurement();
-  auto set = [&](const char* name, py::object value) { out.attr(name) = std::move(value); };
-  auto port = [&](const char* name, std::vector<py::ssize_t> shape) {
-    set(name, Array(GetInputPort(name).Eval(context), std::move(shape)));
+  auto set = [&](const std::string& name, py::object value) {
+    if (PyObject_SetAttr(out.ptr(), Interned(name), value.ptr()) != 0) throw py::error_already_set();
   };
-  port("payload_position", {3});
-  port("payload_velocity", {3});
-  port("payload_rotation", {3, 3});
-  port("payload_angular_velocity", {3});
-  port("cable_tip", {n, 2});
-  port("cable_tip_velocity", {n, 2});
-  port("quad_position", {n, 3});
-  port("quad_velocity", {n, 3});
-  port("quad_quaternion", {n, 4});
-  port("quad_angular_velocity", {n, 3});
-  port("delta_T_hat", {3});
-  port("delta_R_hat", {3});
-  port("delta_perp_hat", {n, 3});
+  for (const Input& in : inputs_) set(in.port->name(), Array(in.port->Eval(context), in.shape));
   set("segment_index", py::int_(s.index));
   set("e_p", Array(s.ref.e_p.data(), {3}));
   set("e_v", Array(s.ref.e_v.data(), {3}));
