@@ -3,7 +3,7 @@
 if(NOT TARGET slung_python)
   return()
 endif()
-foreach(_file test_module_config test_module_run test_module_rollout)
+foreach(_file test_module_config test_module_run test_module_rollout test_module_outer_loop)
   add_test(NAME python_${_file}
            COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${_file}.py
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
