@@ -160,10 +160,12 @@ class _Name(str):
 class Rollout:
     """The result of slung.rollout: `.status` (one per run), `.rows` ({dataset:
     rows each run logged}), `rollout[dataset]` (runs × samples × …, NaN past a
-    run's end), `.keep` (the kept dataset paths) and `len(rollout)`."""
+    run's end), `.keep` (the kept dataset paths), `.logged` (every dataset the
+    first run recorded) and `len(rollout)`."""
 
-    def __init__(self, statuses, rows, data):
+    def __init__(self, statuses, rows, data, logged=()):
         self.status = statuses
+        self.logged = sorted(logged)
         self.rows = rows
         self._data = data
         self.keep = list(data)
@@ -184,6 +186,8 @@ class Rollout:
 
 def _stack(kept, path):
     arrays = [k[path] for k in kept if path in k]
+    if isinstance(arrays[0], str):  # /config: one text per run
+        return [k.get(path) for k in kept]
     shape = arrays[0].shape
     if not arrays[0].ndim:
         return np.array([k[path] if path in k else np.nan for k in kept], dtype=float)
@@ -195,16 +199,43 @@ def _stack(kept, path):
     return out
 
 
+# Written by every run whatever log.keep says.
+_ALWAYS_WRITTEN = ("config", "summary", "diag")
+
+
+def _log_keep(keep):
+    """The `log.keep` assignment that logs the kept datasets only (each run's
+    thread then records nothing else), or None to log everything. "G/t", the
+    time of group G, keeps the group when no other signal of G is kept."""
+    if "config" in keep:
+        return None  # /config must stay as slung.run writes it
+    entries = []
+    for k in keep:
+        group, _, signal = k.partition("/")
+        if group in _ALWAYS_WRITTEN:
+            continue
+        if signal == "t":
+            if any(o.partition("/")[0] == group and o.partition("/")[2] not in ("", "t") for o in keep):
+                continue
+            k = group
+        if k not in entries:
+            entries.append(k)
+    return "log.keep=[" + ", ".join(_toml_value(e, "keep") for e in entries) + "]"
+
+
 def rollout(experiment, configs, threads=None, keep=("plant/t", "plant/payload_position")):
     """Runs `experiment` once per dict of config keys in `configs` (as `set`
     takes them), in C++ threads of this process, the GIL released, each run
     in memory (no file). `threads` defaults to the number of CPUs. `keep`
-    names the datasets returned ("plant/payload_position", "summary/max_tension_N").
+    names the datasets returned ("plant/payload_position", "summary/max_tension_N");
+    each run logs those only (log.keep, unless its config sets log.keep).
 
     Each run equals slung.run of the same config bit for bit. A bad config
     raises ConfigError naming its run; Ctrl-C raises KeyboardInterrupt."""
     keep = [k.strip("/") for k in ([keep] if isinstance(keep, str) else keep)]
-    assignments = [_assignments(c) for c in configs]
+    selection = _log_keep(keep)
+    assignments = [_assignments(c) + ([] if selection is None or "log.keep" in c else [selection])
+                   for c in configs]
     threads = (os.cpu_count() or 1) if threads is None else threads
     if isinstance(threads, bool) or not isinstance(threads, int) or threads < 1:
         raise ValueError(f"threads = {threads!r}: give a positive number of threads")
@@ -219,8 +250,12 @@ def rollout(experiment, configs, threads=None, keep=("plant/t", "plant/payload_p
     kept = result["kept"]
     missing = [k for k in keep if not any(k in run for run in kept)]
     if kept and missing:
-        raise KeyError(f"no run logged {', '.join(missing)}; datasets: "
-                       f"{', '.join(sorted(result['available']))}")
-    rows = {k: np.array([run[k].shape[0] if k in run and run[k].ndim else 0 for run in kept])
+        available = result["available"]
+        if selection is not None:  # the runs logged the selection only: list what a full log has
+            probe = _core.rollout(experiment, [_assignments(configs[0]) + ["t_final_s=1e-3"]], [], 1, command)
+            available = probe.get("available", available)
+        raise KeyError(f"no run logged {', '.join(missing)}; datasets: {', '.join(sorted(available))}")
+    rows = {k: np.array([run[k].shape[0] if k in run and getattr(run[k], "ndim", 0) else 0 for run in kept])
             for k in keep}
-    return Rollout(result["statuses"], rows, {k: _stack(kept, k) for k in keep} if kept else {})
+    return Rollout(result["statuses"], rows, {k: _stack(kept, k) for k in keep} if kept else {},
+                   result["available"])

@@ -27,6 +27,25 @@ def test_each_run_equals_slung_run_bit_for_bit():
         assert r.rows["plant/payload_position"][i] == len(single.time("plant"))
     # Heavier payloads pull harder on the cables.
     assert r["summary/max_tension_N"][0] < r["summary/max_tension_N"][2]
+    # Each run logged the kept datasets only (log.keep), besides /config, /diag and /summary.
+    assert [d for d in r.logged if d.split("/")[0] not in ("config", "diag", "summary")] == \
+        ["plant/cable_tension", "plant/payload_position", "plant/t"]
+
+
+@pytest.mark.parametrize("keep", [
+    ["controller/t", "summary/max_path_error_arc_m"],   # a group's time alone keeps the group
+    ["config", "estimator/delta_T_hat"],                # /config kept: every dataset is logged
+])
+def test_the_log_selection_keeps_each_run_equal_to_slung_run(keep):
+    r = slung.rollout("sec5", CONFIGS[:1], threads=1, keep=keep)
+    single = slung.run("sec5", set=CONFIGS[0])
+    for path in keep:
+        got, expected = r[path][0], single[path]
+        assert (got == expected if isinstance(got, str) else np.asarray(got).tobytes() ==
+                np.asarray(expected, dtype=float).tobytes()), path
+    logged_everything = "config" in keep
+    assert ("plant/payload_position" in r.logged) == logged_everything
+    assert "controller/position_error" in r.logged or logged_everything is False
 
 
 def test_simbody_runs_in_threads_equal_slung_run():
