@@ -128,6 +128,7 @@ def run(experiment, set=None, t_final=None, seed=None, out=None, force=False, co
                     controller=None if controller is None else _Name(type(controller).__qualname__))
     assignments, registration = _assignments(set), None
     if controller is not None:
+        _check_closed_loop(experiment)
         assignments = _outer_loop.controller_assignments(controller, assignments, "")
         registration = _core.register_outer_loop(controller)
         assignments[-1] = f'controller.type="{registration.name}"'
@@ -148,6 +149,16 @@ def run(experiment, set=None, t_final=None, seed=None, out=None, force=False, co
     if registration is not None and registration.exception is not None:
         _outer_loop.raise_from_loop(registration, loaded, result["status"], out)
     return loaded
+
+
+def _check_closed_loop(experiment):
+    """ConfigError unless `experiment` has an outer loop (controller.type) to replace."""
+    if experiment not in experiments() or "type" in config(experiment).get("controller", {}):
+        return  # an unknown name is reported by the run
+    closed = [n for n in experiments() if "type" in config(n).get("controller", {})]
+    problem = (f"controller=: experiment '{experiment}' has no outer loop (controller.type) to replace; "
+               f"fly a slung.OuterLoop in one of: {', '.join(closed)}")
+    raise ConfigError(problem, [problem])
 
 
 class _Name(str):

@@ -97,6 +97,8 @@ def test_period_s_sets_the_controller_period():
         slung.run("sec5", set={**KANE, "controller.period_s": 0.01}, t_final=1.0, controller=loop)
     with pytest.raises(TypeError, match="slung.OuterLoop"):
         slung.run("sec5", set=KANE, t_final=1.0, controller=object())
+    with pytest.raises(slung.ConfigError, match="'hover-perturbed' has no outer loop.*sec5, sec6-attitude"):
+        slung.run("hover-perturbed", t_final=1.0, controller=Hover())
 
 
 class Raises(slung.OuterLoop):
