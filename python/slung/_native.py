@@ -7,7 +7,7 @@ import os
 
 import numpy as np
 
-from . import _core
+from . import _core, _outer_loop
 from ._memory import MemoryRun
 
 try:
@@ -103,7 +103,8 @@ def _call(function, name, **kwargs):
     return f"python: slung.{function}({', '.join(parts)})"
 
 
-def run(experiment, set=None, t_final=None, seed=None, out=None, force=False, config_file=None):
+def run(experiment, set=None, t_final=None, seed=None, out=None, force=False, config_file=None,
+        controller=None):
     """Runs `experiment` in this process, the GIL released, and returns the run.
 
     Keys as `slung run` takes them: `set` is a dict of config keys
@@ -117,27 +118,65 @@ def run(experiment, set=None, t_final=None, seed=None, out=None, force=False, co
     configuration raises ConfigError (every problem), a missing config_file
     FileNotFoundError, an existing `out` FileExistsError, an I/O error OSError,
     and Ctrl-C KeyboardInterrupt (a file is kept with status "interrupted").
+
+    `controller` (a slung.OuterLoop) flies in place of the experiment's outer
+    loop (controller.type), at its period_s; what its update raises ends the
+    run and is raised here (slung.OuterLoop tells how).
     """
     command = _call("run", experiment, set=set, t_final=t_final, seed=seed, out=out, force=force,
-                    config_file=config_file)
-    result = _core.run(experiment, os.fspath(config_file or ""), _assignments(set),
-                       _number(t_final, "t_final"), _number(seed, "seed"),
-                       os.fspath(out or ""), bool(force), command)
+                    config_file=config_file,
+                    controller=None if controller is None else _Name(type(controller).__qualname__))
+    assignments, registration = _assignments(set), None
+    if controller is not None:
+        _check_closed_loop(experiment)
+        assignments = _outer_loop.controller_assignments(controller, assignments, "")
+        registration = _core.register_outer_loop(controller)
+        assignments[-1] = f'controller.type="{registration.name}"'
+    try:
+        result = _core.run(experiment, os.fspath(config_file or ""), assignments,
+                           _number(t_final, "t_final"), _number(seed, "seed"),
+                           os.fspath(out or ""), bool(force), command, registration)
+    finally:
+        if registration is not None:
+            registration.unregister()
     if result["code"] not in (0, 3):
         _raise_for(result, f"slung.run({experiment!r})")
     if out:
         from ._run import load
-        return load(out)
-    return MemoryRun(result["record"])
+        loaded = load(out)
+    else:
+        loaded = MemoryRun(result["record"])
+    if registration is not None and registration.exception is not None:
+        _outer_loop.raise_from_loop(registration, loaded, result["status"], out)
+    return loaded
+
+
+def _check_closed_loop(experiment):
+    """ConfigError unless `experiment` has an outer loop (controller.type) to replace."""
+    if experiment not in experiments() or "type" in config(experiment).get("controller", {}):
+        return  # an unknown name is reported by the run
+    closed = [n for n in experiments() if "type" in config(n).get("controller", {})]
+    problem = (f"controller=: experiment '{experiment}' has no outer loop (controller.type) to replace; "
+               f"fly a slung.OuterLoop in one of: {', '.join(closed)}")
+    raise ConfigError(problem, [problem])
+
+
+class _Name(str):
+    """A name shown bare in the recorded call (controller=MyLoop)."""
+
+    def __repr__(self):
+        return str(self)
 
 
 class Rollout:
     """The result of slung.rollout: `.status` (one per run), `.rows` ({dataset:
     rows each run logged}), `rollout[dataset]` (runs × samples × …, NaN past a
-    run's end), `.keep` (the kept dataset paths) and `len(rollout)`."""
+    run's end), `.keep` (the kept dataset paths), `.logged` (every dataset the
+    first run recorded) and `len(rollout)`."""
 
-    def __init__(self, statuses, rows, data):
+    def __init__(self, statuses, rows, data, logged=()):
         self.status = statuses
+        self.logged = sorted(logged)
         self.rows = rows
         self._data = data
         self.keep = list(data)
@@ -158,6 +197,8 @@ class Rollout:
 
 def _stack(kept, path):
     arrays = [k[path] for k in kept if path in k]
+    if isinstance(arrays[0], str):  # /config: one text per run
+        return [k.get(path) for k in kept]
     shape = arrays[0].shape
     if not arrays[0].ndim:
         return np.array([k[path] if path in k else np.nan for k in kept], dtype=float)
@@ -169,16 +210,43 @@ def _stack(kept, path):
     return out
 
 
+# Written by every run whatever log.keep says.
+_ALWAYS_WRITTEN = ("config", "summary", "diag")
+
+
+def _log_keep(keep):
+    """The `log.keep` assignment that logs the kept datasets only (each run's
+    thread then records nothing else), or None to log everything. "G/t", the
+    time of group G, keeps the group when no other signal of G is kept."""
+    if "config" in keep:
+        return None  # /config must stay as slung.run writes it
+    entries = []
+    for k in keep:
+        group, _, signal = k.partition("/")
+        if group in _ALWAYS_WRITTEN:
+            continue
+        if signal == "t":
+            if any(o.partition("/")[0] == group and o.partition("/")[2] not in ("", "t") for o in keep):
+                continue
+            k = group
+        if k not in entries:
+            entries.append(k)
+    return "log.keep=[" + ", ".join(_toml_value(e, "keep") for e in entries) + "]"
+
+
 def rollout(experiment, configs, threads=None, keep=("plant/t", "plant/payload_position")):
     """Runs `experiment` once per dict of config keys in `configs` (as `set`
     takes them), in C++ threads of this process, the GIL released, each run
     in memory (no file). `threads` defaults to the number of CPUs. `keep`
-    names the datasets returned ("plant/payload_position", "summary/max_tension_N").
+    names the datasets returned ("plant/payload_position", "summary/max_tension_N");
+    each run logs those only (log.keep, unless its config sets log.keep).
 
     Each run equals slung.run of the same config bit for bit. A bad config
     raises ConfigError naming its run; Ctrl-C raises KeyboardInterrupt."""
     keep = [k.strip("/") for k in ([keep] if isinstance(keep, str) else keep)]
-    assignments = [_assignments(c) for c in configs]
+    selection = _log_keep(keep)
+    assignments = [_assignments(c) + ([] if selection is None or "log.keep" in c else [selection])
+                   for c in configs]
     threads = (os.cpu_count() or 1) if threads is None else threads
     if isinstance(threads, bool) or not isinstance(threads, int) or threads < 1:
         raise ValueError(f"threads = {threads!r}: give a positive number of threads")
@@ -193,8 +261,12 @@ def rollout(experiment, configs, threads=None, keep=("plant/t", "plant/payload_p
     kept = result["kept"]
     missing = [k for k in keep if not any(k in run for run in kept)]
     if kept and missing:
-        raise KeyError(f"no run logged {', '.join(missing)}; datasets: "
-                       f"{', '.join(sorted(result['available']))}")
-    rows = {k: np.array([run[k].shape[0] if k in run and run[k].ndim else 0 for run in kept])
+        available = result["available"]
+        if selection is not None:  # the runs logged the selection only: list what a full log has
+            probe = _core.rollout(experiment, [_assignments(configs[0]) + ["t_final_s=1e-3"]], [], 1, command)
+            available = probe.get("available", available)
+        raise KeyError(f"no run logged {', '.join(missing)}; datasets: {', '.join(sorted(available))}")
+    rows = {k: np.array([run[k].shape[0] if k in run and getattr(run[k], "ndim", 0) else 0 for run in kept])
             for k in keep}
-    return Rollout(result["statuses"], rows, {k: _stack(kept, k) for k in keep} if kept else {})
+    return Rollout(result["statuses"], rows, {k: _stack(kept, k) for k in keep} if kept else {},
+                   result["available"])
