@@ -15,6 +15,7 @@ add_library(slung_plant
   simbody_tree_plant.cc
   simbody_tree_events.cc
   simbody_tree_state.cc
+  plant_registry.cc
   sensors/sensor_noise.cc
   sensors/motion_capture.cc
   sensors/imu.cc

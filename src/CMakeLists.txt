@@ -13,7 +13,7 @@ add_library(slung_systems
   name_value.cc
 )
 target_include_directories(slung_systems PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(slung_systems PUBLIC slung_math Eigen3::Eigen PRIVATE slung_sundials)
+target_link_libraries(slung_systems PUBLIC slung_math slung_sundials Eigen3::Eigen)
 
 add_subdirectory(primitives)
 add_subdirectory(hdf5)

@@ -1,14 +1,24 @@
 #pragma once
 
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "name_value.h"
+#include "ode_integrator.h"
 
 namespace slung {
 
+/// The `integration_scheme` field: one of sundials::kMethodNames.
+inline schema::NamedChoice<std::string> IntegrationSchemeChoice(std::string* scheme) {
+  std::vector<std::pair<std::string, std::string>> names;
+  for (const auto& m : sundials::kMethodNames) names.emplace_back(m.second, m.second);
+  return schema::Choice<std::string>("integration_scheme", scheme, std::move(names));
+}
+
 /// Integration options, with Drake's SimulatorConfig names.
 struct SimulatorConfig {
-  /// "cvode_bdf" (default; BDF + Newton + dense, projection inside CVODE),
+  /// A sundials::kMethodNames name: "cvode_bdf" (default; BDF + Newton + dense, projection inside CVODE),
   /// "cvode_adams" (non-stiff; projection at event boundaries) or
   /// "arkode_erk" (adaptive explicit RK; projection after every step).
   std::string integration_scheme = "cvode_bdf";
@@ -27,10 +37,7 @@ struct SimulatorConfig {
   template <typename Archive>
   void Serialize(Archive* a) {
     using schema::Field;
-    a->Visit(schema::Choice<std::string>("integration_scheme", &integration_scheme,
-                                         {{"cvode_bdf", "cvode_bdf"},
-                                          {"cvode_adams", "cvode_adams"},
-                                          {"arkode_erk", "arkode_erk"}}));
+    a->Visit(IntegrationSchemeChoice(&integration_scheme));
     a->Visit(Field("accuracy", &accuracy, "(relative)", schema::Positive()));
     a->Visit(Field("max_step_size", &max_step_size, "s", schema::NonNegative()));
     a->Visit(Field("use_error_control", &use_error_control));

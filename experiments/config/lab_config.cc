@@ -4,6 +4,7 @@
 
 #include "config_builder.h"
 #include "config_reader.h"
+#include "plant_registry.h"
 #include "text_format.h"
 
 namespace slung::experiments {
@@ -37,10 +38,10 @@ void CheckLab(const ConfigReader& root, const LabConfig& lab, const ScenarioConf
                                               FormatNumber(controller_period_s) + " s (e.g. 0.004 for 0.02)");
   }
   const double below_m = lab.attachment_below_cm_m;
-  if (below_m != 0.0 && (scenario.plant == "kane" || scenario.plant == "simbody-tree")) {
+  const plant::PlantKind* kind = plant::FindPlantKind(scenario.plant);
+  if (below_m != 0.0 && kind != nullptr && kind->cable_at_quad_cm) {
     root.Table("attachment").Problem(
-        "below_cm_m", "= " + FormatNumber(below_m) + " m needs plant = \"simbody\": the " +
-                          (scenario.plant == "kane" ? "reduced (Kane) model" : "simbody-tree formulation") +
+        "below_cm_m", "= " + FormatNumber(below_m) + " m needs plant = \"simbody\": the " + kind->model +
                           " ties each cable to the quad CM and cannot represent d_j != 0");
   }
 }

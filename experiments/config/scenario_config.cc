@@ -134,20 +134,18 @@ void CheckSimulator(const ConfigReader& sim, const SimulatorConfig& c) {
   }
 }
 
-// The limits of the plants that tie each cable to the quad CM and keep it
-// inextensible: the reduced (Kane) model and the Simbody tree formulation.
-void CheckCmTiedPlantLimits(const std::string& plant, const plant::SlungLoadDescription& d,
-                            std::vector<std::string>* problems) {
-  const std::string model = plant == "kane" ? "reduced model" : "tree formulation";
-  for (int j = 0; j < d.num_quads(); ++j) {
+// What the chosen plant formulation cannot represent (plant::PlantKind).
+void CheckPlantLimits(const plant::PlantKind& kind, const plant::SlungLoadDescription& d,
+                      std::vector<std::string>* problems) {
+  for (int j = 0; j < d.num_quads() && kind.cable_at_quad_cm; ++j) {
     if (d.quads[j].attachment_B_m.norm() > 0.0) {
       problems->push_back("quadrotor[" + std::to_string(j + 1) +
-                          "].attachment_m must be [0, 0, 0] with plant = \"" + plant + "\" (the " +
-                          model + " ties each cable to the quad CM); use plant = \"simbody\"");
+                          "].attachment_m must be [0, 0, 0] with plant = \"" + kind.name + "\" (the " +
+                          kind.model + " ties each cable to the quad CM); use plant = \"simbody\"");
     }
   }
-  if (d.cable_model == plant::CableModel::kElastic) {
-    problems->push_back("cable.model = \"elastic\" needs plant = \"simbody\" (the " + model +
+  if (kind.inextensible_cables && d.cable_model == plant::CableModel::kElastic) {
+    problems->push_back("cable.model = \"elastic\" needs plant = \"simbody\" (the " + kind.model +
                         " has inextensible cables)");
   }
 }
@@ -189,8 +187,8 @@ ScenarioConfig ParseScenario(const toml::table& table, std::vector<std::string>*
   CheckLogSelection(root.Table("log"), c.log);
   CheckSimulator(root.Table("simulator"), c.simulator);
   for (const std::string& p : c.description.Validate()) problems->push_back(p);
-  if (c.plant == "kane" || c.plant == "simbody-tree") {
-    CheckCmTiedPlantLimits(c.plant, c.description, problems);
+  if (const plant::PlantKind* kind = plant::FindPlantKind(c.plant)) {
+    CheckPlantLimits(*kind, c.description, problems);
   }
   CheckDisturbances(root.Table("disturbance"), c.disturbances, c.description.num_quads(), problems);
   CheckRunSize(root, c);

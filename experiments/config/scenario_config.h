@@ -9,6 +9,7 @@
 #include "disturbance_source.h"
 #include "hdf5_logger_builder.h"
 #include "monitor_limits.h"
+#include "plant_registry.h"
 #include "simulator_config.h"
 #include "slung_load_description.h"
 
@@ -108,7 +109,7 @@ struct PlantTables {
 /// Everything a slung-load experiment needs besides its controller: the plant,
 /// the initial state, the disturbances, the simulator options and the logging.
 struct ScenarioConfig {
-  std::string plant = "simbody";  ///< "simbody" | "kane" | "simbody-tree"
+  std::string plant = "simbody";  ///< a plant::PlantKinds() name
   plant::SlungLoadDescription description;
   plant::SlungLoadState initial_state;
   DisturbanceProfile disturbances;
@@ -140,8 +141,9 @@ struct ScenarioTables {
     ScenarioConfig& c = config;
     a->Visit(Field("t_final_s", &c.t_final_s, "s", schema::Positive()));
     a->Visit(Field("seed", &seed));
-    a->Visit(schema::Choice<std::string>(
-        "plant", &c.plant, {{"simbody", "simbody"}, {"kane", "kane"}, {"simbody-tree", "simbody-tree"}}));
+    std::vector<std::pair<std::string, std::string>> plants;
+    for (const plant::PlantKind& k : plant::PlantKinds()) plants.emplace_back(k.name, k.name);
+    a->Visit(schema::Choice<std::string>("plant", &c.plant, std::move(plants)));
     a->Visit(Field("log_period_s", &c.log_period_s, "s", schema::Period()));
     a->Visit(Table("log", &c.log));
     a->Visit(Table("simulator", &c.simulator));

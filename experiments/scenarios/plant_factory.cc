@@ -1,23 +1,8 @@
 #include "plant_factory.h"
 
 #include <cmath>
-#include <stdexcept>
-
-#include "kane_slung_load_model.h"
-#include "simbody_slung_load_plant.h"
-#include "simbody_tree_plant.h"
 
 namespace slung::experiments {
-
-std::unique_ptr<plant::SlungLoadPlantBase> MakePlant(const std::string& kind,
-                                                     const plant::SlungLoadDescription& description,
-                                                     const std::string& name) {
-  if (kind == "simbody") return std::make_unique<plant::SimbodySlungLoadPlant>(name, description);
-  if (kind == "kane") return std::make_unique<plant::KaneSlungLoadModel>(name, description);
-  if (kind == "simbody-tree") return std::make_unique<plant::SimbodyTreePlant>(name, description);
-  throw std::invalid_argument("plant = \"" + kind +
-                              "\" is unknown; use \"simbody\", \"simbody-tree\" or \"kane\"");
-}
 
 plant::SlungLoadDescription RingDescription(int num_quads) {
   plant::SlungLoadDescription d = plant::Table1Description();

@@ -1,5 +1,6 @@
 #include "ode_integrator.h"
 
+#include <iterator>
 #include <stdexcept>
 #include <string>
 
@@ -47,21 +48,18 @@ void ValidateOptions(const Options& options) {
 }  // namespace
 
 Method ParseMethod(const std::string& name) {
-  if (name == "cvode_bdf") return Method::kCvodeBdf;
-  if (name == "cvode_adams") return Method::kCvodeAdams;
-  if (name == "arkode_erk") return Method::kArkodeErk;
-  throw std::invalid_argument("integrator method \"" + name +
-                              "\" is unknown; use cvode_bdf, cvode_adams or arkode_erk");
+  std::string names;
+  const int n = static_cast<int>(std::size(kMethodNames));
+  for (int i = 0; i < n; ++i) {
+    if (name == kMethodNames[i].second) return kMethodNames[i].first;
+    names += std::string(i == 0 ? "" : i + 1 == n ? " or " : ", ") + kMethodNames[i].second;
+  }
+  throw std::invalid_argument("integrator method \"" + name + "\" is unknown; use " + names);
 }
 
 std::string MethodName(Method method) {
-  switch (method) {
-    case Method::kCvodeBdf:
-      return "cvode_bdf";
-    case Method::kCvodeAdams:
-      return "cvode_adams";
-    case Method::kArkodeErk:
-      return "arkode_erk";
+  for (const auto& [m, name] : kMethodNames) {
+    if (m == method) return name;
   }
   throw std::invalid_argument("integrator method " + std::to_string(static_cast<int>(method)) +
                               " is not a Method enumerator");

@@ -10,6 +10,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #define SLUNG_SUNDIALS_API __attribute__((visibility("default")))
@@ -23,7 +24,15 @@ enum class Method {
   kArkodeErk,   ///< ARKODE ERKStep, adaptive explicit Runge-Kutta (default table); no projection hook.
 };
 
-/// Parses "cvode_bdf" | "cvode_adams" | "arkode_erk"; throws std::invalid_argument otherwise.
+/// Every Method with its name (SimulatorConfig::integration_scheme), in the
+/// order messages list them. The one list of the integrator names.
+inline constexpr std::pair<Method, const char*> kMethodNames[] = {
+    {Method::kCvodeBdf, "cvode_bdf"},
+    {Method::kCvodeAdams, "cvode_adams"},
+    {Method::kArkodeErk, "arkode_erk"},
+};
+
+/// Parses a kMethodNames name; throws std::invalid_argument otherwise.
 SLUNG_SUNDIALS_API Method ParseMethod(const std::string& name);
 SLUNG_SUNDIALS_API std::string MethodName(Method method);
 

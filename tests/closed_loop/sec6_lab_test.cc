@@ -104,6 +104,15 @@ TEST(Sec6LabTest, KaneRefusesCableAttachmentBelowTheCm) {
       << problems[0];
 }
 
+TEST(Sec6LabTest, TreeFormulationRefusesCableAttachmentBelowTheCm) {
+  const std::vector<std::string> problems = Problems({"plant=\"simbody-tree\"", "attachment.below_cm_m=0.05"});
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_NE(problems[0].find("= 0.05 m needs plant = \"simbody\": the tree formulation ties each "
+                             "cable to the quad CM and cannot represent d_j != 0"),
+            std::string::npos)
+      << problems[0];
+}
+
 TEST(Sec6LabTest, LabKeysAreValidatedNamingKeyValueAndFix) {
   EXPECT_EQ(Problems({"mocap.latency_samples=-2"}),
             std::vector<std::string>{

@@ -27,3 +27,7 @@ gtest_discover_tests(arrowhead_solve_test)
 add_executable(simbody_tree_plant_test simbody_tree_plant_test.cc)
 target_link_libraries(simbody_tree_plant_test PRIVATE slung_plant GTest::gtest_main)
 gtest_discover_tests(simbody_tree_plant_test)
+
+add_executable(plant_registry_test plant_registry_test.cc)
+target_link_libraries(plant_registry_test PRIVATE slung_plant GTest::gtest_main GTest::gmock)
+gtest_discover_tests(plant_registry_test)

@@ -74,9 +74,7 @@ struct DemoConfig {
     a->Visit(schema::Table("controller", &controller));
     auto sim = schema::Group([this](auto* t) {
       SimulatorConfig& s = simulator;
-      t->Visit(schema::Choice<std::string>(
-          "integration_scheme", &s.integration_scheme,
-          {{"cvode_bdf", "cvode_bdf"}, {"cvode_adams", "cvode_adams"}, {"arkode_erk", "arkode_erk"}}));
+      t->Visit(IntegrationSchemeChoice(&s.integration_scheme));
       t->Visit(schema::Field("accuracy", &s.accuracy, "",
                              schema::Between(0.0, 1.0, "it must be in (0, 1); e.g. 1e-8")));
       t->Visit(schema::Field("max_step_size", &s.max_step_size, "s", schema::NonNegative()));
