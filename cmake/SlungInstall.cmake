@@ -62,6 +62,10 @@ endfunction()
 slung_export_library(slung_sundials sundials sundials ${PROJECT_SOURCE_DIR}/src/sundials
                      ${PROJECT_SOURCE_DIR}/src/sundials/ode_integrator.h)
 slung_export_library(slung_math math math ${PROJECT_SOURCE_DIR}/src/math)
+# Through 0.2.x, slung/math/ forwards the headers that moved to the plant layer.
+install(FILES ${PROJECT_SOURCE_DIR}/cmake/forwarding/math/cable_kinematics.h
+              ${PROJECT_SOURCE_DIR}/cmake/forwarding/math/slung_load_measurement.h
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/slung/math)
 slung_export_library(slung_systems systems systems ${PROJECT_SOURCE_DIR}/src)
 slung_export_library(slung_primitives primitives primitives ${PROJECT_SOURCE_DIR}/src/primitives)
 slung_export_library(slung_hdf5 hdf5 hdf5 ${PROJECT_SOURCE_DIR}/src/hdf5)

@@ -1,5 +1,8 @@
-# slung_plant: the plant description, the Simbody plant and the Kane reduced model.
+# slung_plant: the plant description, cable kinematics and the measurement
+# struct, the Simbody plants and the Kane reduced model.
 add_library(slung_plant
+  cable_kinematics.cc
+  slung_load_measurement.cc
   slung_load_description.cc
   slung_load_signals.cc
   slung_load_measurement_inputs.cc

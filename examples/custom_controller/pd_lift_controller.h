@@ -8,8 +8,8 @@
 #include "slung/control/control_configuration.h"
 #include "slung/control/equilibrium_lift.h"
 #include "slung/control/path.h"
-#include "slung/math/slung_load_measurement.h"
 #include "slung/plant/slung_load_description.h"
+#include "slung/plant/slung_load_measurement.h"
 #include "slung/plant/slung_load_measurement_inputs.h"
 #include "slung/systems/leaf_system.h"
 

@@ -1,5 +1,5 @@
 # tests for the math layer (src/math)
-foreach(name so3_test cable_kinematics_test number_format_test)
+foreach(name so3_test number_format_test)
   add_executable(${name} ${name}.cc)
   target_link_libraries(${name} PRIVATE slung_math GTest::gtest_main)
   gtest_discover_tests(${name})

@@ -1,5 +1,9 @@
 # tests for plant
 
+add_executable(cable_kinematics_test cable_kinematics_test.cc)
+target_link_libraries(cable_kinematics_test PRIVATE slung_plant GTest::gtest_main)
+gtest_discover_tests(cable_kinematics_test)
+
 add_executable(kane_slung_load_model_test kane_slung_load_model_test.cc)
 target_link_libraries(kane_slung_load_model_test PRIVATE slung_plant GTest::gtest_main)
 gtest_discover_tests(kane_slung_load_model_test)
