@@ -17,4 +17,4 @@ add_library(slung_control
   px4_attitude_controller.cc
 )
 target_include_directories(slung_control PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(slung_control PUBLIC slung_math slung_systems slung_plant Eigen3::Eigen)
+target_link_libraries(slung_control PUBLIC slung_math slung_systems slung_plant slung_estimation Eigen3::Eigen)

@@ -31,23 +31,25 @@ struct PathFollowingGains {
   /// k_v = diag(0.24, 0.24, 0.7), K_0 = diag(6, 6, 9), k_r = diag(0.055, 0.055, 0.15).
   static PathFollowingGains FlightTest();
 
-  /// Every problem (empty when valid): each gain must be finite and > 0.
-  std::vector<std::string> Validate() const;
+  /// Every problem (empty when valid): each gain (each per-axis entry,
+  /// counted from 1) must be finite and > 0, e.g. "K0_Nspm[1] = -1 N*s/m; ...".
+  std::vector<std::string> Validate() const { return schema::CheckFields(*this); }
 
-  /// The gains' keys in `[controller]`; Validate holds their checks.
+  /// The gains' keys in `[controller]`, with the checks Validate runs.
   template <typename Archive>
   void Serialize(Archive* a) {
     using schema::Field;
-    a->Visit(Field("K0_Nspm", &K0_Nspm, "N*s/m"));
-    a->Visit(Field("k_L_per_s", &k_L_per_s, "1/s"));
-    a->Visit(Field("k_v_per_s", &k_v_per_s, "1/s"));
-    a->Visit(Field("k_p_per_s", &k_p_per_s, "1/s"));
-    a->Visit(Field("k_r1", &k_r1, "1/s"));
-    a->Visit(Field("k_Omega", &k_Omega, "N*m*s/rad"));
-    a->Visit(Field("k_r_per_s", &k_r_per_s, "1/s"));
-    a->Visit(Field("k_r2", &k_r2, "1/(m*s)"));
-    a->Visit(Field("lambda_1_per_s", &lambda_1_per_s, "1/s"));
-    a->Visit(Field("lambda_2_per_s", &lambda_2_per_s, "1/s"));
+    const schema::Check positive = schema::Positive().InValidate();
+    a->Visit(Field("K0_Nspm", &K0_Nspm, "N*s/m", positive));
+    a->Visit(Field("k_L_per_s", &k_L_per_s, "1/s", positive));
+    a->Visit(Field("k_v_per_s", &k_v_per_s, "1/s", positive));
+    a->Visit(Field("k_p_per_s", &k_p_per_s, "1/s", positive));
+    a->Visit(Field("k_r1", &k_r1, "1/s", positive));
+    a->Visit(Field("k_Omega", &k_Omega, "N*m*s/rad", positive));
+    a->Visit(Field("k_r_per_s", &k_r_per_s, "1/s", positive));
+    a->Visit(Field("k_r2", &k_r2, "1/(m*s)", positive));
+    a->Visit(Field("lambda_1_per_s", &lambda_1_per_s, "1/s", positive));
+    a->Visit(Field("lambda_2_per_s", &lambda_2_per_s, "1/s", positive));
   }
 };
 

@@ -14,18 +14,6 @@ namespace slung::control {
 
 using math::RotationFromWxyz;
 
-namespace {
-void Check(const std::string& field, const Eigen::Vector3d& v, bool allow_zero) {
-  for (int i = 0; i < 3; ++i) {
-    if (!std::isfinite(v(i)) || v(i) < 0.0 || (!allow_zero && v(i) == 0.0)) {
-      throw std::invalid_argument("Px4AttitudeController: " + field + "[" + std::to_string(i + 1) +
-                                  "] = " + FormatNumber(v(i)) + "; it must be finite and " +
-                                  (allow_zero ? ">= 0" : "> 0"));
-    }
-  }
-}
-}  // namespace
-
 Eigen::Vector3d Px4AttitudeLaw::RateSetpoint(const Eigen::Matrix3d& R_Ij, const Eigen::Matrix3d& R_Ij_d,
                                              Eigen::Vector3d* attitude_error) const {
   Eigen::Quaterniond q_e(Eigen::Matrix3d(R_Ij.transpose() * R_Ij_d));
@@ -52,16 +40,7 @@ Px4AttitudeController::Px4AttitudeController(std::string name, plant::SlungLoadD
                                              Px4AttitudeConfig config)
     : LeafSystem(std::move(name)), n_(model.num_quads()), law_{config} {
   const auto& c = law_.config;
-  if (!(c.period_s > 0.0) || !std::isfinite(c.period_s)) {
-    throw std::invalid_argument("Px4AttitudeController: period_s = " + FormatNumber(c.period_s) +
-                                "; it must be finite and > 0");
-  }
-  Check("attitude_p_per_s", c.attitude_p_per_s, false);
-  Check("max_rate_radps", c.max_rate_radps, false);
-  Check("rate_p_Nms_per_rad", c.rate_p_Nms_per_rad, false);
-  Check("rate_i_Nm_per_rad", c.rate_i_Nm_per_rad, true);
-  Check("rate_d_Nms2_per_rad", c.rate_d_Nms2_per_rad, true);
-  Check("rate_integral_limit_Nm", Eigen::Vector3d::Constant(c.rate_integral_limit_Nm), true);
+  for (const std::string& p : schema::CheckFields(c)) throw std::invalid_argument("Px4AttitudeController: " + p);
   if (!(c.max_tilt_rad > 0.0 && c.max_tilt_rad < 0.5 * M_PI)) {
     throw std::invalid_argument("Px4AttitudeController: max_tilt_rad = " + FormatNumber(c.max_tilt_rad) +
                                 "; give a tilt limit in (0, pi/2)");

@@ -7,6 +7,7 @@
 
 #include "stability/analysis_constants.h"
 #include "path_following_gains.h"
+#include "ude_estimator_law.h"
 
 namespace slung::control::stability {
 
@@ -73,7 +74,10 @@ struct Theorem1Inputs : AnalysisConstants {
   std::vector<double> cable_length_m;                             ///< l_j.
   // Gains, Table 2 names.
   double K0 = 0, k_L = 0, k_v = 0, k_p = 0, k_r1 = 0, k_Omega = 0, k_r = 0, k_r2 = 0, lambda_1 = 0, lambda_2 = 0;
-  double lambda_T = 0.1, lambda_R = 0.2, kappa = 1.0;  ///< estimation::UdeGains' defaults (Table 2).
+  // The UDE gains, estimation::UdeGains' defaults (Table 2).
+  double lambda_T = estimation::UdeGains{}.lambda_T_per_s;  ///< λ_T, 1/s.
+  double lambda_R = estimation::UdeGains{}.lambda_R_per_s;  ///< λ_R, 1/s.
+  double kappa = estimation::UdeGains{}.kappa_per_s;        ///< κ, 1/s.
 
   Theorem1Inputs() { SetGains(PathFollowingGains::Table2(), 0); }
   /// The outer-loop gains, axis `axis` (0, 1, 2) of the per-axis ones.

@@ -73,6 +73,15 @@ void TableReader::Read(const char* key, const std::string&, const Check& check, 
                        FormatNumber(check.high) + "] " + check.fix);
 }
 
+void TableReader::Read(const char* key, const std::string&, const Check&, std::uint64_t* v) const {
+  const std::int64_t x = in_.Integer(key, static_cast<std::int64_t>(*v));
+  if (x < 0) {
+    in_.Problem(key, "= " + std::to_string(x) + "; give a " + key + " >= 0");
+    return;
+  }
+  *v = static_cast<std::uint64_t>(x);
+}
+
 void TableReader::CheckElements(const char* key, const Check& check, const Eigen::VectorXd& x) const {
   const bool positive = check.kind == Check::Kind::kPositive;
   if (check.in_validate || (!positive && check.kind != Check::Kind::kNonNegative)) return;

@@ -81,12 +81,13 @@ class TableWriter {
     SerializeFields(&w, value, 0);
     return sub;
   }
-  // double, bool, std::int64_t, std::string.
+  // double, bool, std::int64_t, std::string (std::uint64_t and int above).
   template <typename T>
   void Put(const char* key, const T& v) {
     out_->insert_or_assign(key, v);
   }
   void Put(const char* key, int v) { out_->insert_or_assign(key, static_cast<std::int64_t>(v)); }
+  void Put(const char* key, std::uint64_t v) { out_->insert_or_assign(key, static_cast<std::int64_t>(v)); }
   void Put(const char* key, const std::vector<double>& v);
   void Put(const char* key, const std::vector<std::string>& v);
   void Put(const char* key, const std::vector<Eigen::Vector3d>& v);
@@ -160,6 +161,8 @@ class TableReader {
   using Units = const std::string&;
   void Read(const char* key, Units, const Check&, bool* v) const { *v = in_.Boolean(key, *v); }
   void Read(const char* key, Units, const Check&, std::int64_t* v) const { *v = in_.Integer(key, *v); }
+  /// An integer >= 0 (a seed).
+  void Read(const char* key, Units, const Check&, std::uint64_t* v) const;
   void Read(const char* key, Units, const Check&, std::string* v) const { *v = in_.String(key, *v, {}); }
   void Read(const char* key, Units, const Check&, std::vector<double>* v) const {
     *v = in_.Each(key, *v, [](const ConfigReader& r, const std::string& k) { return r.Number(k, 0.0); });

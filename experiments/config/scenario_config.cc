@@ -96,10 +96,6 @@ ScenarioTables::ScenarioTables(bool with_disturbances) {
   config.noise.mode = with_disturbances ? NoiseMode::kForce : NoiseMode::kOff;
 }
 
-void ScenarioTables::CheckRules(const ConfigReader& in) const {
-  if (seed < 0) in.Problem("seed", "= " + std::to_string(seed) + "; give a seed >= 0");
-}
-
 toml::table DefaultScenarioTable(bool with_disturbances) {
   return schema::DefaultsTable(ScenarioTables(with_disturbances));
 }
@@ -181,7 +177,6 @@ ScenarioConfig ParseScenario(const toml::table& table, std::vector<std::string>*
   const ConfigReader root(table, "", problems);
   const ScenarioTables tables = schema::ReadConfig(root, ScenarioTables());
   ScenarioConfig c = tables.config;
-  if (tables.seed >= 0) c.seed = static_cast<std::uint64_t>(tables.seed);
   c.description = tables.plant_tables.Description();
   c.initial_state = tables.plant_tables.InitialState();
   CheckLogSelection(root.Table("log"), c.log);

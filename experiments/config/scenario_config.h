@@ -130,7 +130,6 @@ struct ScenarioConfig {
 /// and Table 4 disturbances with force noise when `with_disturbances`.
 struct ScenarioTables {
   ScenarioConfig config;  ///< its description and initial state come from `plant_tables`.
-  std::int64_t seed = static_cast<std::int64_t>(ScenarioConfig{}.seed);
   PlantTables plant_tables;
 
   explicit ScenarioTables(bool with_disturbances = false);
@@ -140,7 +139,7 @@ struct ScenarioTables {
     using schema::Table;
     ScenarioConfig& c = config;
     a->Visit(Field("t_final_s", &c.t_final_s, "s", schema::Positive()));
-    a->Visit(Field("seed", &seed));
+    a->Visit(Field("seed", &c.seed));
     std::vector<std::pair<std::string, std::string>> plants;
     for (const plant::PlantKind& k : plant::PlantKinds()) plants.emplace_back(k.name, k.name);
     a->Visit(schema::Choice<std::string>("plant", &c.plant, std::move(plants)));
@@ -152,8 +151,6 @@ struct ScenarioTables {
     a->Visit(Table("noise", &c.noise));
     a->Visit(Table("monitors", &c.monitors));
   }
-  /// `seed` >= 0.
-  void CheckRules(const ConfigReader& in) const;
 };
 
 /// Size bounds, refused at validation: runs beyond them would exhaust

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include <Eigen/Geometry>
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "px4_attitude_controller.h"
@@ -81,8 +82,16 @@ TEST(Px4AttitudeTest, RefusesANonPositiveGainNamingIt) {
     Px4AttitudeController("px4", plant::SlungLoadDescription{}, c);
     FAIL() << "no exception";
   } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "Px4AttitudeController: rate_p_Nms_per_rad[2] = 0; it must be finite and > 0");
+    EXPECT_STREQ(e.what(), "Px4AttitudeController: rate_p_Nms_per_rad[2] = 0 N*m*s/rad; it must be finite and > 0");
   }
+}
+
+TEST(Px4AttitudeTest, RefusesAPeriodBelowTheFloorNamingIt) {
+  Px4AttitudeConfig c;
+  c.period_s = 0.0;
+  EXPECT_THAT([&] { Px4AttitudeController("px4", plant::SlungLoadDescription{}, c); },
+              ::testing::ThrowsMessage<std::invalid_argument>(::testing::StrEq(
+                  "Px4AttitudeController: period_s = 0 s; a period must be >= 1e-6 s (e.g. 0.01 for 100 Hz)")));
 }
 
 }  // namespace

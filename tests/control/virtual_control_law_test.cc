@@ -127,5 +127,16 @@ TEST(VirtualControlLaw, AttitudeErrorRateMatchesFiniteDifference) {
   EXPECT_LT((VirtualControlLaw::AttitudeErrorRate(R0, R_d, w) - fd).norm(), 1e-9);
 }
 
+// Validate names the key and counts per-axis entries from 1, as the other
+// field checks do.
+TEST(PathFollowingGains, ValidateNamesTheKeyAndTheEntryFromOne) {
+  PathFollowingGains g;
+  g.K0_Nspm.x() = -1.0;
+  g.k_L_per_s = 0.0;
+  EXPECT_EQ(g.Validate(), (std::vector<std::string>{"K0_Nspm[1] = -1 N*s/m; it must be finite and > 0",
+                                                    "k_L_per_s = 0 1/s; it must be finite and > 0"}));
+  EXPECT_TRUE(PathFollowingGains::FlightTest().Validate().empty());
+}
+
 }  // namespace
 }  // namespace slung::control

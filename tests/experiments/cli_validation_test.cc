@@ -316,6 +316,8 @@ const std::vector<Row>& Rows() {
        65, "segment 1 is a point that is not last but has no finite leave time"},
       {"Sec5NoSegments", Sec5File(), "[path]\nsegment = []\n", 65,
        "path.segment: no [[path.segment]] tables; give at least one"},
+      {"Sec5NegativeGainEntry", Sec5({"--set", "controller.K0_Nspm=[6, -1, 6]"}), "", 65,
+       "controller: K0_Nspm[2] = -1 N*s/m; it must be finite and > 0"},
       {"Sec5ZeroControllerPeriod", Sec5({"--set", "controller.period_s=0"}), "", 65,
        "controller.period_s: = 0 s; a period must be >= 1e-6 s"},
       {"Sec5NegativeEstimatorPeriod", Sec5({"--set", "estimator.period_s=-0.01"}), "", 65,
