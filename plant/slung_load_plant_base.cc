@@ -88,10 +88,10 @@ void SlungLoadPlantBase::DeclarePayloadOutputs() {
       F::kStateOnly);
 }
 
+// The quad ports, then (in this order: it is the port order) the cable ports.
 void SlungLoadPlantBase::DeclareQuadAndCableOutputs() {
   using F = Feedthrough;
   const int n = num_quads();
-  const std::string fI = signals::kInertialFrame;
   DeclareOutputPort(
       "quad_position", signals::QuadPosition(n),
       [this, n](const Context& c, Eigen::VectorXd* y) {
@@ -123,6 +123,13 @@ void SlungLoadPlantBase::DeclareQuadAndCableOutputs() {
         for (int j = 0; j < n; ++j) y->segment<3>(3 * j) = s.w_Ij_B_radps[j];
       },
       F::kStateOnly);
+  DeclareCableOutputs();
+}
+
+void SlungLoadPlantBase::DeclareCableOutputs() {
+  using F = Feedthrough;
+  const int n = num_quads();
+  const std::string fI = signals::kInertialFrame;
   DeclareOutputPort(
       "cable_tip", signals::CableTip(n),
       [this, n](const Context& c, Eigen::VectorXd* y) {

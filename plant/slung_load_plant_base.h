@@ -96,6 +96,7 @@ class SlungLoadPlantBase : public LeafSystem {
   void DeclareInputs();
   void DeclarePayloadOutputs();
   void DeclareQuadAndCableOutputs();
+  void DeclareCableOutputs();
   void DeclareAccelerationOutputs();
   void CalcInputs(const Context& context, SlungLoadInput* in) const;
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -269,28 +270,38 @@ toml::table CampaignSpec::BaseConfig() const {
   return builder.config();
 }
 
-CampaignSpec ParseCampaignSpec(const std::string& text, const std::string& source,
-                               std::vector<std::string>* problems) {
-  CampaignSpec spec;
+namespace {
+// The spec text as TOML, or nullopt with the problem appended: a byte that
+// is not ASCII, a nesting beyond the bounds or a syntax error.
+std::optional<toml::table> ParseSpecToml(const std::string& text, const std::string& source,
+                                         std::vector<std::string>* problems) {
   for (unsigned char byte : text) {
     if (byte == 0 || byte >= 0x80) {
       problems->push_back(source + ": a byte is not ASCII; spec files are ASCII text");
-      return spec;
+      return std::nullopt;
     }
   }
   if (const std::string bound = CheckTomlBounds(text); !bound.empty()) {
     problems->push_back(source + ":" + bound);  // toml++ would overflow the stack
-    return spec;
+    return std::nullopt;
   }
-  toml::table root;
   try {
-    root = toml::parse(text, source);
+    return toml::parse(text, source);
   } catch (const toml::parse_error& e) {
     const auto& where = e.source().begin;
     problems->push_back(source + ":" + std::to_string(where.line) + ":" + std::to_string(where.column) +
                         ": TOML syntax error: " + std::string(e.description()));
-    return spec;
+    return std::nullopt;
   }
+}
+}  // namespace
+
+CampaignSpec ParseCampaignSpec(const std::string& text, const std::string& source,
+                               std::vector<std::string>* problems) {
+  CampaignSpec spec;
+  const std::optional<toml::table> parsed = ParseSpecToml(text, source, problems);
+  if (!parsed) return spec;
+  const toml::table& root = *parsed;
   for (auto&& [k, v] : root) {
     const std::string key(k.str());
     if (std::find(kTopLevelKeys.begin(), kTopLevelKeys.end(), key) == kTopLevelKeys.end()) {

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <optional>
 #include <sstream>
 
 #include <sys/stat.h>
@@ -75,6 +76,40 @@ void CollectNonFinite(const toml::node& node, const std::string& path,
                         " is not a finite number; use a finite value");
     }
   }
+}
+
+// `array` with each element checked against `like`'s first element (an
+// integer becomes a float where `like` holds floats); nullopt, with the
+// errors appended, when an element has the wrong type.
+std::optional<toml::array> ConvertArray(const toml::array& array, const toml::array& like,
+                                        const std::string& path, const std::string& where,
+                                        std::vector<std::string>* errors) {
+  bool ok = true;
+  int reported = 0;
+  for (size_t i = 0; i < array.size(); ++i) {
+    if (!Compatible(*like.get(0), *array.get(i)) && ++reported > 3) {
+      errors->push_back(where + ": key '" + path + "': more elements of the wrong type follow");
+      return std::nullopt;
+    }
+    if (!Compatible(*like.get(0), *array.get(i))) {
+      errors->push_back(where + ": key '" + path + "[" + std::to_string(i + 1) + "]' = " +
+                        Short(TomlValueText(*array.get(i))) + " is " +
+                        Article(TomlTypeName(array.get(i)->type())) + "; expected " +
+                        Article(TomlTypeName(like.get(0)->type())));
+      ok = false;
+    }
+  }
+  if (!ok) return std::nullopt;
+  toml::array converted;
+  for (size_t i = 0; i < array.size(); ++i) {
+    const toml::node& element = *array.get(i);
+    if (like.get(0)->is_floating_point() && element.is_integer()) {
+      converted.push_back(static_cast<double>(element.as_integer()->get()));
+    } else {
+      element.visit([&](auto&& n) { converted.push_back(n); });
+    }
+  }
+  return converted;
 }
 
 }  // namespace
@@ -243,39 +278,11 @@ void ConfigBuilder::MergeInto(toml::table& target, const toml::table& overrides,
       MergeInto(*sub, *value.as_table(), path, source, lines);
       continue;
     }
-    if (const auto* array = value.as_array(); array != nullptr) {
-      const auto* like = existing->as_array();
-      if (!like->empty()) {
-        bool ok = true;
-        int reported = 0;
-        for (size_t i = 0; i < array->size(); ++i) {
-          if (!Compatible(*like->get(0), *array->get(i)) && ++reported > 3) {
-            errors_.push_back(Where(source, value, lines) + ": key '" + path +
-                              "': more elements of the wrong type follow");
-            ok = false;
-            break;
-          }
-          if (!Compatible(*like->get(0), *array->get(i))) {
-            errors_.push_back(Where(source, value, lines) + ": key '" + path + "[" +
-                              std::to_string(i + 1) + "]' = " + Short(TomlValueText(*array->get(i))) +
-                              " is " + Article(TomlTypeName(array->get(i)->type())) +
-                              "; expected " + Article(TomlTypeName(like->get(0)->type())));
-            ok = false;
-          }
-        }
-        if (!ok) continue;
-        toml::array converted;
-        for (size_t i = 0; i < array->size(); ++i) {
-          const toml::node& element = *array->get(i);
-          if (like->get(0)->is_floating_point() && element.is_integer()) {
-            converted.push_back(static_cast<double>(element.as_integer()->get()));
-          } else {
-            element.visit([&](auto&& n) { converted.push_back(n); });
-          }
-        }
-        target.insert_or_assign(k, std::move(converted));
-        continue;
-      }
+    if (const auto* array = value.as_array(); array != nullptr && !existing->as_array()->empty()) {
+      std::optional<toml::array> converted =
+          ConvertArray(*array, *existing->as_array(), path, Where(source, value, lines), &errors_);
+      if (converted) target.insert_or_assign(k, std::move(*converted));
+      continue;
     }
     if (existing->is_floating_point() && value.is_integer()) {
       target.insert_or_assign(k, static_cast<double>(value.as_integer()->get()));
