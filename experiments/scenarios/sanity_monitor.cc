@@ -77,35 +77,10 @@ bool SanityMonitor::CheckStall(double t, std::string* reason) {
   return true;
 }
 
-bool SanityMonitor::Check(const Context& root, std::string* reason) {
-  const double t = root.get_time();
-  const Context& pc = diagram_.GetSubsystemContext(plant_, root);
-  const bool energy_on = limits_.max_energy_excess_J > 0.0;
-  // A check after the discrete updates of the instant just checked sees the
-  // same state: keep the state-only values (bit-identical to recomputing).
-  const bool same_state = snapshot_.Unchanged(pc);
-  if (!same_state) {
-    state_ = plant_.EvalState(pc);
-    if (energy_on) {
-      plant_.CalcQuadKinematics(pc, &quad_position_I_m_, &quad_velocity_I_mps_);
-      energy_J_ = plant_.CalcEnergy(pc);
-    }
-  }
+// The energy, tension, payload speed and spin limits at time t.
+bool SanityMonitor::CheckLimits(double t, const Context& pc, double energy, std::string* reason) {
   const plant::SlungLoadState& s = state_;
-  const double power = energy_on ? InputPower(pc, s) : 0.0;
-  const double energy = energy_on ? energy_J_ : 0.0;
-  if (!started_) {
-    started_ = true;
-    energy0_J_ = energy;
-    last_t_ = window_t_ = wall_window_t_ = t;
-    last_power_W_ = power;
-    window_steps_ = checks_;
-    wall_window_start_ = std::chrono::steady_clock::now();
-  }
-  work_J_ += 0.5 * (last_power_W_ + power) * (t - last_t_);
-  last_t_ = t;
-  last_power_W_ = power;
-  if (energy_on && energy - energy0_J_ - work_J_ > limits_.max_energy_excess_J) {
+  if (limits_.max_energy_excess_J > 0.0 && energy - energy0_J_ - work_J_ > limits_.max_energy_excess_J) {
     *reason = Diverged("energy grew by " + FormatNumber(energy - energy0_J_ - work_J_) +
                            " J more than the input work (limit " +
                            FormatNumber(limits_.max_energy_excess_J) + " J)",
@@ -136,6 +111,38 @@ bool SanityMonitor::Check(const Context& root, std::string* reason) {
                        t, "max_payload_spin_radps");
     return false;
   }
+  return true;
+}
+
+bool SanityMonitor::Check(const Context& root, std::string* reason) {
+  const double t = root.get_time();
+  const Context& pc = diagram_.GetSubsystemContext(plant_, root);
+  const bool energy_on = limits_.max_energy_excess_J > 0.0;
+  // A check after the discrete updates of the instant just checked sees the
+  // same state: keep the state-only values (bit-identical to recomputing).
+  const bool same_state = snapshot_.Unchanged(pc);
+  if (!same_state) {
+    state_ = plant_.EvalState(pc);
+    if (energy_on) {
+      plant_.CalcQuadKinematics(pc, &quad_position_I_m_, &quad_velocity_I_mps_);
+      energy_J_ = plant_.CalcEnergy(pc);
+    }
+  }
+  const plant::SlungLoadState& s = state_;
+  const double power = energy_on ? InputPower(pc, s) : 0.0;
+  const double energy = energy_on ? energy_J_ : 0.0;
+  if (!started_) {
+    started_ = true;
+    energy0_J_ = energy;
+    last_t_ = window_t_ = wall_window_t_ = t;
+    last_power_W_ = power;
+    window_steps_ = checks_;
+    wall_window_start_ = std::chrono::steady_clock::now();
+  }
+  work_J_ += 0.5 * (last_power_W_ + power) * (t - last_t_);
+  last_t_ = t;
+  last_power_W_ = power;
+  if (!CheckLimits(t, pc, energy, reason)) return false;
   // Below-horizontal tracking repeats exactly at an unchanged (t, state).
   if (same_state) return CheckStall(t, reason);
   const Eigen::VectorXd& L = cable_vector_port_.Eval(pc);

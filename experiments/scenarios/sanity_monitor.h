@@ -36,6 +36,7 @@ class SanityMonitor {
  private:
   double InputPower(const Context& plant_context, const plant::SlungLoadState& state) const;
   bool CheckStall(double t, std::string* reason);
+  bool CheckLimits(double t, const Context& plant_context, double energy_J, std::string* reason);
 
   const Diagram& diagram_;
   const plant::SlungLoadPlantBase& plant_;
