@@ -199,16 +199,23 @@ CLI::App* AddCompareCommand(CLI::App& app, CompareOptions* o) {
   return compare;
 }
 
+// Registers the program's own experiments; false, with the message on
+// stderr, when a name is taken.
+bool RegisterExperiments(std::vector<std::unique_ptr<Experiment>> experiments) {
+  try {
+    for (auto& e : experiments) ExperimentRegistry::Global().Register(std::move(e));
+  } catch (const std::logic_error& e) {
+    std::cerr << "slung: " << e.what() << "\n";
+    return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 // SlungMain without its last-resort handler.
 int SlungMainUnguarded(int argc, char** argv, std::vector<std::unique_ptr<Experiment>> extra_experiments) {
-  try {
-    for (auto& e : extra_experiments) ExperimentRegistry::Global().Register(std::move(e));
-  } catch (const std::logic_error& e) {
-    std::cerr << "slung: " << e.what() << "\n";
-    return exit_code::kSoftware;
-  }
+  if (!RegisterExperiments(std::move(extra_experiments))) return exit_code::kSoftware;
   std::string command_line;
   for (int i = 0; i < argc; ++i) command_line += (i ? " " : "") + ShellQuote(argv[i]);
 
