@@ -41,6 +41,7 @@ add_library(slung_experiments
   viewer/campaign_data.cc
   viewer/view_command.cc
   campaign/campaign_spec.cc
+  campaign/campaign_spec_fleet.cc
   campaign/campaign_sampler.cc
   campaign/campaign_layout.cc
   campaign/campaign_engines.cc

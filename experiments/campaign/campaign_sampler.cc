@@ -117,6 +117,40 @@ void AddColumns(const std::string& key, const toml::node& value, std::vector<Col
   columns->push_back({key, TomlValueText(value)});
 }
 
+// The fleet of the run at `grid_index` (its N is the grid digit after the
+// [[vary]] grids'): its keys go into the sample, and the N-sized ones into
+// `sized` as the base values of the [[vary]] entries on them.
+void AddFleet(const CampaignSpec& spec, std::int64_t sample_index, std::int64_t grid_index, RunSample* sample,
+              toml::table* sized) {
+  std::int64_t vary_points = 1;
+  for (const Vary& v : spec.vary) {
+    if (v.kind == Vary::Kind::kGrid) vary_points *= static_cast<std::int64_t>(v.values.size());
+  }
+  const auto n_points = static_cast<std::int64_t>(spec.fleet->quads.size());
+  const std::int64_t quads = spec.fleet->quads[static_cast<std::size_t>((grid_index / vary_points) % n_points)];
+  SplitMix64 rng = RunStream(spec.seed, sample_index, kFleetStream);
+  FleetDraw d = DrawFleet(*spec.fleet, quads, &rng);
+  sample->columns.push_back({"fleet.quads", std::to_string(quads)});
+  sample->columns.push_back({"fleet.ring_radius_m", TomlValueText(toml::value<double>(d.ring_radius_m))});
+  for (std::int64_t j = 0; j < quads; ++j) {
+    const toml::table& q = *d.quadrotor.get(static_cast<std::size_t>(j))->as_table();
+    const std::string name = "quadrotor[" + std::to_string(j + 1) + "].";
+    for (const char* field : {"anchor_m", "mass_kg", "cable_length_m"}) {
+      AddColumns(name + field, *q.get(field), &sample->columns);
+    }
+  }
+  if (!d.weights.empty()) AddColumns("controller.weights", d.weights, &sample->columns);
+  const std::pair<const char*, toml::array*> sized_keys[] = {{"disturbance.quad_force_N", &d.quad_force_N},
+                                                             {"controller.weights", &d.weights}};
+  for (const auto& [key, value] : sized_keys) {
+    if (value->empty()) continue;
+    sized->insert(key, *value);
+    InsertPath(&sample->overrides, key, std::move(*value));
+  }
+  InsertPath(&sample->overrides, "quadrotor", std::move(d.quadrotor));
+  sample->problems = std::move(d.problems);
+}
+
 }  // namespace
 
 RunSample SampleRun(const CampaignSpec& spec, std::int64_t run) {
@@ -124,6 +158,8 @@ RunSample SampleRun(const CampaignSpec& spec, std::int64_t run) {
   bool seed_varied = false;
   std::int64_t grid_index = run % spec.grid_points;
   const std::int64_t sample_index = run / spec.grid_points;
+  toml::table sized;  // the fleet's N-sized keys, flat
+  if (spec.fleet) AddFleet(spec, sample_index, grid_index, &sample, &sized);
   for (std::size_t k = 0; k < spec.vary.size(); ++k) {
     const Vary& v = spec.vary[k];
     seed_varied = seed_varied || v.key == "seed";
@@ -137,11 +173,16 @@ RunSample SampleRun(const CampaignSpec& spec, std::int64_t run) {
       holder.push_back(*v.values.get(static_cast<std::size_t>(grid_index % n)));
       grid_index /= n;
     } else {
+      toml::array shape = v.base_value;
+      if (const toml::array* resized = sized[v.key].as_array()) {
+        shape.clear();
+        shape.push_back(*resized);
+      }
       std::vector<double> base;
-      Flatten(v.base_value, &base);
+      Flatten(shape, &base);
       const std::vector<double> x = Draw(v, base, &rng);
       std::size_t pos = 0;
-      holder = Rebuild(v.base_value, x, &pos, v.integer);
+      holder = Rebuild(shape, x, &pos, v.integer);
     }
     AddColumns(v.key, *holder.get(0), &sample.columns);
     InsertPath(&sample.overrides, v.key, std::move(*holder.get(0)));
@@ -159,6 +200,9 @@ toml::table RunConfig(const CampaignSpec& spec, const toml::table& base_config, 
   ConfigBuilder builder(base_config, spec.model->OptionalConfig());
   builder.MergeTable(sample.overrides, "[[vary]]");
   *problems = builder.Errors();
+  // A fleet that fails Eq. (11) is reported as drawn; the experiment's own
+  // check would repeat it without the draw.
+  problems->insert(problems->end(), sample.problems.begin(), sample.problems.end());
   if (problems->empty()) *problems = spec.model->Validate(builder.config());
   for (std::string& p : *problems) p = EscapeControlBytes(p);  // .invalid and the summary echo values
   return builder.config();

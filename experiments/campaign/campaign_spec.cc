@@ -14,7 +14,7 @@ namespace slung::experiments::campaign {
 
 namespace {
 
-const std::vector<std::string> kTopLevelKeys = {"experiment", "runs", "seed", "base", "vary"};
+const std::vector<std::string> kTopLevelKeys = {"experiment", "runs", "seed", "base", "vary", "fleet"};
 const std::vector<std::string> kVaryKeys = {"key",   "uniform", "normal", "scale",
                                             "direction", "choice", "grid"};
 const std::vector<std::string> kDistributions = {"uniform", "normal", "scale", "direction", "choice", "grid"};
@@ -242,6 +242,10 @@ void ParseVary(const toml::array& entries, const toml::table& base_config, Campa
     v.base_value.push_back(base_value);
     v.integer = base_value.is_integer();
     ParseDistribution(*entry, given[0], base_value, check, &v);
+    if (spec->fleet) {
+      CheckVaryAgainstFleet(v.key, given[0], std::max({v.low.size(), v.mean.size(), v.std.size()}), check.where,
+                            problems);
+    }
     if (v.kind == Vary::Kind::kGrid) {
       spec->grid_points =
           CampaignSpec::SaturatingProduct(spec->grid_points, static_cast<std::int64_t>(v.values.size()));
@@ -334,6 +338,10 @@ CampaignSpec ParseCampaignSpec(const std::string& text, const std::string& sourc
   check.MergeTable(spec.base, "[base]");
   for (const std::string& e : check.Errors()) problems->push_back(e);
   const toml::table base_config = spec.BaseConfig();
+  if (const toml::node* fleet = root.get("fleet")) {
+    spec.fleet = ParseFleet(*fleet, base_config, spec.model->OptionalConfig(), spec.base, problems);
+    if (spec.fleet) spec.grid_points = static_cast<std::int64_t>(spec.fleet->quads.size());
+  }
   if (const toml::node* vary = root.get("vary")) {
     if (const toml::array* entries = vary->as_array()) {
       ParseVary(*entries, base_config, &spec, problems);

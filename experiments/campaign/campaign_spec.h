@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "campaign_spec_fleet.h"
 #include "experiment.h"
 #include "toml_config.h"
 
@@ -36,7 +37,8 @@ struct Vary {
 
 /// A campaign spec file (TOML):
 ///   experiment = "sec5"; runs = N (per grid point); seed = S (per-run seeds
-///   derive from it); [base] config keys for every run; [[vary]] entries.
+///   derive from it); [base] config keys for every run; [[vary]] entries;
+///   optionally [fleet], a distribution over fleets (campaign_spec_fleet.h).
 /// The number of runs is runs × (product of the grid sizes); run i is sample
 /// i / G of grid point i % G, so growing `runs` appends runs and keeps the
 /// earlier ones.
@@ -46,7 +48,8 @@ struct CampaignSpec {
   std::uint64_t seed = 1;
   toml::table base;
   std::vector<Vary> vary;
-  std::int64_t grid_points = 1;
+  std::optional<FleetSpec> fleet;
+  std::int64_t grid_points = 1;  ///< the [[vary]] grids' product × the fleet's N count
   const Experiment* model = nullptr;  ///< the registered experiment
 
   /// runs × grid_points, saturating at INT64_MAX (a spec may ask for more

@@ -83,6 +83,14 @@ target_link_libraries(campaign_spec_test PRIVATE slung_experiments GTest::gtest_
 target_compile_definitions(campaign_spec_test PRIVATE SLUNG_BINARY="$<TARGET_FILE:slung>")
 add_dependencies(campaign_spec_test slung)
 gtest_discover_tests(campaign_spec_test)
+# The campaign's [fleet] distribution (in process, and one --plan-only of data/campaigns/fleets.toml).
+add_executable(campaign_fleet_test campaign_fleet_test.cc)
+target_include_directories(campaign_fleet_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/framework)
+target_link_libraries(campaign_fleet_test PRIVATE slung_experiments GTest::gtest_main)
+target_compile_definitions(campaign_fleet_test PRIVATE SLUNG_BINARY="$<TARGET_FILE:slung>"
+                           SLUNG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(campaign_fleet_test slung)
+gtest_discover_tests(campaign_fleet_test)
 
 # Campaigns end to end (local and GNU parallel engines, resume after SIGINT and
 # SIGKILL, reproducibility): child processes and GNU parallel, so `integration`.
