@@ -82,7 +82,8 @@ def varied_keys(numeric, texts, metric_names):
     keys = collections.OrderedDict()
     for base, cols in groups.items():
         if all(c in numeric for c in cols):
-            cols = sorted(cols, key=lambda c: int(re.search(r"\[(\d+)\]$", c).group(1)) if "[" in c else 0)
+            # Trailing [i] orders an array's elements; a fleet's quadrotor[j].mass_kg has none.
+            cols = sorted(cols, key=lambda c: int(m.group(1)) if (m := re.search(r"\[(\d+)\]$", c)) else 0)
             x = np.stack([numeric[c] for c in cols], 1)
             keys[base + (" (norm)" if len(cols) > 1 else "")] = np.linalg.norm(x, axis=1) if len(cols) > 1 else x[:, 0]
     return keys
