@@ -100,13 +100,13 @@ SlungLoadState SimbodyPlantBase::GetState(const Context& context) const {
   s.v_IP_I_mps = ToEigen(m.payload.getBodyOriginVelocity(st));
   s.w_IP_P_radps = ToEigen(~R_IP * m.payload.getBodyAngularVelocity(st));
   for (int j = 0; j < n; ++j) {
-    const SimTK::MobilizedBody& quad = m.quads[j];
     const SimTK::Vec3 L_I = m.CableVector(st, j);
     const SimTK::Vec3 Ldot_I = m.CableVectorRate(st, j);
     s.cable_tip_I_m[j] = Eigen::Vector2d(L_I[0], L_I[1]);
     s.cable_tip_velocity_I_mps[j] = Eigen::Vector2d(Ldot_I[0], Ldot_I[1]);
     s.q_Ij[j] = m.QuadQuaternion(st, j);
-    s.w_Ij_B_radps[j] = ToEigen(~quad.getBodyRotation(st) * quad.getBodyAngularVelocity(st));
+    const SimTK::MobilizedBody& rotor = m.Rotor(j);
+    s.w_Ij_B_radps[j] = ToEigen(~rotor.getBodyRotation(st) * rotor.getBodyAngularVelocity(st));
   }
   return s;
 }
@@ -198,7 +198,7 @@ SlungLoadAcceleration SimbodyPlantBase::CalcAcceleration(const Context& context,
     a.rddot_I_mps2[j] = Eigen::Vector2d(Lddot_I[0], Lddot_I[1]);
     a.a_Ij_I_mps2[j] = ToEigen(quad.getBodyOriginAcceleration(st));
     a.alpha_Ij_B_radps2[j] =
-        ToEigen(~quad.getBodyRotation(st) * quad.getBodyAngularAcceleration(st));
+        ToEigen(~m.Rotor(j).getBodyRotation(st) * m.Rotor(j).getBodyAngularAcceleration(st));
     a.tension_N[j] = std::max(0.0, signed_tension[j]);  // a rope cannot push
   }
   return a;

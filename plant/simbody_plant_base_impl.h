@@ -82,6 +82,10 @@ class SimbodySystem {
   SimTK::Measure_<SimTK::Vector>::Variable inputs;
   SimTK::MobilizedBody::Free payload;
   std::vector<SimTK::MobilizedBody> quads;  // quad j's body, CM at its origin
+  // The body that carries quad j's attitude R_Ij, angular velocity and
+  // inertia, when it is not quads[j] (the tree's rotors); empty otherwise.
+  std::vector<SimTK::MobilizedBody> rotors;
+  const SimTK::MobilizedBody& Rotor(int j) const { return rotors.empty() ? quads[j] : rotors[j]; }
   std::vector<SimTK::Vec3> anchors_P;       // t_j, m
   // d_j (m, F_j); empty when every cable ends at the quad CM, which is then
   // read from the body origin itself.

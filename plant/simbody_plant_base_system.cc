@@ -33,8 +33,8 @@ namespace {
 class InputForces : public SimTK::Force::Custom::Implementation {
  public:
   InputForces(SimTK::Measure_<SimTK::Vector>::Variable inputs, SimTK::MobilizedBody payload,
-              std::vector<SimTK::MobilizedBody> quads)
-      : inputs_(inputs), payload_(payload), quads_(std::move(quads)) {}
+              std::vector<SimTK::MobilizedBody> quads, std::vector<SimTK::MobilizedBody> rotors)
+      : inputs_(inputs), payload_(payload), quads_(std::move(quads)), rotors_(std::move(rotors)) {}
 
   void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
                  SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector&) const override {
@@ -46,14 +46,21 @@ class InputForces : public SimTK::Force::Custom::Implementation {
     payload_.applyBodyForce(state, SimTK::SpatialVec(R_IP * dist_torque_P, dist_force_I),
                             body_forces);
     for (int j = 0; j < n; ++j) {
-      const SimTK::Rotation& R_Ij = quads_[j].getBodyRotation(state);
+      const SimTK::MobilizedBody& rotor = rotors_.empty() ? quads_[j] : rotors_[j];
+      const SimTK::Rotation& R_Ij = rotor.getBodyRotation(state);
       const SimTK::Vec3 tau_B(in[n + 3 * j], in[n + 3 * j + 1], in[n + 3 * j + 2]);
       const SimTK::Vec3 dist_I(in[4 * n + 6 + 3 * j], in[4 * n + 7 + 3 * j],
                                in[4 * n + 8 + 3 * j]);
       // Lift along body −z: f_L,j = −f_j R_Ij e3.
       const SimTK::Vec3 lift_I = -in[j] * (R_Ij * SimTK::Vec3(0, 0, 1));
-      quads_[j].applyBodyForce(state, SimTK::SpatialVec(R_Ij * tau_B, lift_I + dist_I),
-                               body_forces);
+      if (rotors_.empty()) {
+        quads_[j].applyBodyForce(state, SimTK::SpatialVec(R_Ij * tau_B, lift_I + dist_I),
+                                 body_forces);
+      } else {  // the force at the CM (the point body), the torque on the rotor
+        quads_[j].applyBodyForce(state, SimTK::SpatialVec(SimTK::Vec3(0), lift_I + dist_I),
+                                 body_forces);
+        rotor.applyBodyTorque(state, R_Ij * tau_B, body_forces);
+      }
     }
   }
   SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0.0; }
@@ -62,6 +69,7 @@ class InputForces : public SimTK::Force::Custom::Implementation {
   SimTK::Measure_<SimTK::Vector>::Variable inputs_;
   SimTK::MobilizedBody payload_;
   std::vector<SimTK::MobilizedBody> quads_;
+  std::vector<SimTK::MobilizedBody> rotors_;
 };
 
 }  // namespace
@@ -82,7 +90,7 @@ SimbodySystem::SimbodySystem(const SlungLoadDescription& d)
 }
 
 void SimbodySystem::AddInputForces() {
-  SimTK::Force::Custom(forces, new InputForces(inputs, payload, quads));
+  SimTK::Force::Custom(forces, new InputForces(inputs, payload, quads, rotors));
 }
 
 void SimbodySystem::RealizeTopology() {

@@ -54,8 +54,8 @@ void SimbodyTreePlant::DoPlaceQuadrotorWithSlackCable(Context* context, int j,
   Scratch& scratch = Prepare(*context, nullptr);
   SimTK::State& st = scratch.state;
   m.system.realize(st, SimTK::Stage::Velocity);
-  const Eigen::Matrix3d R_Ij = ToEigen(m.quads[j].getBodyRotation(st));
-  const Eigen::Vector3d w_Ij_I = ToEigen(m.quads[j].getBodyAngularVelocity(st));
+  const Eigen::Matrix3d R_Ij = ToEigen(m.rotors[j].getBodyRotation(st));
+  const Eigen::Vector3d w_Ij_I = ToEigen(m.rotors[j].getBodyAngularVelocity(st));
   const Eigen::Vector3d L_I =
       p_IJ_I_m - ToEigen(m.payload.findStationLocationInGround(st, m.anchors_P[j]));
   const Eigen::Vector3d Ldot_I =

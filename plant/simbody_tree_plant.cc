@@ -48,12 +48,24 @@ SimbodyTreePlant::Impl::Impl(const SlungLoadDescription& d) : SimbodySystem(d) {
     lengths_m.push_back(q.cable_length_m);
     links.emplace_back(payload, SimTK::Transform(SimTK::Rotation(), anchors_P.back()),
                        SimTK::Body::Massless(), SimTK::Transform());
-    sliders.emplace_back(links.back(), X_link_slider, SimTK::Body::Massless(), SimTK::Transform());
+    // The tip carries the quad's mass as a point at its CM.
+    const SimTK::Body::Rigid point(
+        SimTK::MassProperties(q.mass_kg, SimTK::Vec3(0), SimTK::Inertia(0)));
+    sliders.emplace_back(links.back(), X_link_slider, point, SimTK::Transform());
     sliders.back().setDefaultLength(q.cable_length_m);
-    const SimTK::Body::Rigid body(
+    quads.push_back(sliders.back());
+  }
+  // The quad's rotation, on a Ball from Ground at the origin: with the cable
+  // at the CM no cable force acts on it, so R_Ij is integrated in ground
+  // coordinates (constant while ω_j = 0, as on the constraint plant's Free
+  // quads), not as the product payload × Universal × relative rotation.
+  // Simbody wants a mass beside an inertia: m_j at the fixed origin, where
+  // gravity does no work and adds no energy (z = 0).
+  for (const QuadrotorDescription& q : d.quads) {
+    const SimTK::Body::Rigid rotor(
         SimTK::MassProperties(q.mass_kg, SimTK::Vec3(0), ToInertia(q.inertia_B_kgm2)));
-    quads.push_back(
-        SimTK::MobilizedBody::Ball(sliders.back(), SimTK::Transform(), body, SimTK::Transform()));
+    rotors.push_back(SimTK::MobilizedBody::Ball(matter.Ground(), SimTK::Transform(), rotor,
+                                                SimTK::Transform()));
   }
   AddInputForces();
   RealizeTopology();
@@ -63,7 +75,7 @@ SimbodyTreePlant::Impl::Impl(const SlungLoadDescription& d) : SimbodySystem(d) {
     rho_u.push_back(slider.getFirstUIndex(s));
   }
   quaternion_q.push_back(payload.getFirstQIndex(s));
-  for (const auto& quad : quads) quaternion_q.push_back(quad.getFirstQIndex(s));
+  for (const auto& rotor : rotors) quaternion_q.push_back(rotor.getFirstQIndex(s));
 }
 
 void SimbodyTreePlant::Impl::SetCableModes(const Eigen::VectorXd& mode,
@@ -89,10 +101,8 @@ std::vector<double> SimbodyTreePlant::Impl::CalcSignedTensions(const SimTK::Stat
 
 Eigen::Quaterniond SimbodyTreePlant::Impl::QuadQuaternion(const SimTK::State& state,
                                                           int j) const {
-  // The attitude is a product of joint rotations: report the quaternion with w ≥ 0.
-  Eigen::Quaterniond q(ToEigen(quads[j].getBodyRotation(state)));
-  if (q.w() < 0.0) q.coeffs() = -q.coeffs();
-  return q.normalized();
+  const SimTK::Vec4& q = SimTK::MobilizedBody::Ball::downcast(rotors[j]).getQ(state);
+  return Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized();
 }
 
 double SimbodyTreePlant::Impl::CableDistance(const SimTK::State& state, int j) const {

@@ -17,8 +17,9 @@ namespace slung::plant {
 /// modes and their witnesses are those of SimbodyPlantBase.
 ///
 /// Tree, per quadrotor j (payload on a Free mobilizer from Ground):
-///   payload --Universal at t_j--> link_j (massless) --Slider--> tip_j (massless)
-///           --Ball at the tip--> quad j (its CM at the tip).
+///   payload --Universal at t_j--> link_j (massless) --Slider--> tip_j (mass m_j,
+///           a point at the quad CM), and Ground --Ball at the origin--> rotor_j
+///           (mass 0, inertia J_j): quad j's attitude R_Ij and ω_j.
 /// - Universal: F = F_P axes at the anchor t_j; q = (a_j, b_j), u = q̇; the cable
 ///   direction in F_P is c_j = Rx(a_j) Ry(b_j) (0, 0, −1) (up when level).
 ///   Singular when c_j ∥ x_P (b_j = ±90°): SetState refuses cables within 1° of it.
@@ -26,7 +27,12 @@ namespace slung::plant {
 ///   the slider is locked (MobilizedBody::lockAt, velocity level, u = 0), so
 ///   ρ_j = l_j exactly; while slack it is free. A mode change locks or unlocks
 ///   a slider, an Instance-stage change, so the next realize is a full one.
-/// - Ball: quaternion of R_tip,j (3 u = ω of quad j relative to the tip, F_tip).
+/// - Rotor: the quad's rotation split from its translation. The cable ends at
+///   the CM, so the cable force has no moment about it and the rigid quad's
+///   Newton and Euler equations couple only through the thrust direction: the
+///   thrust (along −R_Ij e3) and Δ_j act on the tip, τ_j on the rotor. Its
+///   quaternion is R_Ij itself, integrated in ground coordinates as the
+///   constraint plant's Free quads are (docs/plants.md, tree formulation).
 /// The cable ends at the quad CM: a description with attachment_B_m ≠ 0 or
 /// with elastic cables is refused (std::invalid_argument naming the key).
 ///
@@ -42,15 +48,16 @@ namespace slung::plant {
 ///
 /// State:
 /// - continuous x = [q; u] in Simbody's order: payload q = [quaternion w x y z
-///   of R_IP, p_IP_I], then per quad [a_j, b_j, ρ_j, quaternion of R_tip,j];
-///   u = [ω_IP_I, v_IP_I], then per quad [ȧ_j, ḃ_j, ρ̇_j, ω_FM (3)]. Size 13(N+1).
+///   of R_IP, p_IP_I], per quad [a_j, b_j, ρ_j], then per quad the quaternion
+///   of R_Ij; u = [ω_IP_I, v_IP_I], per quad [ȧ_j, ḃ_j, ρ̇_j], then per quad
+///   ω_j (F_I). Size 13(N+1).
 /// - discrete group kCableModeGroup, size N: the cable modes.
 class SimbodyTreePlant final : public SimbodyPlantBase {
  public:
   SimbodyTreePlant(std::string name, SlungLoadDescription description);
   ~SimbodyTreePlant() override;
 
-  /// Only the quaternions (payload, quad Ball joints) are normalized, and the
+  /// Only the quaternions (payload, rotors) are normalized, and the
   /// radial part of their error estimate removed: Simbody forms q̇ from the
   /// normalized quaternion, so a norm drift |q| ≠ 1 would scale the rotation rate.
   /// There is no constraint to project on (a locked slider holds ρ_j exactly).

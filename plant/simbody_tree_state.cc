@@ -47,17 +47,14 @@ void SimbodyTreePlant::SetCable(Scratch* scratch, int j, const Eigen::Vector3d& 
   m.links[j].setOneU(st, 1, dc_db.dot(c_dot));
   m.sliders[j].setOneQ(st, 0, taut ? m.lengths_m[j] : rho);
   m.sliders[j].setOneU(st, 0, taut ? 0.0 : rho_dot);
-  m.system.realize(st, SimTK::Stage::Velocity);
-  const SimTK::Rotation& R_I_tip = m.sliders[j].getBodyRotation(st);
-  const SimTK::Vec3 w_tip_I = m.sliders[j].getBodyAngularVelocity(st);
-  m.quads[j].setQToFitRotation(st, ~R_I_tip * ToRotation(R_Ij));
-  m.quads[j].setUToFitAngularVelocity(st, ~R_I_tip * (ToVec3(w_Ij_I) - w_tip_I));
+  m.rotors[j].setQToFitRotation(st, ToRotation(R_Ij));
+  m.rotors[j].setUToFitAngularVelocity(st, ToVec3(w_Ij_I));
 }
 
 void SimbodyTreePlant::DoSetQuadrotors(const SlungLoadState& state, Scratch* scratch) const {
   SimTK::State& st = scratch->state;
   // The context may hold no valid quaternion yet (all zeros before the first SetState).
-  for (int j = 0; j < num_quads(); ++j) impl_->quads[j].setQToFitRotation(st, SimTK::Rotation());
+  for (int j = 0; j < num_quads(); ++j) impl_->rotors[j].setQToFitRotation(st, SimTK::Rotation());
   for (int j = 0; j < num_quads(); ++j) {
     const Eigen::Matrix3d R_Ij = state.q_Ij[j].normalized().toRotationMatrix();
     const double l_m = description().quads[j].cable_length_m;

@@ -26,6 +26,7 @@ struct Trajectory {
   std::vector<Eigen::Vector3d> p_m;
   std::vector<Eigen::Quaterniond> q;
   std::vector<Eigen::VectorXd> r_m;
+  std::vector<Eigen::VectorXd> quad_q;  // quad_quaternion output, (w, x, y, z) per quad
 };
 
 Trajectory RunHoverPerturbed(const std::string& plant_kind, double t_final_s) {
@@ -56,6 +57,7 @@ Trajectory RunHoverPerturbed(const std::string& plant_kind, double t_final_s) {
     out.p_m.push_back(s.p_IP_I_m);
     out.q.push_back(s.q_IP.normalized());
     out.r_m.push_back(parts.plant->GetOutputPort("cable_tip").Eval(pc));
+    out.quad_q.push_back(parts.plant->GetOutputPort("quad_quaternion").Eval(pc));
   }
   return out;
 }
@@ -233,6 +235,15 @@ TEST(PlantAgreementTest, SimbodyTreeFollowsSimbodyOnHoverPerturbed) {
   EXPECT_LT(dp, 1e-6);
   EXPECT_LT(dq, 1e-6);
   EXPECT_LT(dr, 1e-6);
+  // Torque-free quads at ω_j = 0 keep their attitude in both: the tree's
+  // rotors are ground-relative, so no integration error of the cable angles
+  // tilts the thrust (docs/plants.md, tree formulation: with the attitude
+  // relative to the cable tip, the deviation here is 5.4e-10).
+  double dquad = 0;
+  for (size_t k = 0; k < a.quad_q.size(); ++k) {
+    dquad = std::max(dquad, (a.quad_q[k] - b.quad_q[k]).cwiseAbs().maxCoeff());
+  }
+  EXPECT_LT(dquad, 1e-15);
 }
 
 // ΔE = work of thrust, torques and disturbances, Simbody tree formulation (2 s).
