@@ -35,6 +35,18 @@ endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Simbody REQUIRED)
+# Opt-in (scripts/build-ndebug-simbody): a Simbody built with NDEBUG, so the
+# rule above turns round: every file is compiled with NDEBUG to match its
+# StateImpl.h layout. Never against Debian's package, which has the checks on.
+option(SLUNG_SIMBODY_NDEBUG "Link a Simbody built with NDEBUG and compile Slung with NDEBUG" OFF)
+if(SLUNG_SIMBODY_NDEBUG)
+  if(Simbody_DIR MATCHES "^/usr/")
+    message(FATAL_ERROR "SLUNG_SIMBODY_NDEBUG=ON but Simbody_DIR = ${Simbody_DIR} is Debian's "
+                        "package (built without NDEBUG): pass -DSimbody_DIR=<prefix>/lib/cmake/simbody "
+                        "of the build of scripts/build-ndebug-simbody, or drop the option")
+  endif()
+  add_compile_definitions(NDEBUG)
+endif()
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(tomlplusplus QUIET)
