@@ -12,10 +12,11 @@ disturbance estimate:
 The keys and defaults are those of the C++ PdLiftGains ([controller.pd-lift]).
 
     PYTHONPATH=build/python /usr/bin/python3 examples/python/pd_lift.py [--t-final S] [--plant kane]
-        [--out FILE.h5] [--compare CPP_RUN.h5] [--set key=value ...]
+        [--out FILE.h5] [--compare CPP_RUN.h5 [--tolerance M]] [--set key=value ...]
 
 --compare reads a run of the C++ pd-lift on the same config and prints the
-largest payload position difference over the common samples (m).
+largest payload position difference over the common samples (m); with
+--tolerance, a larger difference exits 1.
 """
 import argparse
 import math
@@ -99,6 +100,8 @@ def main():
     parser.add_argument("--out", help="also write the run to this file")
     parser.add_argument("--force", action="store_true", help="overwrite --out")
     parser.add_argument("--compare", help="a run file of the C++ pd-lift on the same config")
+    parser.add_argument("--tolerance", type=float, default=None, metavar="M",
+                        help="with --compare: exit 1 when the payload positions differ by more (m)")
     args = parser.parse_args()
     sets = {"plant": args.plant}
     for item in args.set:
@@ -116,7 +119,12 @@ def main():
         rows = min(len(x), len(y))
         if rows == 0 or not np.array_equal(run.time("plant")[:rows], other.time("plant")[:rows]):
             sys.exit(f"pd_lift.py: {args.compare} has no samples at the times of this run")
-        print(f"max |x_p - x_p(C++)| over {rows} samples: {np.abs(x[:rows] - y[:rows]).max():.3g} m")
+        deviation_m = np.abs(x[:rows] - y[:rows]).max()
+        print(f"max |x_p - x_p(C++)| over {rows} samples: {deviation_m:.3g} m")
+        if args.tolerance is not None and not deviation_m <= args.tolerance:
+            print(f"pd_lift.py: the deviation {deviation_m:.3g} m exceeds --tolerance {args.tolerance:g} m",
+                  file=sys.stderr)
+            return 1
     return 0 if run.status == "ok" else 3
 
 

@@ -2,7 +2,8 @@
 # Builds examples/custom_controller out of tree against the Slung installed in
 # PREFIX, flies sec5 with its pd-lift outer loop for a few seconds on the
 # Simbody plant and checks the HDF5 file, then runs pd-lift in a campaign and
-# views a run:  example_test.sh PREFIX WORKDIR EXAMPLE_DIR [LAUNCHER]
+# views a run, and checks examples/python/pd_lift.py against it:
+#   example_test.sh PREFIX WORKDIR EXAMPLE_DIR [LAUNCHER]
 set -eu
 prefix=$1 work=$2 example=$3 launcher=${4:-}
 build="$work/custom_controller"
@@ -47,4 +48,12 @@ ok=$(/usr/bin/python3 -c 'import csv, sys; print(sum(r["status"] == "ok" for r i
 [[ $ok -eq 2 ]] || { cat "$build/campaign/summary.csv"; echo "FAIL: $ok of 2 pd-lift campaign runs ok"; exit 1; }
 SLUNG_VIEWER_BUNDLE="$prefix/share/slung/viewer.js" "$app" view "$build/pd-lift.h5" --out "$build/pd-lift.html" > /dev/null
 grep -q '"path_error_norm"' "$build/pd-lift.html" || { echo "FAIL: the page has no path error (from /controller)"; exit 1; }
-echo "PASS: pd-lift in run, campaign and view"
+
+# examples/python/pd_lift.py, the same law in numpy as a slung.OuterLoop of the
+# installed Python package, follows the C++ pd-lift over the whole 100 s.
+site=$prefix/$(/usr/bin/python3 -c 'import sys; print(f"lib/python{sys.version_info[0]}.{sys.version_info[1]}/dist-packages")')
+"$app" run sec5 --set controller.type=pd-lift --set plant=kane --out "$build/pd-lift-kane.h5" > /dev/null
+(cd / && PYTHONPATH="$site" /usr/bin/python3 "$example/../python/pd_lift.py" --plant kane \
+   --compare "$build/pd-lift-kane.h5" --tolerance 1e-6) ||
+  { echo "FAIL: pd_lift.py does not follow the C++ pd-lift to 1e-6 m"; exit 1; }
+echo "PASS: pd-lift in run, campaign and view; pd_lift.py within 1e-6 m of it"
