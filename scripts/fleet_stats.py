@@ -15,27 +15,9 @@ the time with a slack cable, the largest |r_j| and the time at a tilt or thrust 
 import glob
 import os
 import sys
-import tomllib
-
-import h5py
 import numpy as np
 
-
-def read(path):
-    """(status, config, {metric: value}) of a finished run, or None."""
-    try:
-        with h5py.File(path, "r") as f:
-            status = f.attrs.get("status")
-            if status is None:
-                return None
-            status = status.decode() if isinstance(status, bytes) else str(status)
-            if status == "interrupted":  # stopped during the run: not a result
-                return None
-            config = tomllib.loads(f["config"][()].decode())
-            summary = {k: float(f["summary"][k][()]) for k in f["summary"]} if "summary" in f else {}
-            return status, config, summary
-    except OSError:
-        return None
+from run_files import read_finished as read
 
 
 def files_of(d):

@@ -13,8 +13,9 @@ import glob
 import os
 import sys
 
-import h5py
 import numpy as np
+
+from run_files import read_finished
 
 METRICS = ["max_path_error_arc_m", "mean_path_error_last5s_L1_m", "mean_path_error_last5s_L2_m",
            "max_path_error_sinusoids_m", "max_path_error_after_P3_m", "mean_path_error_last5s_run_m",
@@ -24,21 +25,11 @@ PRE_P3 = ["max_path_error_arc_m", "mean_path_error_last5s_L2_m", "mean_path_erro
 
 def read(path):
     """(status, {metric: value}, guard) of a finished run, or None."""
-    if not path or not os.path.exists(path):
+    run = read_finished(path)
+    if run is None:
         return None
-    try:
-        with h5py.File(path, "r") as f:
-            status = f.attrs.get("status")
-            if status is None:
-                return None
-            status = status.decode() if isinstance(status, bytes) else str(status)
-            if status == "interrupted":  # not a result: the campaign was stopped during the run
-                return None
-            summary = {k: float(f["summary"][k][()]) for k in METRICS if "summary" in f and k in f["summary"]}
-            guard = f["config"][()].decode().split("switch_guard = ")[1].split("\n")[0].strip('"')
-            return status, summary, guard
-    except OSError:
-        return None
+    status, config, summary = run
+    return status, {k: v for k, v in summary.items() if k in METRICS}, config["controller"]["switch_guard"]
 
 
 def main():
