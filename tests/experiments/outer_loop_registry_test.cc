@@ -94,8 +94,11 @@ TEST(OuterLoopRegistryTest, ARegisteredTypeFliesTheSameRunBitForBit) {
     ASSERT_NE(other, nullptr) << path;
     // Bit for bit, NaN included (a metric of a segment not reached is NaN).
     ASSERT_EQ(dataset.values.size(), other->values.size()) << path;
-    EXPECT_EQ(std::memcmp(dataset.values.data(), other->values.data(), dataset.values.size() * sizeof(double)), 0)
-        << path;
+    if (!dataset.values.empty()) {  // memcmp takes no null pointer, even for 0 bytes
+      EXPECT_EQ(std::memcmp(dataset.values.data(), other->values.data(), dataset.values.size() * sizeof(double)), 0)
+          << path;
+    }
+    EXPECT_EQ(dataset.text, other->text) << path;
     ++compared;
   }
   EXPECT_EQ(compared, static_cast<int>(b.record->datasets().size()) - 2);
