@@ -120,6 +120,14 @@ void RunContext::InstallMonitor(Simulator* simulator, double t_final_s) {
   });
 }
 
+std::string RunStatusOf(const SimulatorStatus& result) {
+  if (result.outcome == SimulatorStatus::Outcome::kFailed && result.flag_name == "MONITOR" &&
+      result.message.rfind("DIVERGED: ", 0) == 0) {
+    return "failed: " + result.message;
+  }
+  return result.ToString();
+}
+
 int RunContext::SetStatusFrom(const SimulatorStatus& result) {
   switch (result.outcome) {
     case SimulatorStatus::Outcome::kReachedBoundaryTime:
@@ -133,7 +141,7 @@ int RunContext::SetStatusFrom(const SimulatorStatus& result) {
     case SimulatorStatus::Outcome::kFailed:
       break;
   }
-  status_ = result.ToString();
+  status_ = RunStatusOf(result);
   int code = exit_code::kNumericalFailure;
   if (!pending_status_.empty()) {
     status_ = pending_status_;
@@ -144,8 +152,6 @@ int RunContext::SetStatusFrom(const SimulatorStatus& result) {
     code = exit_code::kIoError;
   } else if (const std::string reason = options_.failure_reason ? options_.failure_reason() : ""; !reason.empty()) {
     status_ = "failed: " + reason;
-  } else if (result.flag_name == "MONITOR" && result.message.rfind("DIVERGED: ", 0) == 0) {
-    status_ = "failed: " + result.message;
   }
   return code;
 }

@@ -15,6 +15,12 @@
 
 namespace slung::experiments {
 
+/// The status a run's file gets for `result` when nothing else ended the run
+/// (a write error, the wall limit, a caller's failure_reason): "ok",
+/// "interrupted", "failed: DIVERGED: …" for a monitor's divergence, else
+/// SimulatorStatus::ToString().
+std::string RunStatusOf(const SimulatorStatus& result);
+
 /// What `slung run` gives an Experiment: the output (an Hdf5File, or a
 /// MemoryRecord for an in-process run), the stop flag set by SIGINT/SIGTERM,
 /// progress reporting and timing.
