@@ -10,15 +10,6 @@
 namespace slung::experiments {
 
 namespace {
-// The status a run file gets for `result` (as RunContext::Simulate sets it).
-std::string StatusOf(const SimulatorStatus& result) {
-  if (result.outcome == SimulatorStatus::Outcome::kFailed && result.flag_name == "MONITOR" &&
-      result.message.rfind("DIVERGED: ", 0) == 0) {
-    return "failed: " + result.message;
-  }
-  return result.ToString();
-}
-
 Eigen::VectorXd Flat(const control::OuterLoop::Command& c, bool yaw) {
   const int n = static_cast<int>(c.f_v_I_N.size());
   Eigen::VectorXd v(yaw ? 4 * n : 3 * n);
@@ -100,7 +91,7 @@ const StepResult& ClosedLoopSession::Step(const Eigen::VectorXd& action) {
 void ClosedLoopSession::Sample(const SimulatorStatus& result, bool updated) {
   const Context& root = run_->simulator->get_context();
   last_.time_s = root.get_time();
-  last_.status = StatusOf(result);
+  last_.status = RunStatusOf(result);
   last_.terminated = result.outcome != SimulatorStatus::Outcome::kReachedBoundaryTime;
   last_.truncated = !last_.terminated && last_.time_s >= t_final_s();
   if (!last_.terminated) {
