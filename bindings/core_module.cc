@@ -23,7 +23,8 @@ namespace slung::python {
 BuiltConfig Build(const ex::ConfigOptions& options) {
   BuiltConfig built;
   std::ostringstream messages;
-  built.code = ex::BuildConfig(options, &built.experiment, &built.config, messages, &built.problems);
+  built.code = ex::BuildConfig(ex::ExperimentRegistry::Global(), options, &built.experiment, &built.config, messages,
+                               &built.problems);
   built.messages = messages.str();
   return built;
 }

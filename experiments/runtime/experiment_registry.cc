@@ -5,15 +5,6 @@
 
 namespace slung::experiments {
 
-ExperimentRegistry& ExperimentRegistry::Global() {
-  static ExperimentRegistry registry = [] {
-    ExperimentRegistry r;
-    for (auto& e : BuiltinExperiments()) r.Register(std::move(e));
-    return r;
-  }();
-  return registry;
-}
-
 void ExperimentRegistry::Register(std::unique_ptr<Experiment> experiment) {
   if (experiment == nullptr) throw std::logic_error("ExperimentRegistry: a null experiment");
   const std::string name = experiment->name();

@@ -16,7 +16,9 @@ namespace slung::experiments {
 /// Register() or through SlungMain's `extra_experiments`.
 class ExperimentRegistry {
  public:
-  /// The process-wide registry, holding the built-in experiments on first use.
+  /// The process-wide registry, holding the built-in experiments on first use
+  /// (defined with BuiltinExperiments() in the scenarios room, so it links
+  /// slung_scenarios; the runtime's own functions take a registry).
   static ExperimentRegistry& Global();
 
   /// Throws std::logic_error for a null experiment, an empty name or a name

@@ -19,4 +19,14 @@ std::vector<std::unique_ptr<Experiment>> BuiltinExperiments() {
   return e;
 }
 
+// Here, next to the table, so that the runtime room below needs no experiment.
+ExperimentRegistry& ExperimentRegistry::Global() {
+  static ExperimentRegistry registry = [] {
+    ExperimentRegistry r;
+    for (auto& e : BuiltinExperiments()) r.Register(std::move(e));
+    return r;
+  }();
+  return registry;
+}
+
 }  // namespace slung::experiments
