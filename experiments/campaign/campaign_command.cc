@@ -2,6 +2,8 @@
 
 #include <unistd.h>
 
+#include <CLI/CLI.hpp>
+
 #include <atomic>
 #include <cerrno>
 #include <cmath>
@@ -21,7 +23,6 @@
 #include "exit_codes.h"
 #include "message_text.h"
 #include "toml_bounds.h"
-#include "slung_main.h"
 
 namespace slung::experiments::campaign {
 
@@ -229,7 +230,12 @@ struct CampaignCommand::Options {
   EngineOptions engine;
 };
 
-CampaignCommand::CampaignCommand(CLI::App* app) : options_(std::make_unique<Options>()) {
+CampaignCommand::CampaignCommand(RunMain run_main)
+    : options_(std::make_unique<Options>()), run_main_(std::move(run_main)) {}
+
+CampaignCommand::~CampaignCommand() = default;
+
+void CampaignCommand::Add(CLI::App* app) {
   Options& o = *options_;
   o.campaign = app->add_subcommand("campaign", "Many seeded runs of one experiment: run, status, summarize");
   o.campaign->require_subcommand(1);
@@ -270,11 +276,7 @@ CampaignCommand::CampaignCommand(CLI::App* app) : options_(std::make_unique<Opti
   o.worker->add_option("--time-limit", o.engine.time_limit_min, "Per-run wall limit, min");
 }
 
-CampaignCommand::~CampaignCommand() = default;
-
-bool CampaignCommand::selected() const { return options_->campaign->parsed(); }
-
-int CampaignCommand::Run() const {
+int CampaignCommand::Run() {
   try {
     return RunUnguarded();
   } catch (const CampaignIoError& e) {
@@ -291,8 +293,7 @@ int CampaignCommand::RunUnguarded() const {
   if (o.worker->parsed()) {
     EngineOptions engine = o.engine;
     engine.slung = Absolute(std::filesystem::read_symlink("/proc/self/exe").string());
-    return RunWorker(Layout{Absolute(o.dir)}, engine, o.report_fd,
-                     [](int argc, char** argv) { return SlungMain(argc, argv); });
+    return RunWorker(Layout{Absolute(o.dir)}, engine, o.report_fd, run_main_);
   }
   if (!o.run->parsed()) {
     Layout layout{Absolute(o.dir)};

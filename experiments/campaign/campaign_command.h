@@ -1,8 +1,10 @@
 #pragma once
 
 #include <memory>
+#include <string>
 
-#include <CLI/CLI.hpp>
+#include "campaign_worker.h"
+#include "subcommand.h"
 
 namespace slung::experiments::campaign {
 
@@ -10,19 +12,23 @@ namespace slung::experiments::campaign {
 /// `slung campaign summarize DIR`: many seeded runs of one experiment (see
 /// campaign_spec.h for the spec, campaign_layout.h for DIR, campaign_engines.h
 /// for the engines).
-class CampaignCommand {
+class CampaignCommand : public Subcommand {
  public:
-  explicit CampaignCommand(CLI::App* app);
-  ~CampaignCommand();
-  bool selected() const;
+  /// `run_main` is the program's `slung` in process: the local engine's
+  /// workers hand it each run's `slung run` argv.
+  explicit CampaignCommand(RunMain run_main);
+  ~CampaignCommand() override;
+  std::string name() const override { return "campaign"; }
+  void Add(CLI::App* app) override;
   /// Runs the selected sub-subcommand; returns the process exit code (74
   /// when a campaign file cannot be written, 75 when runs stay pending).
-  int Run() const;
+  int Run() override;
 
  private:
   int RunUnguarded() const;
   struct Options;
   std::unique_ptr<Options> options_;
+  RunMain run_main_;
 };
 
 }  // namespace slung::experiments::campaign

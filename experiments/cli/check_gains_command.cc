@@ -286,8 +286,9 @@ std::vector<FeasibleInterval> FindFeasibleIntervals(const std::function<bool(dou
   return found;
 }
 
-CLI::App* AddCheckGainsCommand(CLI::App& app, CheckGainsOptions* o) {
-  CLI::App* c = app.add_subcommand(
+void CheckGainsCommand::Add(CLI::App* app) {
+  CheckGainsOptions* o = &options_;
+  CLI::App* c = app->add_subcommand(
       "check-gains", "Evaluate Theorem 1's stability conditions for an experiment's gains and [stability] bounds");
   c->add_option("experiment", o->experiment, "Experiment name (sec5, sec6-*)")->required();
   c->add_option("--config,-c", o->config_file, "TOML file overriding the defaults")
@@ -297,8 +298,9 @@ CLI::App* AddCheckGainsCommand(CLI::App& app, CheckGainsOptions* o) {
   c->add_flag("--json", o->json, "Print JSON instead of a table");
   c->add_option("--find", o->find_key,
                 "Report the range of this numeric key (e.g. stability.delta_r) in which all conditions hold");
-  return c;
 }
+
+int CheckGainsCommand::Run() { return RunCheckGains(options_, std::cout, std::cerr); }
 
 int RunCheckGains(const CheckGainsOptions& o, std::ostream& out, std::ostream& err) {
   toml::table config;

@@ -8,10 +8,7 @@
 #include "toml_config.h"
 
 #include "stability/theorem1.h"
-
-namespace CLI {
-class App;
-}
+#include "subcommand.h"
 
 namespace slung::experiments {
 
@@ -50,11 +47,19 @@ struct CheckGainsOptions {
 constexpr int kFindGridPoints = 161;
 constexpr double kFindRelativeTolerance = 1e-6;
 
-/// Registers the subcommand on `app`; options land in `*options`.
-CLI::App* AddCheckGainsCommand(CLI::App& app, CheckGainsOptions* options);
-
 /// Runs it; returns the exit code.
 int RunCheckGains(const CheckGainsOptions& options, std::ostream& out, std::ostream& err);
+
+/// The subcommand: RunCheckGains on stdout and stderr.
+class CheckGainsCommand : public Subcommand {
+ public:
+  std::string name() const override { return "check-gains"; }
+  void Add(CLI::App* app) override;
+  int Run() override;
+
+ private:
+  CheckGainsOptions options_;
+};
 
 /// Theorem 1 for an effective configuration. Configuration problems (other
 /// than Eq. (11), which become rows) are appended to `problems`; when there

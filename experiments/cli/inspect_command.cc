@@ -3,11 +3,19 @@
 #include <filesystem>
 #include <iostream>
 
+#include <CLI/CLI.hpp>
+
 #include "exit_codes.h"
 #include "hdf5_file.h"
 #include "hdf5_inspector.h"
 
 namespace slung::experiments {
+
+void InspectCommand::Add(CLI::App* app) {
+  app->add_subcommand("inspect", "Describe an HDF5 file (also an incomplete .partial one)")
+      ->add_option("file", path_, "HDF5 file")
+      ->required();
+}
 
 int RunInspect(const std::string& path) {
   std::error_code ec;

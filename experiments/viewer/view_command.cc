@@ -11,6 +11,8 @@
 #include <iostream>
 #include <sstream>
 
+#include <CLI/CLI.hpp>
+
 #include "campaign_data.h"
 #include "exit_codes.h"
 #include "hdf5_file.h"
@@ -171,8 +173,9 @@ int WritePage(const std::string& out, const std::string& text) {
 
 }  // namespace
 
-CLI::App* AddViewCommand(CLI::App& app, ViewOptions* options) {
-  CLI::App* view = app.add_subcommand(
+void ViewCommand::Add(CLI::App* app) {
+  ViewOptions* options = &options_;
+  CLI::App* view = app->add_subcommand(
       "view", "Write a self-contained HTML page replaying a run in 3-D (or a campaign's paths)");
   view->add_option("input", options->input,
                    "Run file (slung run/compare output, also .partial) or campaign directory")
@@ -186,7 +189,6 @@ CLI::App* AddViewCommand(CLI::App& app, ViewOptions* options) {
   view->add_option("--color-by", options->color_by,
                    "Campaign: the summary.csv column (a metric or varied key) colouring the paths")
       ->capture_default_str();
-  return view;
 }
 
 int RunView(const ViewOptions& options) {

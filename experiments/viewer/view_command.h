@@ -2,7 +2,7 @@
 
 #include <string>
 
-#include <CLI/CLI.hpp>
+#include "subcommand.h"
 
 namespace slung::experiments {
 
@@ -15,9 +15,6 @@ struct ViewOptions {
   std::string color_by = "run";  ///< campaign: the summary.csv column that colours the paths.
 };
 
-/// Registers `slung view` on `app`; returns the subcommand.
-CLI::App* AddViewCommand(CLI::App& app, ViewOptions* options);
-
 /// `slung view`: writes one self-contained HTML page (the three.js bundle and
 /// the decimated data embedded; no network, no server) that replays a run in
 /// 3-D or overlays a campaign's payload paths. The page is written as
@@ -29,5 +26,16 @@ CLI::App* AddViewCommand(CLI::App& app, ViewOptions* options);
 /// or is not a regular file: a link, FIFO, device, directory), 74 (I/O),
 /// 128 + signal (stopped; no page).
 int RunView(const ViewOptions& options);
+
+/// `slung view INPUT [--out OUT] [--force] [--max-frames N] [--color-by COLUMN]`: RunView.
+class ViewCommand : public Subcommand {
+ public:
+  std::string name() const override { return "view"; }
+  void Add(CLI::App* app) override;
+  int Run() override { return RunView(options_); }
+
+ private:
+  ViewOptions options_;
+};
 
 }  // namespace slung::experiments
