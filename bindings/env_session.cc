@@ -9,8 +9,8 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
-#include "campaign/campaign_sampler.h"
-#include "campaign/campaign_spec.h"
+#include "campaign_sampler.h"
+#include "campaign_spec.h"
 #include "closed_loop_session.h"
 #include "config_builder.h"
 #include "exit_codes.h"

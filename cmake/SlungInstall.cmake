@@ -6,7 +6,9 @@
 #   P/lib/python3.X/dist-packages/slung   the Python package with slung._core (bindings/CMakeLists.txt)
 # find_package(Slung 0.2) then gives Slung::math, Slung::systems, Slung::primitives,
 # Slung::hdf5, Slung::sundials, Slung::plant, Slung::control,
-# Slung::estimation, Slung::experiment_config and Slung::experiments (README: "Using Slung as a library").
+# Slung::estimation, Slung::experiment_config, the experiment rooms Slung::runtime,
+# Slung::scenarios, Slung::campaign, Slung::viewer, Slung::cli, and Slung::experiments,
+# which links them all (README: "Using Slung as a library").
 #
 # Headers include each other by file name ("leaf_system.h"), so every imported
 # target carries include/ (for "slung/<layer>/...") and its layer's folder.
@@ -18,7 +20,8 @@ set(SLUNG_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/Slung)
 configure_file(${PROJECT_SOURCE_DIR}/cmake/version.h.in
                ${PROJECT_BINARY_DIR}/generated/slung/version.h @ONLY)
 # In the tree only the CLI reads it; installed, it is include/slung/version.h.
-target_include_directories(slung_experiments PRIVATE ${PROJECT_BINARY_DIR}/generated)
+target_include_directories(slung_runtime PRIVATE ${PROJECT_BINARY_DIR}/generated)
+target_include_directories(slung_cli PRIVATE ${PROJECT_BINARY_DIR}/generated)
 target_compile_features(slung_systems PUBLIC cxx_std_17)
 install(FILES ${PROJECT_BINARY_DIR}/generated/slung/version.h
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/slung)
@@ -72,26 +75,32 @@ slung_export_library(slung_hdf5 hdf5 hdf5 ${PROJECT_SOURCE_DIR}/src/hdf5)
 slung_export_library(slung_plant plant plant ${PROJECT_SOURCE_DIR}/plant)
 slung_export_library(slung_control control control ${PROJECT_SOURCE_DIR}/control)
 slung_export_library(slung_estimation estimation estimation ${PROJECT_SOURCE_DIR}/estimation)
-# The experiments' rooms (cli/, config/, scenarios/...) are a source layout:
-# their headers install flat into include/slung/experiments/.
+# The experiments' rooms are a source layout: the headers of runtime/, scenarios/
+# (with its experiment folders) and cli/ install flat into include/slung/experiments/,
+# those of campaign/ and viewer/ into include/slung/experiments/{campaign,viewer}/.
 slung_export_library(slung_experiment_config experiment_config experiments
                      ${PROJECT_SOURCE_DIR}/experiments/config)
-set(experiment_headers)
-foreach(room IN LISTS SLUNG_EXPERIMENT_ROOMS)
+slung_export_library(slung_runtime runtime experiments ${PROJECT_SOURCE_DIR}/experiments/runtime)
+set(scenario_headers)
+foreach(room IN ITEMS scenarios scenarios/demo scenarios/hover scenarios/sec5 scenarios/sec6)
   file(GLOB room_headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/experiments/${room}/*.h)
-  list(APPEND experiment_headers ${room_headers})
+  list(APPEND scenario_headers ${room_headers})
 endforeach()
-slung_export_library(slung_experiments experiments experiments ${PROJECT_SOURCE_DIR}/experiments
-                     ${experiment_headers})
+slung_export_library(slung_scenarios scenarios experiments ${PROJECT_SOURCE_DIR}/experiments/scenarios
+                     ${scenario_headers})
+slung_export_library(slung_campaign campaign experiments/campaign ${PROJECT_SOURCE_DIR}/experiments/campaign)
+slung_export_library(slung_viewer viewer experiments/viewer ${PROJECT_SOURCE_DIR}/experiments/viewer)
+slung_export_library(slung_cli cli experiments ${PROJECT_SOURCE_DIR}/experiments/cli)
+# Slung::experiments: an INTERFACE target linking every room, with no header of its own.
+set_target_properties(slung_experiments PROPERTIES EXPORT_NAME experiments)
 slung_export_subdir(slung_plant plant ${PROJECT_SOURCE_DIR}/plant sensors)
 slung_export_subdir(slung_plant plant ${PROJECT_SOURCE_DIR}/plant actuators)
 slung_export_subdir(slung_plant plant ${PROJECT_SOURCE_DIR}/plant disturbances)
 slung_export_subdir(slung_control control ${PROJECT_SOURCE_DIR}/control stability)
-slung_export_subdir(slung_experiments experiments ${PROJECT_SOURCE_DIR}/experiments viewer)
-slung_export_subdir(slung_experiments experiments ${PROJECT_SOURCE_DIR}/experiments campaign)
 
 install(TARGETS slung_math slung_sundials slung_systems slung_primitives slung_hdf5 slung_plant
-                slung_control slung_estimation slung_experiment_config slung_experiments
+                slung_control slung_estimation slung_experiment_config slung_runtime slung_scenarios
+                slung_campaign slung_viewer slung_cli slung_experiments
         EXPORT SlungTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

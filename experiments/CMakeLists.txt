@@ -1,27 +1,35 @@
-# The experiments layer, in rooms:
+# The experiments layer, in rooms, each its own library; a room links only the
+# rooms below it, and its headers are on the include path of those above:
 #   config/     slung_experiment_config: the configuration pipeline and structs
-#   scenarios/  the experiments (demo/, hover/, sec5/, sec6/), the shared
-#               slung-load and closed-loop diagrams, run diagnostics, and
-#               builtin_experiments.cc, the one table of built-in experiments
-#   cli/        the `slung` command line, exit codes, run context, registry
-#   campaign/, viewer/  the `campaign` and `view` subcommands
-# slung_experiments (scenarios, CLI, campaign, viewer) links the config
-# library; the config library sees none of them. The built-in experiments are
-# an explicit table, so this is an ordinary static library that programs built
-# on Slung link.
+#   runtime/    slung_runtime: the Experiment interface and registry, RunContext,
+#               RunToFile, ConfigOptions/BuildConfig, exit codes, stop signals,
+#               SLUNG_TEST_HOLD, and the Subcommand interface
+#   scenarios/  slung_scenarios: the experiments (demo/, hover/, sec5/, sec6/),
+#               the shared slung-load and closed-loop diagrams, run diagnostics,
+#               and builtin_experiments.cc, the one table of built-in experiments
+#               (it defines ExperimentRegistry::Global())
+#   campaign/   slung_campaign: `slung campaign` (handed the run entry point)
+#   viewer/     slung_viewer: `slung view`
+#   cli/        slung_cli: SlungMain, the subcommand table and the CLI's own
+#               subcommands, on top of them all
+# Headers are included by file name; a room sees only the folders of the rooms
+# it links, so an upward include does not compile. slung_experiments links
+# every room: what a program built on Slung links. The built-in experiments
+# are an explicit table, so these are ordinary static libraries.
 add_subdirectory(config)
 
-add_library(slung_experiments
-  cli/config_options.cc
-  cli/experiment_registry.cc
-  cli/run_context.cc
-  cli/run_command.cc
-  cli/stop_signals.cc
-  cli/test_hold.cc
-  cli/plant_comparison.cc
-  cli/check_gains_command.cc
-  cli/inspect_command.cc
-  cli/slung_main.cc
+add_library(slung_runtime
+  runtime/config_options.cc
+  runtime/experiment_registry.cc
+  runtime/run_context.cc
+  runtime/run_command.cc
+  runtime/stop_signals.cc
+  runtime/test_hold.cc
+)
+target_include_directories(slung_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/runtime)
+target_link_libraries(slung_runtime PUBLIC slung_experiment_config slung_hdf5 slung_systems)
+
+add_library(slung_scenarios
   scenarios/builtin_experiments.cc
   scenarios/plant_factory.cc
   scenarios/slung_load_diagram.cc
@@ -38,10 +46,16 @@ add_library(slung_experiments
   scenarios/hover/hover_perturbed_experiment.cc
   scenarios/sec5/sec5_experiment.cc
   scenarios/sec6/sec6_experiment.cc
-  viewer/json_writer.cc
-  viewer/view_data.cc
-  viewer/campaign_data.cc
-  viewer/view_command.cc
+)
+foreach(room IN ITEMS scenarios scenarios/demo scenarios/hover scenarios/sec5 scenarios/sec6)
+  target_include_directories(slung_scenarios PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/${room})
+endforeach()
+target_link_libraries(slung_scenarios
+  PUBLIC slung_runtime slung_primitives slung_plant slung_control slung_estimation
+  PRIVATE ${Simbody_LIBRARIES})
+target_include_directories(slung_scenarios PRIVATE ${Simbody_INCLUDE_DIR})
+
+add_library(slung_campaign
   campaign/campaign_spec.cc
   campaign/campaign_spec_fleet.cc
   campaign/campaign_sampler.cc
@@ -52,18 +66,32 @@ add_library(slung_experiments
   campaign/campaign_command.cc
   campaign/campaign_worker.cc
 )
-set(SLUNG_EXPERIMENT_ROOMS cli scenarios scenarios/demo scenarios/hover scenarios/sec5
-    scenarios/sec6 CACHE INTERNAL "experiments/ sub-folders whose headers are installed flat")
-foreach(room IN LISTS SLUNG_EXPERIMENT_ROOMS)
-  target_include_directories(slung_experiments PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/${room})
-endforeach()
-target_include_directories(slung_experiments PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
-                           ${CMAKE_CURRENT_SOURCE_DIR}/viewer)
-target_link_libraries(slung_experiments
-  PUBLIC slung_experiment_config slung_hdf5 slung_systems slung_primitives slung_plant
-         slung_control slung_estimation CLI11::CLI11
-  PRIVATE ${Simbody_LIBRARIES})
-target_include_directories(slung_experiments PRIVATE ${Simbody_INCLUDE_DIR})
+target_include_directories(slung_campaign PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/campaign)
+target_link_libraries(slung_campaign PUBLIC slung_scenarios CLI11::CLI11)
+
+add_library(slung_viewer
+  viewer/json_writer.cc
+  viewer/view_data.cc
+  viewer/campaign_data.cc
+  viewer/view_command.cc
+)
+target_include_directories(slung_viewer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/viewer)
+target_link_libraries(slung_viewer PUBLIC slung_runtime CLI11::CLI11)
+
+add_library(slung_cli
+  cli/slung_main.cc
+  cli/subcommands.cc
+  cli/run_subcommands.cc
+  cli/config_flags.cc
+  cli/plant_comparison.cc
+  cli/check_gains_command.cc
+  cli/inspect_command.cc
+)
+target_include_directories(slung_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
+target_link_libraries(slung_cli PUBLIC slung_campaign slung_viewer slung_scenarios CLI11::CLI11)
+
+add_library(slung_experiments INTERFACE)
+target_link_libraries(slung_experiments INTERFACE slung_cli)
 
 add_subdirectory(viewer)
 

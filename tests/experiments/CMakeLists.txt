@@ -32,7 +32,7 @@ gtest_discover_tests(outer_loop_registry_test)
 # Runs the `slung` executable (exit codes, signals, files on disk).
 add_executable(slung_cli_test slung_cli_test.cc)
 target_include_directories(slung_cli_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/framework
-                           ${PROJECT_SOURCE_DIR}/experiments/cli)
+                           ${PROJECT_SOURCE_DIR}/experiments/runtime)
 target_link_libraries(slung_cli_test PRIVATE slung_hdf5 GTest::gtest_main)
 target_compile_definitions(slung_cli_test PRIVATE SLUNG_EXECUTABLE="$<TARGET_FILE:slung>")
 add_dependencies(slung_cli_test slung)

@@ -10,8 +10,8 @@
 #include <Eigen/Core>
 #include <gtest/gtest.h>
 
-#include "campaign/campaign_sampler.h"
-#include "campaign/campaign_spec.h"
+#include "campaign_sampler.h"
+#include "campaign_spec.h"
 #include "config_builder.h"
 #include "control_configuration.h"
 #include "hdf5_test_util.h"

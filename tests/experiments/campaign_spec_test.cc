@@ -11,8 +11,8 @@
 #include <Eigen/Core>
 #include <gtest/gtest.h>
 
-#include "campaign/campaign_sampler.h"
-#include "campaign/campaign_spec.h"
+#include "campaign_sampler.h"
+#include "campaign_spec.h"
 #include "closed_loop_config.h"
 #include "config_builder.h"
 #include "lab_config.h"
