@@ -125,7 +125,7 @@ gtest_discover_tests(campaign_slurm_test PROPERTIES LABELS integration)
 # Faults: special files, write failures, signals, runaway runs, size, hostile
 # TOML, concurrent writers, late errors (each test runs many `slung` children).
 # Signals and concurrent writers (fault_signal_test) hold each run at a known
-# point (SLUNG_TEST_HOLD, experiments/cli/test_hold.h).
+# point (SLUNG_TEST_HOLD, experiments/runtime/test_hold.h).
 foreach(t fault_test fault_signal_test)
   add_executable(${t} ${t}.cc)
   target_include_directories(${t} PRIVATE ${PROJECT_SOURCE_DIR}/tests/framework)

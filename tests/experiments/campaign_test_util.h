@@ -53,7 +53,7 @@ inline std::string Campaign(const std::vector<std::string>& args, int* code) {
 }
 
 /// `slung campaign ARGS` as a child (output to `log`); with `hold` ("T:PATH")
-/// one run at a time holds at simulated time T (experiments/cli/test_hold.h).
+/// one run at a time holds at simulated time T (experiments/runtime/test_hold.h).
 inline pid_t SpawnCampaign(const std::vector<std::string>& args, const std::string& log,
                            const std::string& hold = "") {
   std::vector<std::string> all = {"campaign"};

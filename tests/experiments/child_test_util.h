@@ -1,7 +1,7 @@
 #pragma once
 
 // Child processes for the CLI, fault and campaign tests, held at known points
-// (SLUNG_TEST_HOLD, experiments/cli/test_hold.h) rather than raced with sleeps.
+// (SLUNG_TEST_HOLD, experiments/runtime/test_hold.h) rather than raced with sleeps.
 #include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
