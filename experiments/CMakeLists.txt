@@ -93,6 +93,17 @@ target_link_libraries(slung_cli PUBLIC slung_campaign slung_viewer slung_scenari
 add_library(slung_experiments INTERFACE)
 target_link_libraries(slung_experiments INTERFACE slung_cli)
 
+# The arrows, checked by the build: each room's whole archive, linked with
+# only the rooms below it, leaves no symbol undefined, so a call into a room
+# above fails to link (an include of one fails to compile: its folder is not
+# on the include path).
+if(CMAKE_VERSION VERSION_GREATER_EQUAL 3.24)
+  foreach(room IN ITEMS runtime scenarios campaign viewer)
+    add_executable(slung_${room}_link_check room_link_check.cc)
+    target_link_libraries(slung_${room}_link_check PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,slung_${room}>")
+  endforeach()
+endif()
+
 add_subdirectory(viewer)
 
 add_executable(slung cli/main.cc)
