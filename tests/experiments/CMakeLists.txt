@@ -24,6 +24,11 @@ add_executable(slung_main_extension_test slung_main_extension_test.cc)
 target_link_libraries(slung_main_extension_test PRIVATE slung_experiments GTest::gtest_main)
 gtest_discover_tests(slung_main_extension_test)
 
+# RunStatusOf, on the runtime room alone.
+add_executable(run_status_test run_status_test.cc)
+target_link_libraries(run_status_test PRIVATE slung_runtime GTest::gtest_main)
+gtest_discover_tests(run_status_test)
+
 # controller.type and OuterLoopRegistry, in process.
 add_executable(outer_loop_registry_test outer_loop_registry_test.cc)
 target_link_libraries(outer_loop_registry_test PRIVATE slung_experiments GTest::gtest_main)

@@ -10,7 +10,10 @@ for f in include/slung/version.h include/slung/math/so3.h include/slung/math/num
          lib/libslung_math.a include/slung/systems/leaf_system.h include/slung/plant/simbody_slung_load_plant.h \
          include/slung/control/attitude_tracker.h include/slung/estimation/ude_estimator.h \
          include/slung/experiments/slung_main.h include/slung/sundials/ode_integrator.h \
-         lib/libslung_sundials.so lib/libslung_runtime.a lib/libslung_cli.a lib/cmake/Slung/SlungConfig.cmake \
+         include/slung/experiments/run_context.h include/slung/experiments/subcommand.h \
+         include/slung/experiments/campaign/campaign_command.h include/slung/experiments/viewer/view_command.h \
+         lib/libslung_runtime.a lib/libslung_scenarios.a lib/libslung_campaign.a lib/libslung_viewer.a \
+         lib/libslung_cli.a lib/libslung_sundials.so lib/cmake/Slung/SlungConfig.cmake \
          lib/cmake/Slung/SlungConfigVersion.cmake lib/cmake/Slung/SlungTargets.cmake bin/slung \
          share/slung/viewer.js; do
   [[ -e $prefix/$f ]] || fail "$prefix/$f is not installed"
