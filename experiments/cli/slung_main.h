@@ -17,6 +17,7 @@ namespace slung::experiments {
 ///   slung inspect FILE.h5
 ///   slung --version
 ///
+/// Each subcommand is one entry of SlungSubcommands() (subcommands.h).
 /// Returns the process exit code (exit_codes.h). `run` installs SIGINT and
 /// SIGTERM handlers that set the simulator's stop flag (a second signal
 /// kills the process: SA_RESETHAND).
