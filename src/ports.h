@@ -27,7 +27,8 @@ class InputPort {
   std::string Describe() const;
   /// Evaluates the port's value in `context` (the context of the owning system).
   const Eigen::VectorXd& Eval(const Context& context) const;
-  /// Fixes this port's value in `context`; the size is checked.
+  /// Fixes this port's value in `context`; the size is checked. A fixed value
+  /// takes precedence over the port's connection, in that context only.
   void FixValue(Context* context, const Eigen::VectorXd& value) const;
 
  private:

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "closed_loop_config.h"
+#include "constant_vector_source.h"
 #include "outer_loop_registry.h"
 #include "slung_load_signals.h"
 
@@ -17,10 +18,16 @@ constexpr const char* kMeasurementPorts[] = {"payload_position", "payload_veloci
 }  // namespace
 
 ActionOuterLoop::ActionOuterLoop(plant::SlungLoadDescription model, control::Path path,
-                                 control::PathFollowingControllerConfig config)
+                                 control::PathFollowingControllerConfig config, ActionOuterLoopParams params)
     : PathFollowingController("controller", std::move(model), std::move(path), std::move(config)),
-      action_(Eigen::VectorXd::Zero(3 * num_quads())) {
+      params_(params) {
   const int n = num_quads();
+  const std::string use = mode() == Mode::kResidual ? "added to" : "replacing";
+  action_force_ = &DeclareInputPort(
+      "action_force", {{n, 3}, "N", plant::signals::kInertialFrame, "slung.env action: forces " + use + " f_v,j"});
+  if (yaw()) {
+    action_yaw_ = &DeclareInputPort("action_yaw", {{n}, "rad", "", "slung.env action: yaw angles " + use + " psi_j"});
+  }
   Sample initial;
   initial.measurement = Eigen::VectorXd::Zero(18 + 4 * n);
   initial.paper = Command{std::vector<Eigen::Vector3d>(n, Eigen::Vector3d::Zero()), Eigen::VectorXd::Zero(n)};
@@ -30,31 +37,41 @@ ActionOuterLoop::ActionOuterLoop(plant::SlungLoadDescription model, control::Pat
       {{n, 3}, "N", plant::signals::kInertialFrame, "the paper's virtual control force f_v,j (slung.env)"});
 }
 
-void ActionOuterLoop::set_mode(Mode mode, bool yaw) {
-  mode_ = mode;
-  yaw_ = yaw;
-  action_ = Eigen::VectorXd::Zero(action_size());
+const InputPort& ActionOuterLoop::action_yaw() const {
+  if (action_yaw_ == nullptr) throw std::logic_error("ActionOuterLoop: action_yaw exists only with yaw = true");
+  return *action_yaw_;
 }
 
-void ActionOuterLoop::set_action(const Eigen::VectorXd& action) {
+void ActionOuterLoop::FixAction(Context* context, const Eigen::VectorXd& action) const {
+  const int n = num_quads();
   if (action.size() != action_size()) {
     throw std::invalid_argument("the action has " + std::to_string(action.size()) + " values; this env takes " +
-                                std::to_string(action_size()) + (yaw_ ? " (N x 3 forces, then N yaw angles)"
-                                                                      : " (N x 3 forces)"));
+                                std::to_string(action_size()) + (yaw() ? " (N x 3 forces, then N yaw angles)"
+                                                                       : " (N x 3 forces)"));
   }
-  action_ = action;
+  action_force_->FixValue(context, action.head(3 * n));
+  if (yaw()) action_yaw_->FixValue(context, action.tail(n));
 }
 
-ActionOuterLoop::Command ActionOuterLoop::Applied(const Command& paper) const {
+Eigen::VectorXd ActionOuterLoop::ReadAction(const Context& context) const {
   const int n = num_quads();
+  Eigen::VectorXd action(action_size());
+  action.head(3 * n) = action_force_->Eval(context);
+  if (yaw()) action.tail(n) = action_yaw_->Eval(context);
+  return action;
+}
+
+ActionOuterLoop::Command ActionOuterLoop::Applied(const Command& paper, const Eigen::VectorXd& action) const {
+  const int n = num_quads();
+  const bool residual = mode() == Mode::kResidual;
   Command out = paper;
   for (int j = 0; j < n; ++j) {
-    const Eigen::Vector3d a = action_.segment<3>(3 * j);
-    out.f_v_I_N[j] = mode_ == Mode::kResidual ? Eigen::Vector3d(paper.f_v_I_N[j] + a) : a;
+    const Eigen::Vector3d a = action.segment<3>(3 * j);
+    out.f_v_I_N[j] = residual ? Eigen::Vector3d(paper.f_v_I_N[j] + a) : a;
   }
-  if (yaw_) {
-    const Eigen::VectorXd a = action_.tail(n);
-    out.quad_yaw_rad = mode_ == Mode::kResidual ? Eigen::VectorXd(paper.quad_yaw_rad + a) : a;
+  if (yaw()) {
+    const Eigen::VectorXd a = action.tail(n);
+    out.quad_yaw_rad = residual ? Eigen::VectorXd(paper.quad_yaw_rad + a) : a;
   }
   return out;
 }
@@ -71,21 +88,29 @@ void ActionOuterLoop::WriteUpdate(const Context& context, const Command& command
   s.paper = command;
   s.report = report;
   for (int j = 0; j < num_quads(); ++j) (*next)[paper_force_].segment<3>(3 * j) = command.f_v_I_N[j];
-  PathFollowingController::WriteUpdate(context, Applied(command), report, next);
+  PathFollowingController::WriteUpdate(context, Applied(command, ReadAction(context)), report, next);
 }
 
 void RegisterActionOuterLoop() {
   static std::once_flag once;
   std::call_once(once, [] {
-    OuterLoopType type;
-    type.name = "env-action";
-    type.description = "the learning environment's loop (slung.env): the paper's command plus an action";
-    type.read = [](const ConfigReader&) { return std::any(); };
-    type.add = [](const OuterLoopSetup& s, const std::any&, DiagramBuilder* b) -> control::OuterLoop& {
+    auto add = [](const OuterLoopSetup& s, const ActionOuterLoopParams& params,
+                  DiagramBuilder* b) -> control::OuterLoop& {
       const ClosedLoopConfig& c = s.closed_loop;
-      return b->AddSystem<ActionOuterLoop>(c.model, control::Path(c.segments, c.path_options), c.controller);
+      auto& loop = b->AddSystem<ActionOuterLoop>(c.model, control::Path(c.segments, c.path_options), c.controller,
+                                                 params);
+      // Zeros unless a session fixes the ports: the paper's loop (residual) or a zero command (direct).
+      std::vector<const InputPort*> ports{&loop.action_force()};
+      if (params.yaw) ports.push_back(&loop.action_yaw());
+      for (const InputPort* port : ports) {
+        auto& zero = b->AddSystem<ConstantVectorSource>(port->name() + "_zero", Eigen::VectorXd::Zero(port->size()),
+                                                        port->info());
+        b->Connect(zero.get_output_port(0), *port);
+      }
+      return loop;
     };
-    OuterLoopRegistry::Global().Register(std::move(type));
+    OuterLoopRegistry::Global().Register(MakeOuterLoopType<ActionOuterLoopParams>(
+        "env-action", "the learning environment's loop (slung.env): the paper's command plus an action", add));
   });
 }
 

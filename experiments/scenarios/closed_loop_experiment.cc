@@ -25,12 +25,16 @@ bool ClosedLoopRun::Check(const Context& context, std::string* reason) {
 
 std::unique_ptr<ClosedLoopRun> ClosedLoopExperiment::Prepare(const toml::table& config,
                                                              std::shared_ptr<RecordSink> file,
-                                                             const std::string& controller_type) const {
+                                                             const std::string& controller_type,
+                                                             std::any controller_params) const {
   std::vector<std::string> problems;
   auto run = std::make_unique<ClosedLoopRun>();
   run->scenario = ParseScenario(config, &problems);
   run->closed_loop = ParseClosedLoop(config, run->scenario, &problems);
-  if (!controller_type.empty()) run->closed_loop.controller_type = controller_type;
+  if (!controller_type.empty()) {
+    run->closed_loop.controller_type = controller_type;
+    run->closed_loop.controller_params = std::move(controller_params);
+  }
   const ScenarioConfig& scenario = run->scenario;
   run->loop = BuildClosedLoopDiagram(scenario, run->closed_loop, file);
   const ClosedLoopDiagram& loop = run->loop;

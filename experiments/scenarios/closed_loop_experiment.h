@@ -1,5 +1,6 @@
 #pragma once
 
+#include <any>
 #include <map>
 #include <memory>
 #include <string>
@@ -43,9 +44,11 @@ class ClosedLoopExperiment : public Experiment {
 
   /// The run of a validated `config`, logging into `file` (none when null).
   /// `controller_type`, when not empty, replaces controller.type (an outer
-  /// loop registered by the caller; /config keeps the configured one).
+  /// loop registered by the caller, with its parameters `controller_params`,
+  /// the type's Params; /config keeps the configured type).
   std::unique_ptr<ClosedLoopRun> Prepare(const toml::table& config, std::shared_ptr<RecordSink> file,
-                                         const std::string& controller_type = "") const;
+                                         const std::string& controller_type = "",
+                                         std::any controller_params = {}) const;
   /// Writes /summary of a run that ended (the experiment's metrics, then the common ones).
   void WriteRunSummary(const ClosedLoopRun& run, const toml::table& config, RecordSink* file) const;
 

@@ -46,11 +46,13 @@ ClosedLoopSession::ClosedLoopSession(const Experiment& experiment, const toml::t
     file_ = std::make_shared<Hdf5File>(options_.out, options_.force);
     WriteRunHeader(*file_, experiment, config_, options_.command_line);
   }
-  run_ = experiment_->Prepare(config_, file_, "env-action");
+  ActionOuterLoopParams params;
+  params.mode = options_.mode;
+  params.yaw = options_.yaw;
+  run_ = experiment_->Prepare(config_, file_, "env-action", params);
   loop_ = dynamic_cast<ActionOuterLoop*>(run_->loop.controller);
   if (loop_ == nullptr) throw std::logic_error("ClosedLoopSession: the outer loop is not env-action's");
   num_quads_ = loop_->num_quads();
-  loop_->set_mode(options_.mode, options_.yaw);
   ClosedLoopRun* r = run_.get();
   run_->simulator->set_monitor([r](const Context& c, std::string* reason) { return r->Check(c, reason); });
   if (file_) file_->Flush();  // the skeleton, as `slung run` writes it
@@ -81,10 +83,11 @@ double ClosedLoopSession::hover_force_N() const {
 const StepResult& ClosedLoopSession::Step(const Eigen::VectorXd& action) {
   if (done()) throw std::logic_error("the episode has ended (status: " + last_.status + "); call reset()");
   if (!action.allFinite()) throw std::invalid_argument("the action has a NaN or infinite value");
-  loop_->set_action(action);
+  Context& root = run_->simulator->get_mutable_context();
+  loop_->FixAction(&run_->loop.diagram->GetMutableSubsystemContext(*loop_, &root), action);
   last_.reward = 0.0;
   last_.terms.clear();
-  last_.applied_command = Flat(loop_->Applied(paper_), options_.yaw);
+  last_.applied_command = Flat(loop_->Applied(paper_, action), options_.yaw);
   const double t_next = UpdateTime(k_ + 1);
   const double t_final = t_final_s();
   if (t_next < t_final * (1.0 - 1e-12)) {

@@ -10,6 +10,7 @@
 
 #include "diagram_builder.h"
 #include "leaf_system.h"
+#include "primitives/constant_vector_source.h"
 #include "primitives/gain.h"
 #include "primitives/zero_order_hold.h"
 
@@ -128,6 +129,25 @@ TEST(StateOutputPortTest, HeldValueReachesASubsystemInputThroughADiagram) {
   hold_context.get_mutable_discrete_state(0) = Eigen::Vector2d(1.0, -2.0);
   context->SetTime(0.05);
   EXPECT_EQ(y.Eval(*context), Eigen::Vector2d(3.0, -6.0));
+}
+
+// A value fixed on a connected subsystem input takes precedence over the
+// connection in that context only (how slung.env drives its action ports).
+TEST(StateOutputPortTest, AFixedInputOverridesItsConnectionInOneContext) {
+  DiagramBuilder builder;
+  auto& source = builder.AddSystem<ConstantVectorSource>("zero", Eigen::Vector2d::Zero());
+  auto& gain = builder.AddSystem<Gain>("gain", 3.0, 2);
+  builder.Connect(source.get_output_port(0), gain.GetInputPort("u"));
+  builder.ExportOutput(gain.GetOutputPort("y"), "y");
+  const auto diagram = builder.Build();
+  auto fixed = diagram->CreateDefaultContext();
+  auto other = diagram->CreateDefaultContext();
+  const OutputPort& y = diagram->GetOutputPort("y");
+  EXPECT_EQ(y.Eval(*fixed), Eigen::Vector2d::Zero());
+  gain.GetInputPort("u").FixValue(&diagram->GetMutableSubsystemContext(gain, fixed.get()),
+                                  Eigen::Vector2d(1.0, -2.0));
+  EXPECT_EQ(y.Eval(*fixed), Eigen::Vector2d(3.0, -6.0));  // the cached zero is stale
+  EXPECT_EQ(y.Eval(*other), Eigen::Vector2d::Zero());
 }
 
 // A state output port reads no input, so it breaks algebraic loops.
