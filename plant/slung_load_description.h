@@ -56,13 +56,15 @@ struct SlungLoadDescription {
   int num_quads() const { return static_cast<int>(quads.size()); }
   /// Quadrotor j's hover thrust (N) with an even share of the payload:
   /// (m_j + m_p/N)·g, what every hover trim and initial thrust uses.
-  double HoverThrust(int j) const {
-    return (quads[static_cast<size_t>(j)].mass_kg + payload_mass_kg / num_quads()) * gravity_mps2;
-  }
+  double HoverThrust(int j) const { return HoverThrustCarrying(j, payload_mass_kg / num_quads()); }
   /// The same for a share a_j of the payload's weight: (m_j + a_j·m_p)·g
   /// (the controller's weights, which an uneven fleet needs).
   double HoverThrust(int j, double payload_share) const {
-    return (quads[static_cast<size_t>(j)].mass_kg + payload_share * payload_mass_kg) * gravity_mps2;
+    return HoverThrustCarrying(j, payload_share * payload_mass_kg);
+  }
+  /// (m_j + m)·g: quadrotor j carrying `payload_part_kg` of the payload.
+  double HoverThrustCarrying(int j, double payload_part_kg) const {
+    return (quads[static_cast<size_t>(j)].mass_kg + payload_part_kg) * gravity_mps2;
   }
   /// The cable anchors t_j on the payload (m, F_P), in quadrotor order.
   std::vector<Eigen::Vector3d> Anchors() const {
