@@ -18,6 +18,8 @@ std::string CheckProblem(const std::string& key, double x, const std::string& un
       return key + " = " + FormatNumber(x) + " s; a period must be >= 1e-6 s (e.g. 0.01 for 100 Hz)";
     case Check::Kind::kInterval:
       return x > check.low && x < check.high ? "" : value + check.fix;
+    case Check::Kind::kBound:
+      return x > 0.0 ? "" : value + "it must be > 0; " + check.fix;
     case Check::Kind::kRange:
       if (x >= check.low && x <= check.high) return "";
       return key + " = " + FormatNumber(x) + " must be in [" + FormatNumber(check.low) + ", " +

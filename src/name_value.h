@@ -37,11 +37,12 @@ namespace slung::schema {
 /// key, the value, the units and the fix (a reading archive then keeps the
 /// field's default). On a vector, kPositive and kNonNegative check each element.
 struct Check {
-  enum class Kind { kFinite, kPositive, kNonNegative, kPeriod, kInterval, kRange };
+  enum class Kind { kFinite, kPositive, kNonNegative, kPeriod, kInterval, kRange, kBound };
   Kind kind = Kind::kFinite;
   double low = -std::numeric_limits<double>::infinity();  ///< kInterval: value > low; kRange: >=
   double high = std::numeric_limits<double>::infinity();  ///< kInterval: value < high; kRange: <=
-  std::string fix;  ///< kInterval: the message after "= v units; "; kRange: after "[low, high] "
+  /// kInterval: the message after "= v units; "; kRange: after "[low, high] "; kBound: after "> 0; ".
+  std::string fix;
   /// Checked by the struct's own Validate() (whose messages name the key in
   /// the struct's words), not by an archive while it reads.
   bool in_validate = false;
@@ -64,6 +65,11 @@ inline Check Between(double low, double high, std::string fix) {
 inline Check InRange(double low, double high, std::string fix) {
   return {Check::Kind::kRange, low, high, std::move(fix)};
 }
+/// An upper bound: > 0, where +inf (TOML `inf`) is the absent bound, else
+/// "= value units; it must be > 0; fix" (e.g. "use inf for no cap").
+inline Check Bound(std::string fix) {
+  return {Check::Kind::kBound, 0.0, std::numeric_limits<double>::infinity(), std::move(fix)};
+}
 
 /// A named field: its key, a pointer to its value, its units (printed in
 /// messages; "" when dimensionless) and its check.
@@ -81,18 +87,20 @@ NameValue<T> Field(const char* key, T* value, const char* units = "", Check chec
 
 /// A key without a default: absent means absent (no sentinel value). The
 /// defaults table omits it while unset; a value that fails its check leaves
-/// it unset and names the fix.
+/// it unset and names the fix. `unset` says what absence means ("no thrust
+/// limit"); `slung config` prints it on the key's commented line.
 template <typename T>
 struct OptionalValue {
   const char* key;
   std::optional<T>* value;
   const char* units;
   Check check;
+  const char* unset;
 };
 template <typename T>
 OptionalValue<T> Optional(const char* key, std::optional<T>* value, const char* units = "",
-                          Check check = {}) {
-  return {key, value, units, std::move(check)};
+                          Check check = {}, const char* unset = "") {
+  return {key, value, units, std::move(check), unset};
 }
 
 /// A field stored as an enum and written as one of a few strings.
@@ -195,6 +203,44 @@ template <typename Config>
 std::vector<std::string> ConfigKeys(const std::string& prefix = "") {
   std::vector<std::string> keys;
   KeyLister l(prefix, &keys);
+  Config config{};
+  SerializeFields(&l, &config, 0);
+  return keys;
+}
+
+/// Lists the dotted path of every field whose check is a Bound (where +inf
+/// is a value); arrays of tables are not entered.
+class BoundKeyLister {
+ public:
+  BoundKeyLister(std::string prefix, std::vector<std::string>* keys) : prefix_(std::move(prefix)), keys_(keys) {}
+  template <typename T>
+  void Visit(const NameValue<T>& f) {
+    if (f.check.kind == Check::Kind::kBound) keys_->push_back(prefix_ + f.key);
+  }
+  template <typename T>
+  void Visit(const OptionalValue<T>& f) {
+    if (f.check.kind == Check::Kind::kBound) keys_->push_back(prefix_ + f.key);
+  }
+  template <typename E>
+  void Visit(const NamedChoice<E>&) {}
+  template <typename T>
+  void Visit(const NamedTable<T>& t) {
+    BoundKeyLister sub(prefix_ + t.key + ".", keys_);
+    SerializeFields(&sub, t.value, 0);
+  }
+  template <typename T>
+  void Visit(const NamedTableArray<T>&) {}
+
+ private:
+  std::string prefix_;
+  std::vector<std::string>* keys_;
+};
+
+/// The Bound keys of `Config` (BoundKeyLister), each prefixed by `prefix`.
+template <typename Config>
+std::vector<std::string> BoundKeys(const std::string& prefix = "") {
+  std::vector<std::string> keys;
+  BoundKeyLister l(prefix, &keys);
   Config config{};
   SerializeFields(&l, &config, 0);
   return keys;

@@ -41,9 +41,9 @@ Simulator::Simulator(const System& system, std::unique_ptr<Context> context,
                                 context_->system().name() + "', not '" + system_.name() + "'");
   }
   for (const std::string& p : schema::CheckFields(config_, "simulator.")) throw std::invalid_argument(p);
-  if (!config_.use_error_control && !(config_.max_step_size > 0.0)) {
-    throw std::invalid_argument(
-        "simulator.use_error_control = false needs simulator.max_step_size > 0 (the fixed step)");
+  if (!config_.use_error_control && !std::isfinite(config_.max_step_size)) {
+    throw std::invalid_argument("simulator.use_error_control = false needs a finite simulator.max_step_size "
+                                "(the fixed step), not inf; give the step, e.g. 0.002");
   }
   impl_->method = sundials::ParseMethod(config_.integration_scheme);
 }

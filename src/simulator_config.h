@@ -16,6 +16,12 @@ inline schema::NamedChoice<std::string> IntegrationSchemeChoice(std::string* sch
   return schema::Choice<std::string>("integration_scheme", scheme, std::move(names));
 }
 
+/// The `max_step_size` field: an upper bound on the integrator step, s;
+/// inf (TOML `inf`) is no cap.
+inline schema::NameValue<double> MaxStepSizeField(double* max_step_size) {
+  return schema::Field("max_step_size", max_step_size, "s", schema::Bound("use inf for no cap"));
+}
+
 /// Integration options, with Drake's SimulatorConfig names.
 struct SimulatorConfig {
   /// A sundials::kMethodNames name: "cvode_bdf" (default; BDF + Newton + dense, projection inside CVODE),
@@ -24,8 +30,9 @@ struct SimulatorConfig {
   std::string integration_scheme = "cvode_bdf";
   /// Relative tolerance; the absolute tolerance is accuracy·1e-2.
   double accuracy = 1e-8;
-  /// Upper bound on the integrator step, s (0 = none). With
-  /// use_error_control = false (arkode_erk only) it is the fixed step.
+  /// Upper bound on the integrator step, s: > 0, or +inf for no cap. With
+  /// use_error_control = false (arkode_erk only) it is the fixed step and
+  /// must be finite.
   double max_step_size = 1e-2;
   bool use_error_control = true;
   /// 0 = as fast as possible; otherwise sleep to keep sim time ≤ rate·wall time.
@@ -39,7 +46,7 @@ struct SimulatorConfig {
     using schema::Field;
     a->Visit(IntegrationSchemeChoice(&integration_scheme));
     a->Visit(Field("accuracy", &accuracy, "(relative)", schema::Positive()));
-    a->Visit(Field("max_step_size", &max_step_size, "s", schema::NonNegative()));
+    a->Visit(MaxStepSizeField(&max_step_size));
     a->Visit(Field("use_error_control", &use_error_control));
     a->Visit(Field("target_realtime_rate", &target_realtime_rate, "", schema::NonNegative()));
     a->Visit(Field("projection_tolerance", &projection_tolerance, "(relative)", schema::Positive()));

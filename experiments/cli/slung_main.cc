@@ -279,7 +279,7 @@ int SlungMainUnguarded(int argc, char** argv, std::vector<std::unique_ptr<Experi
     if (int code = BuildConfig(config_options, &experiment, &config); code != exit_code::kOk) {
       return code;
     }
-    std::cout << ToTomlText(config);
+    std::cout << ConfigText(config, experiment->OptionalConfig());
     return exit_code::kOk;
   }
   if (app.got_subcommand(check_gains)) return RunCheckGains(check_gains_options, std::cout, std::cerr);

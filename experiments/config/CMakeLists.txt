@@ -6,6 +6,7 @@ add_library(slung_experiment_config
   config_builder.cc
   message_text.cc
   config_schema.cc
+  config_text.cc
   toml_bounds.cc
   config_reader.cc
   scenario_config.cc

@@ -78,7 +78,11 @@ toml::table DefaultClosedLoopExperimentTable(const ScenarioTables& scenario, con
   return t;
 }
 
-toml::table OptionalClosedLoopTable() { return schema::OptionalTable<ClosedLoopTables>(); }
+toml::table OptionalClosedLoopTable() {
+  toml::table t = schema::OptionalTable<ClosedLoopTables>();
+  for (auto&& [k, v] : schema::OptionalTable<LabConfig>()) schema::Merge(&t, k.str().data(), *v.as_table());
+  return t;
+}
 
 namespace {
 

@@ -52,7 +52,7 @@ struct ControllerTable {
   void Serialize(Archive* a) {
     a->Visit(schema::Field("type", &type));
     schema::SerializeFields(a, &config, 0);
-    a->Visit(schema::Optional("weights", &weights));
+    a->Visit(schema::Optional("weights", &weights, "", {}, "a_j = 1/N"));
     a->Visit(schema::Field("include_arc_acceleration", &include_arc_acceleration));
   }
   /// The gains' Validate, and `weights = []`.
@@ -73,7 +73,8 @@ struct AttitudeTable {
     a->Visit(Field("max_tilt_deg", &max_tilt_deg, "deg", schema::Positive()));
     a->Visit(schema::Optional("max_thrust_N", &max_thrust_N, "N",
                               schema::Between(0.0, std::numeric_limits<double>::infinity(),
-                                              "a thrust limit must be > 0; remove the key for no limit")));
+                                              "a thrust limit must be > 0; remove the key for no limit"),
+                              "no thrust limit"));
     a->Visit(Field("continuous", &continuous));
   }
   /// max_tilt_deg < 90.
@@ -91,7 +92,8 @@ struct ControllerModelTable {
     a->Visit(schema::Optional("payload_mass_kg", &payload_mass_kg, "kg",
                               schema::Between(0.0, std::numeric_limits<double>::infinity(),
                                               "the controller's payload mass must be > 0 (remove the key "
-                                              "for the true payload.mass_kg)")));
+                                              "for the true payload.mass_kg)"),
+                              "the true payload.mass_kg"));
   }
 };
 
@@ -117,7 +119,8 @@ struct SegmentTable {
     a->Visit(Field("radius_m", &radius_m, "m"));
     a->Visit(Field("speed_mps", &speed_mps, "m/s"));
     a->Visit(Field("payload_yaw_deg", &payload_yaw_deg, "deg"));
-    a->Visit(schema::Optional("leave_time_s", &leave_time_s, "s", schema::Positive()));
+    a->Visit(schema::Optional("leave_time_s", &leave_time_s, "s", schema::Positive(),
+                              "left by the plane-crossing rule"));
   }
   /// The path segment; throws std::invalid_argument (from PathSegment) when invalid.
   control::PathSegment ToSegment() const;
@@ -155,8 +158,9 @@ toml::table DefaultClosedLoopTable(ClosedLoopTables tables = ClosedLoopTables{})
 /// DefaultClosedLoopTable(`closed_loop`).
 toml::table DefaultClosedLoopExperimentTable(const ScenarioTables& scenario, const ClosedLoopTables& closed_loop);
 
-/// The closed-loop keys without a default (ClosedLoopTables' optional keys):
-/// `controller.weights`, `attitude.max_thrust_N`, `controller_model.payload_mass_kg`.
+/// The closed-loop keys without a default (the optional keys of ClosedLoopTables
+/// and LabConfig): `controller.weights`, `attitude.max_thrust_N`,
+/// `controller_model.payload_mass_kg`, `attachment.below_cm_m`.
 /// See Experiment::OptionalConfig.
 toml::table OptionalClosedLoopTable();
 

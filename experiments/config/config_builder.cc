@@ -12,6 +12,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "simulator_config.h"
 #include "toml_bounds.h"
 
 namespace slung::experiments {
@@ -59,6 +60,13 @@ bool Compatible(const toml::node& like, const toml::node& value) {
   return false;
 }
 
+// The keys where +inf is a value, not a mistake: the upper bounds of
+// `[simulator]` (SimulatorConfig's max_step_size: inf is no cap).
+bool IsBoundKey(const std::string& path) {
+  static const std::vector<std::string> keys = slung::schema::BoundKeys<SimulatorConfig>("simulator.");
+  return std::find(keys.begin(), keys.end(), path) != keys.end();
+}
+
 void CollectNonFinite(const toml::node& node, const std::string& path,
                       std::vector<std::string>* errors) {
   if (const auto* t = node.as_table()) {
@@ -66,6 +74,8 @@ void CollectNonFinite(const toml::node& node, const std::string& path,
       CollectNonFinite(v, path.empty() ? std::string(k.str()) : path + "." + std::string(k.str()),
                        errors);
     }
+  } else if (const auto* f = node.as_floating_point(); f != nullptr && f->get() > 0.0 && IsBoundKey(path)) {
+    return;  // +inf: no bound (the field's check refuses 0, negatives and nan)
   } else if (const auto* a = node.as_array()) {
     for (size_t i = 0; i < a->size(); ++i) {
       CollectNonFinite(*a->get(i), path + "[" + std::to_string(i + 1) + "]", errors);

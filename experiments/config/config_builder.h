@@ -23,7 +23,8 @@ class ConfigFileNotFound : public std::runtime_error {
 /// override must have the default's type (an integer is accepted, and stored,
 /// as a float where the default is a float; arrays are replaced whole, their
 /// elements typed like the default's first element). Every number of the
-/// result must be finite (TOML allows nan and inf). Problems are collected,
+/// result must be finite (TOML allows nan and inf), except +inf at an upper
+/// bound of `[simulator]` (`max_step_size = inf`: no cap). Problems are collected,
 /// not thrown, so one run reports all of them; TOML syntax errors (including
 /// duplicated keys) are reported as "FILE:LINE:COLUMN: …".
 ///
@@ -84,5 +85,10 @@ std::string TomlValueText(const toml::node& node);
 
 /// The config as TOML text.
 std::string ToTomlText(const toml::table& table);
+
+/// The text `slung config` prints: ToTomlText plus a commented line for each
+/// unset key of `optional` (Experiment::OptionalConfig), described by
+/// ExperimentOptionalKeyDocs; see config_text.h.
+std::string ConfigText(const toml::table& config, const toml::table& optional);
 
 }  // namespace slung::experiments

@@ -71,7 +71,7 @@ void ConfigReader::CheckKnownKeys(const std::vector<std::string>& allowed) const
   }
 }
 
-double ConfigReader::Number(const std::string& key, double fallback) const {
+double ConfigReader::Number(const std::string& key, double fallback, bool allow_infinity) const {
   const toml::node* node = table_.get(key);
   if (!node) return fallback;
   double v = 0.0;
@@ -79,7 +79,7 @@ double ConfigReader::Number(const std::string& key, double fallback) const {
     Problem(key, "expected a number, got " + TypeName(*node));
     return fallback;
   }
-  if (!std::isfinite(v)) {
+  if (!std::isfinite(v) && !(allow_infinity && v > 0.0)) {
     Problem(key, "= " + FormatNumber(v) + " is not finite; give a finite number");
     return fallback;
   }

@@ -19,8 +19,8 @@ class ConfigReader {
   ConfigReader(const toml::table& table, std::string prefix, std::vector<std::string>* problems)
       : table_(table), prefix_(std::move(prefix)), problems_(problems) {}
 
-  /// A finite number.
-  double Number(const std::string& key, double fallback) const;
+  /// A finite number; with `allow_infinity`, +inf too (an absent bound).
+  double Number(const std::string& key, double fallback, bool allow_infinity = false) const;
   std::int64_t Integer(const std::string& key, std::int64_t fallback) const;
   bool Boolean(const std::string& key, bool fallback) const;
   std::string String(const std::string& key, const std::string& fallback,

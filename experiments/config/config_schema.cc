@@ -38,7 +38,7 @@ void TableWriter::Put(const char* key, const std::vector<Eigen::Vector3d>& v) {
 
 void TableReader::Read(const char* key, const std::string& units, const Check& check,
                        double* v) const {
-  const double x = in_.Number(key, *v);
+  const double x = in_.Number(key, *v, check.kind == Check::Kind::kBound);
   const std::string value = "= " + FormatNumber(x) + " ";
   // A check of the struct's Validate() runs after the reader, with its messages.
   switch (check.in_validate ? Check::Kind::kFinite : check.kind) {
@@ -52,6 +52,9 @@ void TableReader::Read(const char* key, const std::string& units, const Check& c
     case Check::Kind::kPeriod:
       if (x >= 1e-6) break;
       return in_.Problem(key, value + "s; a period must be >= 1e-6 s (e.g. 0.01 for 100 Hz)");
+    case Check::Kind::kBound:
+      if (x > 0.0) break;
+      return in_.Problem(key, value + units + "; it must be > 0; " + check.fix);
     case Check::Kind::kInterval:
     case Check::Kind::kRange:
       if (x > check.low && x < check.high) break;

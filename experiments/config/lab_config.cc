@@ -37,12 +37,13 @@ void CheckLab(const ConfigReader& root, const LabConfig& lab, const ScenarioConf
     root.Table("px4").Problem("period_s", "= " + FormatNumber(T) + " s must divide controller.period_s = " +
                                               FormatNumber(controller_period_s) + " s (e.g. 0.004 for 0.02)");
   }
-  const double below_m = lab.attachment_below_cm_m;
+  const std::optional<double>& below_m = lab.attachment_below_cm_m;
   const plant::PlantKind* kind = plant::FindPlantKind(scenario.plant);
-  if (below_m != 0.0 && kind != nullptr && kind->cable_at_quad_cm) {
+  if (below_m && *below_m != 0.0 && kind != nullptr && kind->cable_at_quad_cm) {
     root.Table("attachment").Problem(
-        "below_cm_m", "= " + FormatNumber(below_m) + " m needs plant = \"simbody\": the " + kind->model +
-                          " ties each cable to the quad CM and cannot represent d_j != 0");
+        "below_cm_m", "= " + FormatNumber(*below_m) + " m needs plant = \"simbody\": the " + kind->model +
+                          " ties each cable to the quad CM and cannot represent d_j != 0; remove the key "
+                          "or set it to 0");
   }
 }
 
@@ -60,8 +61,8 @@ LabConfig ParseLab(const toml::table& table, const ScenarioConfig& scenario,
 
 ScenarioConfig WithLabAttachment(const ScenarioConfig& scenario, const LabConfig& lab) {
   ScenarioConfig s = scenario;
-  if (lab.attachment_below_cm_m != 0.0) {
-    for (auto& q : s.description.quads) q.attachment_B_m = Eigen::Vector3d(0.0, 0.0, lab.attachment_below_cm_m);
+  if (const auto& below_m = lab.attachment_below_cm_m) {
+    for (auto& q : s.description.quads) q.attachment_B_m = Eigen::Vector3d(0.0, 0.0, *below_m);
   }
   return s;
 }

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,9 +28,10 @@ struct LabConfig {
   plant::actuators::RotorActuatorsConfig actuators_config;
   bool px4 = false;
   control::Px4AttitudeConfig px4_config;
-  /// d_j = [0, 0, below_cm_m] in F_j (FRD: +z is down) for every quad; 0 keeps
-  /// each [[quadrotor]].attachment_m.
-  double attachment_below_cm_m = 0.0;
+  /// When set, d_j = [0, 0, below_cm_m] in F_j (FRD: +z is down), m, for
+  /// every quad (0: the cable at the quad CM); unset, each quad keeps its
+  /// [[quadrotor]].attachment_m.
+  std::optional<double> attachment_below_cm_m;
 
   template <typename Archive>
   void Serialize(Archive* a) {
@@ -38,7 +40,8 @@ struct LabConfig {
     VisitSwitchable(a, "actuators", &actuators, &actuators_config);
     VisitSwitchable(a, "px4", &px4, &px4_config);
     auto attachment = schema::Group([this](auto* t) {
-      t->Visit(schema::Field("below_cm_m", &attachment_below_cm_m, "m"));
+      t->Visit(schema::Optional("below_cm_m", &attachment_below_cm_m, "m", schema::Finite(),
+                                "each quad keeps its own attachment_m"));
     });
     a->Visit(schema::Table("attachment", &attachment));
   }
@@ -58,8 +61,8 @@ struct LabConfig {
 /// [mocap], [imu], [actuators], [px4] and [attachment], all off.
 inline toml::table DefaultLabTables() { return schema::DefaultsTable<LabConfig>(); }
 
-/// Parses the lab tables. `scenario` gives the plant (d_j ≠ 0 is refused on
-/// the Kane model), `controller_period_s` the rate the PX4 period must divide.
+/// Parses the lab tables. `scenario` gives the plant (below_cm_m ≠ 0 is
+/// refused where the plant kind ties each cable to the quad CM), `controller_period_s` the rate the PX4 period must divide.
 /// Appends every problem to `problems`.
 LabConfig ParseLab(const toml::table& table, const ScenarioConfig& scenario,
                    double controller_period_s, std::vector<std::string>* problems);

@@ -125,8 +125,9 @@ void CheckSimulator(const ConfigReader& sim, const SimulatorConfig& c) {
   if (!c.use_error_control && c.integration_scheme != "arkode_erk") {
     sim.Problem("use_error_control", "= false is supported only with integration_scheme = \"arkode_erk\"");
   }
-  if (!c.use_error_control && !(c.max_step_size > 0.0)) {
-    sim.Problem("max_step_size", "must be > 0 (the fixed step) when use_error_control = false");
+  if (!c.use_error_control && !std::isfinite(c.max_step_size)) {
+    sim.Problem("max_step_size", "= inf s: use_error_control = false needs a finite step (the fixed step), "
+                                 "e.g. 0.002");
   }
 }
 

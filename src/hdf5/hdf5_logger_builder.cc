@@ -1,5 +1,6 @@
 #include "hdf5_logger_builder.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include "text_format.h"
@@ -18,9 +19,10 @@ bool Hdf5LoggerBuilder::Selection::Keeps(const std::string& group, const std::st
 }
 
 double Hdf5LoggerBuilder::Selection::Period(double own_period_s) const {
-  if (!(period_s > own_period_s)) return own_period_s;
-  // A relative margin so that 0.1 / 0.01 counts as 10, not 11.
-  return own_period_s * std::ceil(period_s / own_period_s - 1e-9);
+  // k = max(1, ceil(period_s / own)): k = 1 (the own period) for every
+  // period_s <= own, 0 included. A relative margin so that 0.1 / 0.01 counts
+  // as 10, not 11.
+  return own_period_s * std::max(1.0, std::ceil(period_s / own_period_s - 1e-9));
 }
 
 void Hdf5LoggerBuilder::Log(const OutputPort& port, double own_period_s, const std::string& group,

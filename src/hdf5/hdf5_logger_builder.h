@@ -28,9 +28,11 @@ class Hdf5LoggerBuilder {
     /// Entries "*" (everything), "group" or "group/signal"; a port is logged
     /// when any entry matches it.
     std::vector<std::string> keep = {"*"};
-    /// 0: every group at its own period. > 0: every group at the smallest
-    /// multiple of its own period that is >= period_s (decimation on the
-    /// group's own sample grid).
+    /// Each kept group is logged every k·(its own period), s, with k >= 1 the
+    /// smallest integer such that k·own >= period_s (decimation on the
+    /// group's own sample grid). Any period_s <= own gives k = 1, so 0 (the
+    /// default, the bottom of the range, not a sentinel) logs every group at
+    /// its own period.
     double period_s = 0.0;
 
     /// `[log]` (/config, /diag and /summary are always written).
@@ -41,6 +43,7 @@ class Hdf5LoggerBuilder {
     }
 
     bool Keeps(const std::string& group, const std::string& signal) const;
+    /// The logging period, s, of a group whose own period is own_period_s.
     double Period(double own_period_s) const;
   };
 

@@ -89,9 +89,11 @@ TEST(Sec6LabTest, UdeFindsTheUnmodelledMassWithAllModelsOn) {
 
 std::vector<std::string> Problems(const std::vector<std::string>& sets) {
   const Experiment* e = ExperimentRegistry::Global().Find("sec6-position");
-  ConfigBuilder builder(e->DefaultConfig());
+  ConfigBuilder builder(e->DefaultConfig(), e->OptionalConfig());
   for (const auto& s : sets) builder.Set(s);
-  return e->Validate(builder.config());
+  std::vector<std::string> problems = builder.Errors();
+  for (const std::string& p : e->Validate(builder.config())) problems.push_back(p);
+  return problems;
 }
 
 TEST(Sec6LabTest, KaneRefusesCableAttachmentBelowTheCm) {
@@ -99,16 +101,23 @@ TEST(Sec6LabTest, KaneRefusesCableAttachmentBelowTheCm) {
   ASSERT_EQ(problems.size(), 1u);
   EXPECT_NE(problems[0].find("attachment.below_cm_m"), std::string::npos) << problems[0];
   EXPECT_NE(problems[0].find("= 0.05 m needs plant = \"simbody\": the reduced (Kane) model ties each "
-                             "cable to the quad CM and cannot represent d_j != 0"),
+                             "cable to the quad CM and cannot represent d_j != 0; remove the key or set it to 0"),
             std::string::npos)
       << problems[0];
+}
+
+// Set to 0 the cable is at the quad CM, which every plant represents.
+TEST(Sec6LabTest, EveryPlantTakesTheAttachmentAtTheCm) {
+  for (const char* plant : {"plant=\"kane\"", "plant=\"simbody-tree\"", "plant=\"simbody\""}) {
+    EXPECT_EQ(Problems({plant, "attachment.below_cm_m=0"}), std::vector<std::string>{}) << plant;
+  }
 }
 
 TEST(Sec6LabTest, TreeFormulationRefusesCableAttachmentBelowTheCm) {
   const std::vector<std::string> problems = Problems({"plant=\"simbody-tree\"", "attachment.below_cm_m=0.05"});
   ASSERT_EQ(problems.size(), 1u);
   EXPECT_NE(problems[0].find("= 0.05 m needs plant = \"simbody\": the tree formulation ties each "
-                             "cable to the quad CM and cannot represent d_j != 0"),
+                             "cable to the quad CM and cannot represent d_j != 0; remove the key or set it to 0"),
             std::string::npos)
       << problems[0];
 }

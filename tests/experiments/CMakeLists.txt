@@ -15,6 +15,10 @@ target_include_directories(config_builder_test PRIVATE ${PROJECT_SOURCE_DIR}/tes
 target_link_libraries(config_builder_test PRIVATE slung_experiments GTest::gtest_main)
 gtest_discover_tests(config_builder_test)
 
+add_executable(config_optional_test config_optional_test.cc)
+target_link_libraries(config_optional_test PRIVATE slung_experiments GTest::gtest_main)
+gtest_discover_tests(config_optional_test)
+
 add_executable(simbody_pendulum_test simbody_pendulum_test.cc)
 target_include_directories(simbody_pendulum_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/framework)
 target_link_libraries(simbody_pendulum_test PRIVATE slung_experiments GTest::gtest_main)

@@ -218,7 +218,9 @@ TEST(ConfigSchemaTest, LabDefaultsComeFromTheBlocksConfigs) {
   EXPECT_EQ(t.at_path("mocap.latency_samples").value<std::int64_t>(),
             plant::sensors::MotionCaptureConfig{}.latency_samples);
   EXPECT_EQ(t.at_path("px4.enabled").value<bool>(), false);
-  EXPECT_EQ(LeafKeyPaths(t).size(), schema::ConfigKeys<LabConfig>().size());
+  // Every key but the optional attachment.below_cm_m, which has no default.
+  EXPECT_FALSE(t.at_path("attachment.below_cm_m"));
+  EXPECT_EQ(LeafKeyPaths(t).size() + 1, schema::ConfigKeys<LabConfig>().size());
 }
 
 // [payload] is visited twice (the description's mass and inertia, the

@@ -77,9 +77,15 @@ TEST(Hdf5LoggerTest, SelectionKeepsListedSignalsAndDecimates) {
   const std::vector<double> t = reader.ReadDoubles("/a/t");
   ASSERT_EQ(t.size(), 11u);
   EXPECT_NEAR(t[3], 0.3, 1e-15);
-  const Hdf5LoggerBuilder::Selection own{{"*"}, 0.0}, coarse{{"*"}, 0.005};
-  EXPECT_DOUBLE_EQ(own.Period(0.002), 0.002);
+  // k·own with k >= 1 the smallest integer such that k·own >= period_s: any
+  // period_s up to the own period, 0 included, gives the own period exactly.
+  const Hdf5LoggerBuilder::Selection own{{"*"}, 0.0}, below{{"*"}, 0.0011}, equal{{"*"}, 0.002},
+      coarse{{"*"}, 0.005}, tenfold{{"*"}, 0.1};
+  EXPECT_EQ(own.Period(0.002), 0.002);
+  EXPECT_EQ(below.Period(0.002), 0.002);
+  EXPECT_EQ(equal.Period(0.002), 0.002);
   EXPECT_DOUBLE_EQ(coarse.Period(0.002), 0.006);
+  EXPECT_DOUBLE_EQ(tenfold.Period(0.01), 0.1);  // 10, not 11
 }
 
 // Two groups with their own periods get their own time datasets and row counts.

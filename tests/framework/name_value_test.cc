@@ -82,5 +82,17 @@ TEST(NameValueTest, PositiveRefusesInfinityAndNaNForValuesBuiltInCode) {
   EXPECT_EQ(CheckProblem("T", 1e-7, "s", Period()), "T = 1e-07 s; a period must be >= 1e-6 s (e.g. 0.01 for 100 Hz)");
 }
 
+// A Bound takes +inf (no bound) and refuses 0, negatives and nan with its fix.
+TEST(NameValueTest, BoundTakesInfinityAsNoBound) {
+  const double inf = std::numeric_limits<double>::infinity();
+  const Check cap = Bound("use inf for no cap");
+  EXPECT_EQ(CheckProblem("h", inf, "s", cap), "");
+  EXPECT_EQ(CheckProblem("h", 0.01, "s", cap), "");
+  EXPECT_EQ(CheckProblem("h", 0.0, "s", cap), "h = 0 s; it must be > 0; use inf for no cap");
+  EXPECT_EQ(CheckProblem("h", -inf, "s", cap), "h = -inf s; it must be > 0; use inf for no cap");
+  EXPECT_EQ(CheckProblem("h", std::nan(""), "s", cap), "h = nan s; it must be > 0; use inf for no cap");
+  EXPECT_EQ(BoundKeys<SimulatorConfig>("simulator."), std::vector<std::string>{"simulator.max_step_size"});
+}
+
 }  // namespace
 }  // namespace slung::schema

@@ -77,7 +77,7 @@ struct DemoConfig {
       t->Visit(IntegrationSchemeChoice(&s.integration_scheme));
       t->Visit(schema::Field("accuracy", &s.accuracy, "",
                              schema::Between(0.0, 1.0, "it must be in (0, 1); e.g. 1e-8")));
-      t->Visit(schema::Field("max_step_size", &s.max_step_size, "s", schema::NonNegative()));
+      t->Visit(MaxStepSizeField(&s.max_step_size));
     });
     a->Visit(schema::Table("simulator", &sim));
     a->Visit(schema::Table("logging", &logging));
