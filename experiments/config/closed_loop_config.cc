@@ -26,7 +26,7 @@ SegmentTable Segment(const std::string& type, const Eigen::Vector3d& point_m,
 }
 }  // namespace
 
-std::vector<SegmentTable> ClosedLoopTables::Sec5Segments() {
+std::vector<SegmentTable> ClosedLoopKeys::Sec5Segments() {
   const Eigen::Vector3d none = Eigen::Vector3d::Zero();
   return {Segment("line", {0, 3, -10}, {1, 0, 0}, 0.0, 0.0),
           Segment("arc", {85, 23, -10}, none, 20.0, 0.0),
@@ -34,25 +34,18 @@ std::vector<SegmentTable> ClosedLoopTables::Sec5Segments() {
           Segment("line", {105, 83, -10}, {-0.98, -0.20, -0.10}, 0.0, 90.0)};
 }
 
-void ControllerTable::CheckRules(const ConfigReader& in) const {
-  for (const auto& p : config.gains.Validate()) in.Problem("", p);
-  if (weights && weights->empty()) {
+void ClosedLoopConfig::CheckControllerRules(const ConfigReader& in) const {
+  for (const auto& p : controller.gains.Validate()) in.Problem("", p);
+  if (const auto& weights = keys.weights; weights && weights->empty()) {
     in.Problem("weights", "= [] gives no a_j; give one per quadrotor (summing to 1), or remove "
                           "the key for a_j = 1/N");
   }
 }
 
-void AttitudeTable::CheckRules(const ConfigReader& in) const {
-  if (max_tilt_deg >= 90.0) {
-    in.Problem("max_tilt_deg", "= " + FormatNumber(max_tilt_deg) + " deg must be < 90");
+void ClosedLoopConfig::CheckAttitudeRules(const ConfigReader& in) const {
+  if (keys.max_tilt_deg >= 90.0) {
+    in.Problem("max_tilt_deg", "= " + FormatNumber(keys.max_tilt_deg) + " deg must be < 90");
   }
-}
-
-control::AttitudeTrackerConfig AttitudeTable::Config() const {
-  control::AttitudeTrackerConfig c = tracker;
-  c.max_tilt_rad = max_tilt_deg * kDegToRad;
-  c.max_thrust_N = max_thrust_N.value_or(std::numeric_limits<double>::infinity());
-  return c;
 }
 
 control::PathSegment SegmentTable::ToSegment() const {
@@ -62,8 +55,8 @@ control::PathSegment SegmentTable::ToSegment() const {
   return control::PathSegment::Point(point_m, yaw);
 }
 
-toml::table DefaultClosedLoopTable(ClosedLoopTables tables) {
-  toml::table t = schema::DefaultsTable(std::move(tables));
+toml::table DefaultClosedLoopTable(ClosedLoopConfig closed_loop) {
+  toml::table t = schema::DefaultsTable(std::move(closed_loop));
   t.insert("stability", schema::DefaultsTable<StabilityConfig>());  // read by `slung check-gains` only
   for (const auto& type : OuterLoopRegistry::Global().List()) {
     if (!type->defaults.empty()) t["controller"].as_table()->insert(type->name, type->defaults);
@@ -72,14 +65,14 @@ toml::table DefaultClosedLoopTable(ClosedLoopTables tables) {
   return t;
 }
 
-toml::table DefaultClosedLoopExperimentTable(const ScenarioTables& scenario, const ClosedLoopTables& closed_loop) {
+toml::table DefaultClosedLoopExperimentTable(const ScenarioTables& scenario, const ClosedLoopConfig& closed_loop) {
   toml::table t = schema::DefaultsTable(scenario);
   for (auto&& [k, v] : DefaultClosedLoopTable(closed_loop)) t.insert(k, v);
   return t;
 }
 
 toml::table OptionalClosedLoopTable() {
-  toml::table t = schema::OptionalTable<ClosedLoopTables>();
+  toml::table t = schema::OptionalTable<ClosedLoopConfig>();
   for (auto&& [k, v] : schema::OptionalTable<LabConfig>()) schema::Merge(&t, k.str().data(), *v.as_table());
   return t;
 }
@@ -146,15 +139,15 @@ void BuildPath(const ConfigReader& path, const std::vector<SegmentTable>& segmen
   }
 }
 
-// `controller.type` and its `[controller.<type>]` table.
-void ReadOuterLoopType(const ConfigReader& controller, const std::string& name, ClosedLoopConfig* c) {
+// `controller.type`'s `[controller.<type>]` table.
+void ReadOuterLoopType(const ConfigReader& controller, ClosedLoopConfig* c) {
+  const std::string& name = c->controller_type;
   const auto type = OuterLoopRegistry::Global().Find(name);
   if (!type) {
     controller.Problem("type", "= \"" + name + "\" is not an outer-loop type of this program; use one of: " +
                                    OuterLoopRegistry::Global().Names() + " (--set controller.type=NAME)");
     return;
   }
-  c->controller_type = name;
   c->controller_params = type->read(controller.Table(name));
 }
 
@@ -163,25 +156,21 @@ void ReadOuterLoopType(const ConfigReader& controller, const std::string& name, 
 ClosedLoopConfig ParseClosedLoop(const toml::table& table, const ScenarioConfig& scenario,
                                  std::vector<std::string>* problems) {
   const ConfigReader root(table, "", problems);
-  const ClosedLoopTables tables = schema::ReadConfig<ClosedLoopTables>(root);
+  ClosedLoopConfig c = schema::ReadConfig<ClosedLoopConfig>(root);
   const int n = scenario.description.num_quads();
-  ClosedLoopConfig c;
-  ReadOuterLoopType(root.Table("controller"), tables.controller.type, &c);
-  c.controller = tables.controller.config;
-  c.path_options.include_arc_acceleration = tables.controller.include_arc_acceleration;
-  if (const auto& w = tables.controller.weights; w && !w->empty() && static_cast<int>(w->size()) != n) {
+  ReadOuterLoopType(root.Table("controller"), &c);
+  if (const auto& w = c.keys.weights; w && !w->empty() && static_cast<int>(w->size()) != n) {
     root.Table("controller").Problem("weights", "has " + std::to_string(w->size()) + " entries for " +
                                                     std::to_string(n) + " quadrotors; give one a_j per " +
                                                     "quadrotor, or remove the key for a_j = 1/N");
   } else if (w) {
     c.controller.weights = *w;
   }
-  c.estimator = tables.estimator;
-  c.attitude = tables.attitude.Config();
+  c.attitude.max_tilt_rad = c.keys.max_tilt_deg * kDegToRad;
+  c.attitude.max_thrust_N = c.keys.max_thrust_N.value_or(std::numeric_limits<double>::infinity());
   const ConfigReader att = root.Table("attitude");
   CheckAttitude(att, scenario, c);
   c.lab = ParseLab(table, scenario, c.controller.period_s, problems);
-  c.continuous_attitude = tables.attitude.continuous;
   if (c.continuous_attitude && c.lab.px4) {
     att.Problem("continuous", "= true replaces the AGAS tracker, but px4.enabled = true selects the "
                               "PX4 attitude loop, which has no continuous form; set one of them to false");
@@ -189,14 +178,14 @@ ClosedLoopConfig ParseClosedLoop(const toml::table& table, const ScenarioConfig&
   c.lab.px4_config.max_tilt_rad = c.attitude.max_tilt_rad;
   c.lab.px4_config.max_thrust_N = c.attitude.max_thrust_N;
   c.model = scenario.description;
-  c.model.payload_mass_kg = tables.controller_model.payload_mass_kg.value_or(c.model.payload_mass_kg);
+  c.model.payload_mass_kg = c.keys.payload_mass_kg.value_or(c.model.payload_mass_kg);
 
   std::vector<Eigen::Vector3d> anchors;
   for (const auto& q : scenario.description.quads) anchors.push_back(q.anchor_P_m);
   for (const auto& p : control::ControlConfiguration::Check(anchors, c.controller.weights)) {
     problems->push_back("configuration requirement (Eq. 11-13): " + p);
   }
-  BuildPath(root.Table("path"), tables.segments, &c);
+  BuildPath(root.Table("path"), c.keys.segments, &c);
   return c;
 }
 

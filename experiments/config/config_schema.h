@@ -39,6 +39,24 @@ auto RunCheckRules(const T& v, const ConfigReader& in, int) -> decltype(v.CheckR
 template <typename T>
 void RunCheckRules(const T&, const ConfigReader&, long) {}
 
+/// Fields given by a callable `fields(archive)` (as schema::Group), with the
+/// rules between them, `rules(in)`, which the reader runs after reading them
+/// as it runs a table's CheckRules.
+template <typename F, typename R>
+struct CheckedFieldGroup {
+  F fields;
+  R rules;
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    fields(a);
+  }
+  void CheckRules(const ConfigReader& in) const { rules(in); }
+};
+template <typename F, typename R>
+CheckedFieldGroup<F, R> CheckedGroup(F fields, R rules) {
+  return {std::move(fields), std::move(rules)};
+}
+
 /// Puts `sub` at `key` of `out`, adding its entries to a table already there.
 void Merge(toml::table* out, const char* key, toml::table sub);
 

@@ -10,7 +10,7 @@
 namespace slung::experiments {
 
 std::vector<OptionalKeyDoc> ExperimentOptionalKeyDocs() {
-  std::vector<OptionalKeyDoc> docs = schema::OptionalKeyDocs<ClosedLoopTables>();
+  std::vector<OptionalKeyDoc> docs = schema::OptionalKeyDocs<ClosedLoopConfig>();
   for (OptionalKeyDoc& d : schema::OptionalKeyDocs<LabConfig>()) docs.push_back(std::move(d));
   return docs;
 }

@@ -68,7 +68,7 @@ std::vector<OptionalKeyDoc> OptionalKeyDocs() {
 
 }  // namespace schema
 
-/// The optional keys of the experiments' config structs (ClosedLoopTables
+/// The optional keys of the experiments' config structs (ClosedLoopConfig
 /// and LabConfig), with their units and meaning.
 std::vector<OptionalKeyDoc> ExperimentOptionalKeyDocs();
 

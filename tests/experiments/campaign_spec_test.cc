@@ -195,7 +195,7 @@ TEST(CampaignSamplerTest, GridsFormACartesianProduct) {
 // (once [base] sets them) and arrays of tables (whole, e.g. `quadrotor`).
 TEST(CampaignSpecTest, EverySchemaKeyOfSec5CanBeVaried) {
   std::vector<std::string> keys = schema::ConfigKeys<ScenarioTables>();
-  for (const auto& more : {schema::ConfigKeys<ClosedLoopTables>(), schema::ConfigKeys<LabConfig>(),
+  for (const auto& more : {schema::ConfigKeys<ClosedLoopConfig>(), schema::ConfigKeys<LabConfig>(),
                            schema::ConfigKeys<StabilityConfig>("stability.")}) {
     keys.insert(keys.end(), more.begin(), more.end());
   }

@@ -26,7 +26,7 @@ toml::table Sec5Experiment::DefaultConfig() const {
   sim.integration_scheme = "arkode_erk";
   sim.max_step_size = 0.002;
   sim.accuracy = 1e-6;
-  return DefaultClosedLoopExperimentTable(scenario, ClosedLoopTables{});
+  return DefaultClosedLoopExperimentTable(scenario, ClosedLoopConfig{});
 }
 
 std::vector<Metric> Sec5Experiment::ExperimentMetrics(const std::map<std::string, Trace>& traces,

@@ -57,7 +57,7 @@ std::string Sec6Experiment::description() const {
 
 toml::table Sec6Experiment::DefaultConfig() const {
   ScenarioTables scenario(/*with_disturbances=*/false);
-  ClosedLoopTables loop;
+  ClosedLoopConfig loop;
   scenario.config.t_final_s = 40.0;
 
   const bool attitude = IsAttitude(scenario_);
@@ -71,15 +71,15 @@ toml::table Sec6Experiment::DefaultConfig() const {
   payload.initial_euler_deg = Eigen::Vector3d(0.0, 0.0, first_yaw_deg);
   if (IsUncertain(scenario_)) {
     double& mass_kg = scenario.plant_tables.description.payload_mass_kg;
-    loop.controller_model.payload_mass_kg = mass_kg;
+    loop.keys.payload_mass_kg = mass_kg;
     mass_kg += kUnmodelledObject_kg;
   }
 
-  loop.controller.config.period_s = 0.02;
-  loop.controller.config.gains = control::PathFollowingGains::FlightTest();
+  loop.controller.period_s = 0.02;
+  loop.controller.gains = control::PathFollowingGains::FlightTest();
   loop.estimator.period_s = 0.02;
-  loop.segments = {PointSegment(first_I_m, first_yaw_deg), PointSegment(second_I_m, second_yaw_deg)};
-  loop.segments[0].leave_time_s = kStepTime_s;
+  loop.keys.segments = {PointSegment(first_I_m, first_yaw_deg), PointSegment(second_I_m, second_yaw_deg)};
+  loop.keys.segments[0].leave_time_s = kStepTime_s;
 
   SimulatorConfig& sim = scenario.config.simulator;
   sim.integration_scheme = "arkode_erk";
