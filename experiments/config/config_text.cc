@@ -50,7 +50,8 @@ class Commenter {
     if (!array) {
       commented_.push_back(path);
       const toml::table* t = path.empty() ? &optional_ : optional_.at_path(path).as_table();
-      for (auto&& [k, v] : t != nullptr ? *t : toml::table{}) {
+      if (t == nullptr) return lines;
+      for (auto&& [k, v] : *t) {
         const std::string key(k.str());
         if (!v.is_table() && unset(key)) lines.push_back(Line(Find(path, key, false), key, v.is_array()));
       }
