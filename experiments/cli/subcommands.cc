@@ -59,7 +59,7 @@ class ConfigSubcommand : public Subcommand {
         code != exit_code::kOk) {
       return code;
     }
-    std::cout << ToTomlText(config);
+    std::cout << ConfigText(config, experiment->OptionalConfig());
     return exit_code::kOk;
   }
 
