@@ -10,8 +10,9 @@
 
 namespace slung::plant {
 
-/// One plant formulation the `plant` key can name: how to build it and what it
-/// cannot represent (the configuration refuses those descriptions).
+/// One value the `plant` key can name: a plant formulation (how to build it and
+/// what it cannot represent; the configuration refuses those descriptions), or
+/// a choice among formulations made from the description.
 struct PlantKind {
   std::string name;   ///< the value of the `plant` key, e.g. "kane".
   std::string model;  ///< how messages name the formulation, e.g. "reduced (Kane) model".
@@ -22,17 +23,34 @@ struct PlantKind {
   std::function<std::unique_ptr<SlungLoadPlantBase>(const std::string& system_name,
                                                     const SlungLoadDescription& description)>
       make;
+  /// Non-empty for a choice: the formulations tried in order; the first that
+  /// can represent the description is built (`make` is then unused).
+  std::vector<std::string> picks_from = {};
 };
 
-/// Every plant formulation: "simbody" (constraint formulation, the reference),
-/// "kane" (the paper's reduced model) and "simbody-tree" (tree formulation).
+/// Every value of the `plant` key: "simbody" (the full multibody plant on
+/// Simbody: the tree formulation when it can represent the description, else
+/// the constraint formulation), "kane" (the paper's reduced model),
+/// "simbody-tree" (tree formulation) and "simbody-constraint" (constraint
+/// formulation, the reference).
 const std::vector<PlantKind>& PlantKinds();
 
 /// The kind called `name`, or nullptr.
 const PlantKind* FindPlantKind(const std::string& name);
 
-/// The plant called `kind`, as a system called `system_name`. Throws
+/// Whether the formulation `kind` can represent `description` (its cable and
+/// attachment limits); a choice can when one of its formulations can.
+bool CanRepresent(const PlantKind& kind, const SlungLoadDescription& description);
+
+/// The formulation that `kind` builds for `description`: `kind` itself, or for
+/// a choice the first of its formulations that can represent it (else its
+/// last, which refuses the description when built). Throws
 /// std::invalid_argument naming the known kinds for another `kind`.
+const PlantKind& ResolvePlantKind(const std::string& kind, const SlungLoadDescription& description);
+
+/// The plant called `kind` (ResolvePlantKind), as a system called
+/// `system_name`. Throws std::invalid_argument naming the known kinds for
+/// another `kind`.
 std::unique_ptr<SlungLoadPlantBase> MakePlant(const std::string& kind,
                                               const SlungLoadDescription& description,
                                               const std::string& system_name = "plant");

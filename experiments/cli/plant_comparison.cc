@@ -51,6 +51,7 @@ void CopyRun(const Hdf5Reader& reader, const std::string& label, Hdf5File* out) 
     for (std::size_t r = 0; r < s.rows(); ++r) series.Append(&s.data[r * width]);
   }
   if (reader.Exists("/config")) out->WriteText("/" + label + "/config", reader.ReadText("/config"));
+  if (const auto f = reader.Attribute("/", "plant_formulation")) out->SetAttribute(label + "_plant_formulation", *f);
 }
 
 }  // namespace

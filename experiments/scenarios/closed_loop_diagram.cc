@@ -201,6 +201,7 @@ ClosedLoopDiagram BuildClosedLoopDiagram(const ScenarioConfig& scenario,
   }
   const SlungLoadParts parts =
       AddSlungLoadParts(WithLabAttachment(scenario, closed_loop.lab), &builder, logs.get());
+  if (file) file->SetAttribute("plant_formulation", parts.formulation);
   const Blocks b = AddBlocks(scenario, closed_loop, &builder);
   Connect(parts, b, &builder);
   ClosedLoopDiagram out;

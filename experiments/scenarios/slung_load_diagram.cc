@@ -10,7 +10,8 @@ SlungLoadParts AddSlungLoadParts(const ScenarioConfig& scenario, DiagramBuilder*
                                  Hdf5LoggerBuilder* logs) {
   SlungLoadParts parts;
   const int n = scenario.description.num_quads();
-  parts.plant = &builder->AddSystem(MakePlant(scenario.plant, scenario.description, "plant"));
+  parts.formulation = plant::ResolvePlantKind(scenario.plant, scenario.description).name;
+  parts.plant = &builder->AddSystem(MakePlant(parts.formulation, scenario.description, "plant"));
   parts.disturbance = &builder->AddSystem<DisturbanceSource>("disturbance", scenario.disturbances);
   const SignalInfo noise_info{{3 + 3 * n}, "N", "F_I (NED)",
                               "force noise: payload (3) then each quad (3)"};

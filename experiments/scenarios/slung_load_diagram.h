@@ -1,6 +1,7 @@
 #pragma once
 
 #include <memory>
+#include <string>
 
 #include "diagram_builder.h"
 #include "disturbance_source.h"
@@ -11,7 +12,8 @@
 namespace slung::experiments {
 
 /// The parts every slung-load experiment shares, added to a DiagramBuilder:
-/// the plant (system "plant", Simbody or Kane per the scenario), the Table 4
+/// the plant (system "plant", the formulation plant::ResolvePlantKind picks
+/// from the scenario's `plant` and description), the Table 4
 /// disturbance source ("disturbance") fed by seeded band-limited white noise
 /// ("noise"), wired to the plant's disturbance inputs, and every plant output
 /// logged at the scenario's log period into `/plant/<port>`. The plant's thrust
@@ -19,6 +21,9 @@ namespace slung::experiments {
 /// (nothing logged).
 struct SlungLoadParts {
   plant::SlungLoadPlantBase* plant = nullptr;
+  /// The plant formulation built, e.g. "simbody-tree": what the run file
+  /// records as its `plant_formulation` attribute.
+  std::string formulation;
   DisturbanceSource* disturbance = nullptr;
 };
 

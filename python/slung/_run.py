@@ -16,7 +16,7 @@ except ImportError:  # pragma: no cover
 from ._files import NotASlungFile, check_global_heaps, check_regular_file, reading, short  # noqa: E402
 
 # Root attributes Slung writes as text (slung_version always, the others when known).
-_TEXT_ATTRS = ("slung_version", "git_sha", "experiment", "status", "command_line")
+_TEXT_ATTRS = ("slung_version", "git_sha", "experiment", "status", "command_line", "plant_formulation")
 # A dataset may declare at most this many times its stored bytes, plus this many.
 _MAX_INFLATION = 1100
 _UNSTORED_BYTES = 256 << 20

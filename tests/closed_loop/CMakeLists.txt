@@ -11,6 +11,13 @@ target_compile_definitions(compare_cli_test PRIVATE SLUNG_EXECUTABLE="$<TARGET_F
 add_dependencies(compare_cli_test slung)
 gtest_discover_tests(compare_cli_test)
 
+# The run file's plant_formulation attribute (`slung run`, `slung compare`).
+add_executable(plant_formulation_cli_test plant_formulation_cli_test.cc)
+target_link_libraries(plant_formulation_cli_test PRIVATE slung_hdf5 GTest::gtest_main)
+target_compile_definitions(plant_formulation_cli_test PRIVATE SLUNG_EXECUTABLE="$<TARGET_FILE:slung>")
+add_dependencies(plant_formulation_cli_test slung)
+gtest_discover_tests(plant_formulation_cli_test)
+
 # Sec. VI with the lab models (Simbody flights: slow, labelled integration).
 add_executable(sec6_lab_test sec6_lab_test.cc)
 target_link_libraries(sec6_lab_test PRIVATE slung_experiments GTest::gtest_main)

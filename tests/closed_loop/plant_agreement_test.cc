@@ -62,7 +62,8 @@ Trajectory RunHoverPerturbed(const std::string& plant_kind, double t_final_s) {
   return out;
 }
 
-// The Simbody plant and the Kane model agree on the first 20 s of hover-perturbed.
+// The Simbody plant (the default, "simbody": the tree formulation here) and the
+// Kane model agree on the first 20 s of hover-perturbed.
 TEST(PlantAgreementTest, HoverPerturbedFirst20Seconds) {
   const Trajectory a = RunHoverPerturbed("simbody", 20.0);
   const Trajectory b = RunHoverPerturbed("kane", 20.0);
@@ -220,7 +221,7 @@ void CheckEnergyBalance(const std::string& plant_kind) {
 // The tree formulation of the Simbody plant follows the constraint formulation on
 // the first 20 s of hover-perturbed, as `slung compare` measures it.
 TEST(PlantAgreementTest, SimbodyTreeFollowsSimbodyOnHoverPerturbed) {
-  const Trajectory a = RunHoverPerturbed("simbody", 20.0);
+  const Trajectory a = RunHoverPerturbed("simbody-constraint", 20.0);
   const Trajectory b = RunHoverPerturbed("simbody-tree", 20.0);
   ASSERT_EQ(a.p_m.size(), b.p_m.size());
   double dp = 0, dq = 0, dr = 0;
@@ -252,13 +253,13 @@ TEST(PlantAgreementTest, SimbodyTreeEnergyBalance) { CheckEnergyBalance("simbody
 // ΔE = work of thrust, torques and disturbances, Kane model (2 s).
 TEST(PlantAgreementTest, KaneEnergyBalance) { CheckEnergyBalance("kane"); }
 
-// ΔE = work of thrust, torques and disturbances, Simbody plant (2 s).
-TEST(PlantAgreementTest, SimbodyEnergyBalance) { CheckEnergyBalance("simbody"); }
+// ΔE = work of thrust, torques and disturbances, Simbody constraint formulation (2 s).
+TEST(PlantAgreementTest, SimbodyEnergyBalance) { CheckEnergyBalance("simbody-constraint"); }
 
 // Quad 1's thrust is cut for 0.3 s while the payload is pushed up: the cables
 // go slack and re-tension with inelastic impulses.
 TEST(PlantAgreementTest, SlackCableRetensionsInelastically) {
-  WorkRig rig = MakeWorkRig("simbody", true);
+  WorkRig rig = MakeWorkRig("simbody-constraint", true);
   const auto& plant = dynamic_cast<const plant::SimbodySlungLoadPlant&>(*rig.plant);
   const double e0 = Energy(rig);
   auto momentum = [&] {

@@ -227,7 +227,7 @@ TEST(FaultTest, EarlyAndPreciseErrors) {
   EXPECT_TRUE(Contains(text, "plant: = \"\\x1B[2J\\x85kkkk")) << text;
   EXPECT_TRUE(Contains(text, "... (2006 bytes)\" is not one of")) << text;
   EXPECT_EQ(text.find('\x1b'), std::string::npos) << text;
-  EXPECT_LT(text.find('\n'), 160u) << text;
+  EXPECT_LT(text.find('\n'), 190u) << text;  // the quote, then the four plant names
 
   const std::string evil = dir.File("evil\x1b]0;owned\x07\x1b[2J.h5");
   text = Slung(Cat({"run", "sec5", "--out", evil, "--t-final", "0.1"}, kKane), &code);

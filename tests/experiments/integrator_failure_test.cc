@@ -102,12 +102,14 @@ TEST(IntegratorFailureTest, KaneCableAtHorizontalFailsWithStatus) {
   ExpectH5pyReads(out, f.status);
 }
 
-// A Simbody state that blows up under a huge thrust ends the run with 3 and a
-// "failed: … at t = …" status; the file keeps the rows before the blow-up.
+// A Simbody constraint-formulation state that blows up under a huge thrust
+// ends the run with 3 and a "failed: … at t = …" status; the file keeps the
+// rows before the blow-up. (The tree formulation, without a constraint to
+// violate, integrates the same thrust to t_final.)
 TEST(IntegratorFailureTest, SimbodyBlowUpFailsWithStatus) {
   TempDir dir("integrator_failure_simbody");
   const std::string out = dir.File("simbody.h5");
-  const Failure f = RunFailing(out, "--set plant=simbody --set open_loop.thrust_factor=1e6"
+  const Failure f = RunFailing(out, "--set plant=simbody-constraint --set open_loop.thrust_factor=1e6"
                                    // the sanity monitors would stop it first (FaultTest)
                                    " --set monitors.tension_weight_multiple=0 --set monitors.max_payload_speed_mps=0"
                                    " --set monitors.max_payload_spin_radps=0 --set monitors.max_energy_excess_J=0");

@@ -36,6 +36,7 @@ class RunTest(unittest.TestCase):
             self.assertTrue(run.complete)
             self.assertEqual(run.attrs["experiment"], "sec6-position")
             self.assertEqual(run.config["plant"], "kane")
+            self.assertEqual(run.attrs["plant_formulation"], "kane")
             self.assertEqual(run.config["t_final_s"], 12.0)
             self.assertEqual(len(run.config["quadrotor"]), 3)
 

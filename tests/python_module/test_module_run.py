@@ -49,6 +49,7 @@ def test_memory_run_equals_the_cli_file_bit_for_bit(tmp_path):
     got = {name: run[name] for name in expected}
     assert_bitwise(expected, got)
     assert run.attrs["experiment"] == "sec6-position" and run.attrs["seed"] == 5
+    assert run.attrs["plant_formulation"] == "kane"
     with slung.load(tmp_path / "cli.h5") as filed:
         assert run.groups == filed.groups and run.datasets("plant") == filed.datasets("plant")
         assert run.summary.units == filed.summary.units

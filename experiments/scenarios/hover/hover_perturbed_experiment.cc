@@ -58,6 +58,7 @@ int HoverPerturbedExperiment::Run(const toml::table& config, RunContext& context
   Hdf5LoggerBuilder logs(context.file());
   logs.set_selection(scenario.log);
   const SlungLoadParts parts = AddSlungLoadParts(scenario, &builder, &logs);
+  if (context.file()) context.file()->SetAttribute("plant_formulation", parts.formulation);
   Eigen::VectorXd thrust_N(n);
   for (int j = 0; j < n; ++j) {
     thrust_N(j) = d.HoverThrust(j) * factor;
