@@ -8,8 +8,8 @@ namespace slung::experiments {
 /// (m_j + m_p/N)·g·thrust_factor (default 1.001) along its body −z; the
 /// payload starts tilted 10° about x, quad 1 with 0.5 m/s along x (as a cable
 /// tip rate v_1), Table 1 parameters, no disturbances, 100 s. Runs on either
-/// plant (`--set plant=simbody|kane`); used by `slung compare` to measure the
-/// agreement of the two plants.
+/// plant (`--set plant=simbody|simbody-tree|simbody-constraint|kane`); used
+/// by `slung compare` to measure the agreement of the two plants.
 class HoverPerturbedExperiment final : public Experiment {
  public:
   std::string name() const override { return "hover-perturbed"; }
