@@ -75,6 +75,7 @@ SimulatorStatus Simulator::Advance(double boundary_time_s, bool boundary_events)
                                 FormatNumber(context_->get_time()) + " s");
   }
   if (m.leaves.empty()) CollectLeaves();
+  m.boundary_time_s = boundary_time_s;
   BuildProblem();
 
   SimulatorStatus status;
@@ -183,6 +184,7 @@ SimulatorStatus Simulator::Finish(SimulatorStatus status) {
     const sundials::Statistics s = m.integrator->statistics();
     stats_.steps = s.steps;
     stats_.rhs_evaluations = s.rhs_evaluations;
+    stats_.rhs_evaluations_skipped = s.rhs_evaluations_skipped;
     stats_.jacobian_evaluations = s.jacobian_evaluations;
     stats_.error_test_failures = s.error_test_failures;
     stats_.root_evaluations = s.root_evaluations;

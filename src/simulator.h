@@ -31,6 +31,9 @@ struct SimulatorStatus {
 struct SimulatorStatistics {
   long steps = 0;
   long rhs_evaluations = 0;
+  /// ERK end-of-step evaluations not made because a restart follows the step
+  /// (after a projection, a discrete update or at the boundary time).
+  long rhs_evaluations_skipped = 0;
   long jacobian_evaluations = 0;
   long error_test_failures = 0;
   long discrete_updates = 0;   ///< periodic discrete-update events handled.
@@ -125,6 +128,9 @@ class Simulator {
   void HandleRootsFound();
   /// One integrator step towards t_stop; false (with *status) on failure.
   bool IntegrateToNextStop(double t_stop, SimulatorStatus* status);
+  /// Whether the integrator is restarted after a step that ends at t, before
+  /// the next step (sundials::Problem::restarts_after_step).
+  bool RestartsAfterStepAt(double t) const;
   /// Stop flag, finite state, monitor, real-time pacing; false ends the run.
   bool CheckAfterStep(SimulatorStatus* status);
   /// Fills the time and the statistics into a final status.

@@ -50,6 +50,11 @@ struct Simulator::Impl {
   std::string rhs_error;  // last recoverable RHS failure (e.g. invalid state)
 
   // Per AdvanceTo call.
+  double boundary_time_s = 0.0;
+  // The stop time of the step being taken, and whether the integrator is
+  // restarted there (a discrete update is due, or the call ends).
+  double t_stop = 0.0;
+  bool restart_at_stop = false;
   sundials::Problem problem;
   bool problem_installed = false;  // handed to the integrator in this call
   double t_good = 0.0;             // last accepted (t, x), restored on failure

@@ -114,6 +114,9 @@ void Simulator::BuildProblem() {
       return 0;
     };
   }
+  if (m.method == sundials::Method::kArkodeErk) {
+    problem.restarts_after_step = [this](double t) { return RestartsAfterStepAt(t); };
+  }
   // Hand the problem to the integrator once per AdvanceTo, then restart cheaply.
   m.problem_installed = false;
 }
@@ -243,6 +246,16 @@ void Simulator::HandleRootsFound() {
 // ---------------------------------------------------------------------------
 // One integrator step
 
+bool Simulator::RestartsAfterStepAt(double t) const {
+  const Impl& m = *impl_;
+  // After an ERK step the state is projected and the integrator restarted
+  // (or, at a root, restarted by HandleRootsFound).
+  if (m.has_projection) return true;
+  // At the boundary the call ends, and the next one installs the problem
+  // afresh (BuildProblem), which restarts.
+  return t == m.t_stop && m.restart_at_stop;
+}
+
 bool Simulator::IntegrateToNextStop(double t_stop, SimulatorStatus* status) {
   Impl& m = *impl_;
   const double t = context_->get_time();
@@ -256,6 +269,14 @@ bool Simulator::IntegrateToNextStop(double t_stop, SimulatorStatus* status) {
   GatherState();
   m.x_good = m.x;
   m.t_good = t;
+  m.t_stop = t_stop;
+  m.restart_at_stop = t_stop >= m.boundary_time_s;
+  for (const auto& e : m.events) {
+    if (e.event->kind == PeriodicEvent::Kind::kDiscreteUpdate &&
+        e.next_time() <= t_stop + Slack(t_stop)) {
+      m.restart_at_stop = true;  // ProcessEvents restarts after any update
+    }
+  }
   double t_reached = t;
   m.rhs_error.clear();
   const sundials::StepOutcome outcome =

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <memory>
+#include <vector>
 
 #include "ode_integrator.h"
 #include "sundials_handles.h"
@@ -20,6 +21,13 @@ namespace slung::sundials::internal {
 /// Advance sets ERKStepSetStopTime(t_stop), so the integrator never steps
 /// past t_stop and lands on it exactly. Roots g_i(t, x) = 0 are located with
 /// ARKODE's rootfinder (ERKStepRootInit).
+///
+/// ERKStep evaluates f at the end of every step (its Hermite dense output and
+/// the next step's first stage). When Problem::restarts_after_step says a
+/// restart follows, that evaluation is skipped unless a root function changes
+/// sign in the step; the results are bitwise the same (the interpolant at the
+/// stop time weights that derivative by 0) and statistics() counts the
+/// skipped evaluations apart.
 ///
 /// No projection hook: supports_projection() is false and
 /// Problem::projection is ignored (the Simulator projects between steps).
@@ -57,8 +65,19 @@ class ArkodeErkIntegrator final : public SundialsIntegratorBase {
   void ReadRootInfo(int* roots_found) const override;
   bool RestoreLastAcceptedStep(double* t) override;
 
-  // ERKStep post-step hook: records each accepted step's (t, x).
+  // ERKStep post-step hook: records each accepted step's (t, x). ERKStep
+  // evaluates f at the step's end right after it.
   static int AcceptedStepTrampoline(double t, N_Vector x, void* user_data);
+  // f, skipping the end-of-step evaluation where Problem::restarts_after_step
+  // allows it.
+  static int ErkRhsTrampoline(double t, N_Vector x, N_Vector xdot, void* user_data);
+  // g, recording each value, and answering ERKStep's root check at the end of
+  // a step from the values CanSkipEndOfStepRhs computed there.
+  static int ErkRootTrampoline(double t, N_Vector x, double* g, void* user_data);
+  // At the end-of-step evaluation (t, x): whether it may be skipped.
+  bool CanSkipEndOfStepRhs(double t, N_Vector x);
+  // After BuildMemory and RestartMemory.
+  void MarkRestarted();
 
   // Declaration order = reverse destruction order (memory, this vector, then
   // the base's x_ and context).
@@ -66,6 +85,21 @@ class ArkodeErkIntegrator final : public SundialsIntegratorBase {
   // stage value, not a solution, so this is what a failure reports.
   VectorPtr last_accepted_x_;
   double last_accepted_t_ = 0.0;
+
+  // The end-of-step evaluation of f (Problem::restarts_after_step).
+  bool end_of_step_pending_ = false;   // the post-step hook ran; f is called next
+  bool first_step_since_restart_ = true;
+  bool end_step_is_first_ = false;     // the pending step is the first since a restart
+  bool restart_owed_ = false;          // an evaluation was skipped: restart before advancing
+  long rhs_skipped_ = 0;               // since the memory was built
+  long root_calls_since_restart_ = 0;
+  std::vector<double> last_roots_;     // g of the last root call
+  // g at the end of the step, computed by CanSkipEndOfStepRhs, for ERKStep's
+  // root check at the same (t, x).
+  bool end_roots_valid_ = false;
+  double end_t_ = 0.0;
+  std::vector<double> end_x_;
+  std::vector<double> end_roots_;
   ArkodeMemoryPtr arkode_;
 };
 

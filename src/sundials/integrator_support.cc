@@ -30,6 +30,7 @@ Statistics Sum(const Statistics& a, const Statistics& b) {
   Statistics s;
   s.steps = a.steps + b.steps;
   s.rhs_evaluations = a.rhs_evaluations + b.rhs_evaluations;
+  s.rhs_evaluations_skipped = a.rhs_evaluations_skipped + b.rhs_evaluations_skipped;
   s.jacobian_evaluations = a.jacobian_evaluations + b.jacobian_evaluations;
   s.error_test_failures = a.error_test_failures + b.error_test_failures;
   s.nonlinear_convergence_failures =
@@ -44,6 +45,7 @@ Statistics Difference(const Statistics& a, const Statistics& b) {
   Statistics s;
   s.steps = a.steps - b.steps;
   s.rhs_evaluations = a.rhs_evaluations - b.rhs_evaluations;
+  s.rhs_evaluations_skipped = a.rhs_evaluations_skipped - b.rhs_evaluations_skipped;
   s.jacobian_evaluations = a.jacobian_evaluations - b.jacobian_evaluations;
   s.error_test_failures = a.error_test_failures - b.error_test_failures;
   s.nonlinear_convergence_failures =

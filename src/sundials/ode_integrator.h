@@ -63,11 +63,22 @@ struct Problem {
   /// Optional. Used inside CVODE BDF (CVodeSetProjFn); for the other methods
   /// the Simulator projects at step or event boundaries itself.
   ProjectionFunction projection;
+  /// Optional, used by ARKODE ERK. Returns true when the caller restarts the
+  /// integrator (Reset or Reinitialize) after an accepted step that ends at
+  /// time t, before it advances again. ERK evaluates f at the end of every step
+  /// only to start the next step and for the dense output of that step; after
+  /// such a step it then skips that evaluation, unless a root function changes
+  /// sign in the step (the root search interpolates with it). The results are
+  /// bitwise those with the evaluation. Advancing without the promised restart
+  /// throws std::logic_error.
+  std::function<bool(double t)> restarts_after_step;
 };
 
 struct Statistics {
   long steps = 0;
-  long rhs_evaluations = 0;
+  long rhs_evaluations = 0;  ///< evaluations of f made (skipped ones not counted).
+  /// ERK end-of-step evaluations skipped (Problem::restarts_after_step).
+  long rhs_evaluations_skipped = 0;
   long jacobian_evaluations = 0;
   long error_test_failures = 0;
   long nonlinear_convergence_failures = 0;

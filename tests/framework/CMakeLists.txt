@@ -14,6 +14,10 @@ gtest_discover_tests(simulator_pause_test)
 add_executable(sundials_test sundials_test.cc)
 target_link_libraries(sundials_test PRIVATE slung_sundials GTest::gmock GTest::gtest_main)
 gtest_discover_tests(sundials_test)
+add_executable(erk_end_of_step_test erk_end_of_step_test.cc)
+target_link_libraries(erk_end_of_step_test
+  PRIVATE slung_primitives slung_sundials GTest::gmock GTest::gtest_main)
+gtest_discover_tests(erk_end_of_step_test)
 
 add_executable(simbody_sundials_coexistence_test simbody_sundials_coexistence_test.cc)
 target_include_directories(simbody_sundials_coexistence_test PRIVATE ${Simbody_INCLUDE_DIR})
