@@ -7,6 +7,7 @@
 #include <cmath>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "leaf_system.h"
@@ -46,6 +47,9 @@ struct Simulator::Impl {
   // step, unless a restart for an event comes first (one restart, not two).
   bool needs_reinitialize = false;
   Eigen::VectorXd x;
+  // ProcessEvents' lists, kept to reuse their storage.
+  std::vector<std::pair<int, DiscreteValues>> updates;
+  std::vector<const EventRef*> publishes;
   long own_projections = 0;  // projections the Simulator applied itself
   std::string rhs_error;  // last recoverable RHS failure (e.g. invalid state)
 

@@ -160,8 +160,10 @@ void Simulator::HandleEventsAt(double t) {
 void Simulator::ProcessEvents(double t) {
   Impl& m = *impl_;
   bool any_update = false;
-  std::vector<std::pair<int, DiscreteValues>> updates;
-  std::vector<const Impl::EventRef*> publishes;
+  auto& updates = m.updates;
+  auto& publishes = m.publishes;
+  updates.clear();
+  publishes.clear();
   for (auto& e : m.events) {
     if (e.next_time() > t + Slack(t)) continue;
     if (e.event->kind == PeriodicEvent::Kind::kDiscreteUpdate) {
