@@ -7,6 +7,7 @@
 #include <cmath>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "leaf_system.h"
@@ -46,10 +47,18 @@ struct Simulator::Impl {
   // step, unless a restart for an event comes first (one restart, not two).
   bool needs_reinitialize = false;
   Eigen::VectorXd x;
+  // ProcessEvents' lists, kept to reuse their storage.
+  std::vector<std::pair<int, DiscreteValues>> updates;
+  std::vector<const EventRef*> publishes;
   long own_projections = 0;  // projections the Simulator applied itself
   std::string rhs_error;  // last recoverable RHS failure (e.g. invalid state)
 
   // Per AdvanceTo call.
+  double boundary_time_s = 0.0;
+  // The stop time of the step being taken, and whether the integrator is
+  // restarted there (a discrete update is due, or the call ends).
+  double t_stop = 0.0;
+  bool restart_at_stop = false;
   sundials::Problem problem;
   bool problem_installed = false;  // handed to the integrator in this call
   double t_good = 0.0;             // last accepted (t, x), restored on failure
