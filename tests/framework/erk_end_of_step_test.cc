@@ -14,6 +14,7 @@
 
 #include "diagram_builder.h"
 #include "leaf_system.h"
+#include "mass_spring_damper.h"
 #include "ode_integrator.h"
 #include "primitives/gain.h"
 #include "primitives/vector_log_sink.h"
@@ -159,33 +160,13 @@ TEST(ErkEndOfStepRhsTest, AdvancingWithoutThePromisedRestartThrows) {
   EXPECT_EQ(integrator->Advance(0.004, true, &t, x.data()), StepOutcome::kReachedStopTime);
 }
 
-// m ẍ = f − k x − c v, state [x_m, v_mps], input "f" (1, N), output "state".
-class MassSpringDamper final : public LeafSystem {
- public:
-  MassSpringDamper() : LeafSystem("msd") {
-    DeclareInputPort("f", VectorSignal(1, "N"));
-    DeclareContinuousState(Eigen::Vector2d(1.0, 0.0));
-    DeclareOutputPort(
-        "state", VectorSignal(2, "m, m/s"),
-        [](const Context& context, Eigen::VectorXd* y) { *y = context.get_continuous_state(); },
-        Feedthrough::kStateOnly);
-  }
-
- private:
-  void DoCalcTimeDerivatives(const Context& context, Eigen::VectorXd* xdot) const override {
-    const Eigen::VectorXd& x = context.get_continuous_state();
-    (*xdot)[0] = x[1];
-    (*xdot)[1] = (EvalInput(context, 0)[0] - 4.0 * x[0] - 0.2 * x[1]) / 1.3;
-  }
-};
-
 // The Simulator promises a restart at a discrete update and at the boundary,
 // not at a publish: a 10 ms PD loop through a ZOH, logged every 3 ms, with
 // 2.5 ms steps. Only the steps that end on an update skip the evaluation, and
 // the loop decays as its exact discretization says (|x| < 0.5 after 5 s).
 TEST(ErkEndOfStepRhsTest, SimulatorSkipsOnlyBeforeARestart) {
   DiagramBuilder builder;
-  auto& plant = builder.AddSystem<MassSpringDamper>();
+  auto& plant = builder.AddSystem<test_systems::MassSpringDamper>(1.3, 4.0, 0.2);
   Eigen::MatrixXd K(1, 2);
   K << -6.0, -2.4;
   auto& pd = builder.AddSystem<Gain>("pd", K);

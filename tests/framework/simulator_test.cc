@@ -10,6 +10,7 @@
 
 #include "diagram_builder.h"
 #include "leaf_system.h"
+#include "mass_spring_damper.h"
 #include "primitives/band_limited_white_noise.h"
 #include "primitives/constant_vector_source.h"
 #include "primitives/gain.h"
@@ -22,33 +23,6 @@ namespace slung {
 namespace {
 
 constexpr const char* kSchemes[] = {"cvode_bdf", "cvode_adams", "arkode_erk"};
-
-// m ẍ = f − k x − c v. State [x_m, v_mps]; input "f" (1, N); output "state" (2).
-class MassSpringDamper final : public LeafSystem {
- public:
-  MassSpringDamper(double mass_kg, double stiffness_Npm, double damping_Nspm)
-      : LeafSystem("msd"), m_(mass_kg), k_(stiffness_Npm), c_(damping_Nspm) {
-    DeclareInputPort("f", VectorSignal(1, "N"));
-    DeclareContinuousState(Eigen::Vector2d(1.0, 0.0));
-    DeclareOutputPort(
-        "state", VectorSignal(2, "m, m/s"),
-        [](const Context& context, Eigen::VectorXd* y) { *y = context.get_continuous_state(); },
-        Feedthrough::kStateOnly);
-  }
-  Eigen::Matrix2d A() const {
-    Eigen::Matrix2d a;
-    a << 0, 1, -k_ / m_, -c_ / m_;
-    return a;
-  }
-  Eigen::Vector2d B() const { return Eigen::Vector2d(0, 1 / m_); }
-
- private:
-  void DoCalcTimeDerivatives(const Context& context, Eigen::VectorXd* xdot) const override {
-    const Eigen::VectorXd& x = context.get_continuous_state();
-    *xdot = A() * x + B() * EvalInput(context, 0)[0];
-  }
-  double m_, k_, c_;
-};
 
 // ḣ = v, v̇ = −g (height h up, m). At h = 0 going down, v ← −e v; the impact
 // times are recorded in discrete group 0 (count in group 1), so the System stays const.
@@ -103,7 +77,7 @@ TEST(SimulatorTest, SampledDataMatchesExactDiscretization) {
   const int num_steps = 500;
   for (const char* scheme : kSchemes) {
     DiagramBuilder builder;
-    auto& plant = builder.AddSystem<MassSpringDamper>(1.3, 4.0, 0.2);
+    auto& plant = builder.AddSystem<test_systems::MassSpringDamper>(1.3, 4.0, 0.2);
     Eigen::MatrixXd K(1, 2);
     K << -6.0, -2.4;
     auto& pd = builder.AddSystem<Gain>("pd", K);
