@@ -1,7 +1,7 @@
 cmake_minimum_required(VERSION 3.22)
 # The one place of Slung's version: `slung --version`, the HDF5 attribute
 # slung_version, slung/version.h and SlungConfigVersion.cmake all read it.
-project(slung VERSION 0.2.0 LANGUAGES C CXX)
+project(slung VERSION 0.3.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

@@ -4,7 +4,7 @@
 #   P/lib/libslung_*.a, libslung_sundials.so, P/bin/slung
 #   P/lib/cmake/Slung/                SlungConfig.cmake, SlungConfigVersion.cmake, SlungTargets.cmake
 #   P/lib/python3.X/dist-packages/slung   the Python package with slung._core (bindings/CMakeLists.txt)
-# find_package(Slung 0.2) then gives Slung::math, Slung::systems, Slung::primitives,
+# find_package(Slung 0.3) then gives Slung::math, Slung::systems, Slung::primitives,
 # Slung::hdf5, Slung::sundials, Slung::plant, Slung::control,
 # Slung::estimation, Slung::experiment_config, the experiment rooms Slung::runtime,
 # Slung::scenarios, Slung::campaign, Slung::viewer, Slung::cli, and Slung::experiments,
@@ -65,10 +65,6 @@ endfunction()
 slung_export_library(slung_sundials sundials sundials ${PROJECT_SOURCE_DIR}/src/sundials
                      ${PROJECT_SOURCE_DIR}/src/sundials/ode_integrator.h)
 slung_export_library(slung_math math math ${PROJECT_SOURCE_DIR}/src/math)
-# Through 0.2.x, slung/math/ forwards the headers that moved to the plant layer.
-install(FILES ${PROJECT_SOURCE_DIR}/cmake/forwarding/math/cable_kinematics.h
-              ${PROJECT_SOURCE_DIR}/cmake/forwarding/math/slung_load_measurement.h
-        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/slung/math)
 slung_export_library(slung_systems systems systems ${PROJECT_SOURCE_DIR}/src)
 slung_export_library(slung_primitives primitives primitives ${PROJECT_SOURCE_DIR}/src/primitives)
 slung_export_library(slung_hdf5 hdf5 hdf5 ${PROJECT_SOURCE_DIR}/src/hdf5)
@@ -118,7 +114,7 @@ configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/SlungConfig.cmake.in
                               ${PROJECT_BINARY_DIR}/SlungConfig.cmake
                               INSTALL_DESTINATION ${SLUNG_INSTALL_CMAKEDIR})
 # Compatibility: before 1.0 a minor release may change the API, so a request
-# for 0.2 accepts 0.2.x (x >= the requested patch) and refuses 0.1 and 0.3.
+# for 0.3 accepts 0.3.x (x >= the requested patch) and refuses 0.2 and 0.4.
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/SlungConfigVersion.cmake
                                  COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/SlungConfig.cmake

@@ -13,7 +13,7 @@ endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O2")
 set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g")
 
-find_package(Slung 0.2 REQUIRED)
+find_package(Slung 0.3 REQUIRED)
 
 add_executable(custom_slung main.cc pd_lift_controller.cc)
 target_link_libraries(custom_slung PRIVATE Slung::experiments)

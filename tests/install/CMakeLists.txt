@@ -21,13 +21,13 @@ add_test(NAME install_custom_controller_example
 # find_package(Slung): accepted, or refused with the reason.
 # name, PROBE_CASE, requested version, expected outcome, regex on the output
 set(_consumer_cases
-  "install_find_package_ok|ok|0.2|ok|probe: found Slung ${PROJECT_VERSION}"
+  "install_find_package_ok|ok|0.3|ok|probe: found Slung ${PROJECT_VERSION}"
   "install_version_rejects_newer_minor|ok|0.${PROJECT_VERSION_MINOR}9|fail|version: ${PROJECT_VERSION}"
-  "install_version_rejects_older_minor|ok|0.1|fail|version: ${PROJECT_VERSION}"
-  "install_rejects_ndebug_in_release_flags|release_default|0.2|fail|Slung: NDEBUG is defined \\(CMAKE_CXX_FLAGS_RELEASE = \"-O3 -DNDEBUG\"\\)"
-  "install_rejects_ndebug_directory_definition|directory_definition|0.2|fail|Slung: NDEBUG is defined \\(directory COMPILE_DEFINITIONS contains \"NDEBUG\"\\)"
-  "install_rejects_ndebug_target_definition|target_definition|0.2|fail|Slung: NDEBUG is defined \\(target probe is compiled with the definition \"NDEBUG\"\\)"
-  "install_rejects_sundials_next_to_slung|sundials|0.2|fail|Slung: SUNDIALS is linked next to Slung \\(the target SUNDIALS::cvode exists\\)")
+  "install_version_rejects_older_minor|ok|0.2|fail|version: ${PROJECT_VERSION}"
+  "install_rejects_ndebug_in_release_flags|release_default|0.3|fail|Slung: NDEBUG is defined \\(CMAKE_CXX_FLAGS_RELEASE = \"-O3 -DNDEBUG\"\\)"
+  "install_rejects_ndebug_directory_definition|directory_definition|0.3|fail|Slung: NDEBUG is defined \\(directory COMPILE_DEFINITIONS contains \"NDEBUG\"\\)"
+  "install_rejects_ndebug_target_definition|target_definition|0.3|fail|Slung: NDEBUG is defined \\(target probe is compiled with the definition \"NDEBUG\"\\)"
+  "install_rejects_sundials_next_to_slung|sundials|0.3|fail|Slung: SUNDIALS is linked next to Slung \\(the target SUNDIALS::cvode exists\\)")
 foreach(_case IN LISTS _consumer_cases)
   string(REPLACE "|" ";" _fields "${_case}")
   list(GET _fields 0 _name)

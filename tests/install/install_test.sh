@@ -18,12 +18,11 @@ for f in include/slung/version.h include/slung/math/so3.h include/slung/math/num
          share/slung/viewer.js; do
   [[ -e $prefix/$f ]] || fail "$prefix/$f is not installed"
 done
-# The plant layer's cable kinematics and measurement struct, and their 0.2.x
-# forwarding headers under slung/math/ (each includes the plant one).
+# The plant layer's cable kinematics and measurement struct; slung/math/ no
+# longer forwards them (0.3).
 for h in cable_kinematics slung_load_measurement; do
   [[ -e $prefix/include/slung/plant/$h.h ]] || fail "$prefix/include/slung/plant/$h.h is not installed"
-  grep -q "#include \"slung/plant/$h.h\"" "$prefix/include/slung/math/$h.h" ||
-    fail "$prefix/include/slung/math/$h.h does not forward to slung/plant/$h.h"
+  [[ ! -e $prefix/include/slung/math/$h.h ]] || fail "$prefix/include/slung/math/$h.h is still installed"
 done
 # Private *_impl.h headers (the Simbody one includes Simbody.h) are not installed.
 if find "$prefix/include" -name '*_impl.h' | grep .; then fail "a private *_impl.h header is installed"; fi

@@ -4,7 +4,7 @@ cmake_minimum_required(VERSION 3.22)
 project(slung_consumer_probe LANGUAGES CXX)
 
 set(PROBE_CASE "ok" CACHE STRING "ok | release_default | directory_definition | target_definition | sundials")
-set(PROBE_REQUEST "0.2" CACHE STRING "version passed to find_package(Slung)")
+set(PROBE_REQUEST "0.3" CACHE STRING "version passed to find_package(Slung)")
 
 if(NOT PROBE_CASE STREQUAL "release_default")
   set(CMAKE_CXX_FLAGS_RELEASE "-O2")
