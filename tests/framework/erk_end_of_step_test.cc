@@ -165,18 +165,9 @@ TEST(ErkEndOfStepRhsTest, AdvancingWithoutThePromisedRestartThrows) {
 // 2.5 ms steps. Only the steps that end on an update skip the evaluation, and
 // the loop decays as its exact discretization says (|x| < 0.5 after 5 s).
 TEST(ErkEndOfStepRhsTest, SimulatorSkipsOnlyBeforeARestart) {
-  DiagramBuilder builder;
-  auto& plant = builder.AddSystem<test_systems::MassSpringDamper>(1.3, 4.0, 0.2);
-  Eigen::MatrixXd K(1, 2);
-  K << -6.0, -2.4;
-  auto& pd = builder.AddSystem<Gain>("pd", K);
-  auto& zoh = builder.AddSystem<ZeroOrderHold>("zoh", VectorSignal(1, "N"), 0.01);
-  auto& sink = builder.AddSystem<VectorLogSink>("sink", 2, 0.003);
-  builder.Connect(plant.GetOutputPort("state"), pd.GetInputPort("u"));
-  builder.Connect(pd.GetOutputPort("y"), zoh.GetInputPort("u"));
-  builder.Connect(zoh.GetOutputPort("y"), plant.GetInputPort("f"));
-  builder.Connect(plant.GetOutputPort("state"), sink.GetInputPort("u"));
-  auto diagram = builder.Build();
+  const test_systems::SampledPdLoop loop = test_systems::BuildSampledPdLoop(0.01, 0.003);
+  const Diagram* diagram = loop.diagram.get();
+  const auto& plant = *loop.plant;
   SimulatorConfig config;
   config.integration_scheme = "arkode_erk";
   config.accuracy = 1e-10;

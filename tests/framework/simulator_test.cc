@@ -76,18 +76,11 @@ TEST(SimulatorTest, SampledDataMatchesExactDiscretization) {
   const double period_s = 0.01;
   const int num_steps = 500;
   for (const char* scheme : kSchemes) {
-    DiagramBuilder builder;
-    auto& plant = builder.AddSystem<test_systems::MassSpringDamper>(1.3, 4.0, 0.2);
-    Eigen::MatrixXd K(1, 2);
-    K << -6.0, -2.4;
-    auto& pd = builder.AddSystem<Gain>("pd", K);
-    auto& zoh = builder.AddSystem<ZeroOrderHold>("zoh", VectorSignal(1, "N"), period_s);
-    auto& sink = builder.AddSystem<VectorLogSink>("sink", 2, period_s);
-    builder.Connect(plant.GetOutputPort("state"), pd.GetInputPort("u"));
-    builder.Connect(pd.GetOutputPort("y"), zoh.GetInputPort("u"));
-    builder.Connect(zoh.GetOutputPort("y"), plant.GetInputPort("f"));
-    builder.Connect(plant.GetOutputPort("state"), sink.GetInputPort("u"));
-    auto diagram = builder.Build();
+    const test_systems::SampledPdLoop loop = test_systems::BuildSampledPdLoop(period_s, period_s);
+    const Diagram* diagram = loop.diagram.get();
+    const auto& plant = *loop.plant;
+    const auto& sink = *loop.sink;
+    const Eigen::MatrixXd& K = loop.K;
     SimulatorConfig config;
     config.integration_scheme = scheme;
     config.accuracy = 1e-10;
